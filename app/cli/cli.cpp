@@ -1,0 +1,246 @@
+#include "cli/cli.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/file.hpp"
+#include "posekit/io/file_format.hpp"
+#include "posekit/io/pose_json.hpp"
+#include "posekit/io/rig_json.hpp"
+#include "posekit/io/world_json.hpp"
+
+#ifndef POSEKIT_ASSET_DIR
+#define POSEKIT_ASSET_DIR "assets"
+#endif
+
+namespace posekit::cli {
+namespace {
+
+constexpr std::string_view kMainUsage =
+    "usage: posekit <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]   print world transforms as JSON\n"
+    "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
+    "\n"
+    "Run 'posekit <command> --help' for a command's options.\n";
+
+constexpr std::string_view kFkUsage = "usage: posekit fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]\n";
+constexpr std::string_view kFkHelp =
+    "\n"
+    "Prints every joint's world transform, in skeleton order (parents before children), as\n"
+    "{\"joints\": [{\"name\", \"parent\", \"position\": [x, y, z], \"world\": rows of the 4x4}, ...]}.\n"
+    "\n"
+    "  RIG                    a posekit-rig file\n"
+    "  --pose POSE            a posekit-pose file (default: every DOF at its default)\n"
+    "  --set JOINT.DOF=VALUE  set one DOF, in degrees or metres; applied after --pose, may repeat.\n"
+    "                         The joint name may contain dots: the DOF follows the last one.\n"
+    "Values outside a DOF's limits are clamped, with a warning.\n";
+
+constexpr std::string_view kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
+constexpr std::string_view kValidateHelp =
+    "\n"
+    "Checks a rig file, or a pose file against its rig, and prints 'ok: ...' or the first error.\n"
+    "  FILE       a posekit-rig or posekit-pose file\n"
+    "  --rig RIG  the rig a pose is checked against (default: the bundled rig the pose names)\n";
+
+// A command line that is wrong: message and the usage line to show.
+struct UsageError {
+  std::string message;
+  std::string_view usage;
+};
+
+bool isHelp(std::string_view arg) { return arg == "--help" || arg == "-h"; }
+
+// Splits "JOINT.DOF=VALUE" at the last dot before the '='.
+struct SetArg {
+  std::string joint;
+  std::string dof;
+  double value = 0.0;
+};
+
+std::optional<SetArg> parseSet(std::string_view text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string_view::npos) return std::nullopt;
+  const std::string_view target = text.substr(0, equals);
+  const std::string_view number = text.substr(equals + 1);
+  const std::size_t dot = target.rfind('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == target.size()) return std::nullopt;
+  SetArg set{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), 0.0};
+  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), set.value);
+  if (ec != std::errc() || end != number.data() + number.size() || number.empty()) return std::nullopt;
+  return set;
+}
+
+void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
+  for (const std::string& w : warnings) err << "warning: " << w << '\n';
+}
+
+int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  std::optional<std::string> rigPath, posePath;
+  std::vector<std::string_view> sets;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (isHelp(arg)) {
+      out << kFkUsage << kFkHelp;
+      return kExitOk;
+    }
+    if (arg == "--pose" || arg == "--set") {
+      if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", kFkUsage};
+      if (arg == "--pose") posePath = std::string(args[++i]);
+      else sets.push_back(args[++i]);
+    } else if (arg.starts_with("--")) {
+      throw UsageError{"unknown option " + std::string(arg), kFkUsage};
+    } else if (!rigPath) {
+      rigPath = std::string(arg);
+    } else {
+      throw UsageError{"unexpected argument " + std::string(arg), kFkUsage};
+    }
+  }
+  if (!rigPath) throw UsageError{"missing RIG", kFkUsage};
+
+  const auto rig = io::loadRigFile(*rigPath);
+  if (!rig) {
+    err << rig.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  const Skeleton& skeleton = rig.value();
+  Pose pose = defaultPose(skeleton);
+  if (posePath) {
+    auto loaded = io::loadPoseFile(*posePath, skeleton);
+    if (!loaded) {
+      err << loaded.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    printWarnings(loaded.warnings(), err);
+    pose = std::move(loaded).value();
+  }
+  for (std::string_view text : sets) {
+    const auto set = parseSet(text);
+    if (!set) throw UsageError{"--set " + std::string(text) + ": expected JOINT.DOF=VALUE", kFkUsage};
+    const auto joint = skeleton.findJoint(set->joint);
+    if (!joint) throw UsageError{"--set " + std::string(text) + ": unknown joint \"" + set->joint + "\"", kFkUsage};
+    const auto param = skeleton.findParam(*joint, set->dof);
+    if (!param) {
+      throw UsageError{"--set " + std::string(text) + ": joint \"" + set->joint + "\" has no DOF \"" + set->dof + "\"",
+                       kFkUsage};
+    }
+    const JointDesc& desc = skeleton.joint(*joint);
+    const ParamKind kind = desc.paramKind(*param - desc.firstParam);
+    const float value = io::paramFromFileUnits(kind, set->value);
+    const ParamLimit& limit = skeleton.paramLimit(*param);
+    pose.params[*param] = std::clamp(value, limit.min, limit.max);
+    if (pose.params[*param] != value) {
+      err << "warning: --set " << text << ": outside the limits, clamped to "
+          << io::paramToFileUnits(kind, pose.params[*param]) << '\n';
+    }
+  }
+
+  FkBuffers buffers(skeleton);
+  computeForwardKinematics(skeleton, pose, buffers);
+  out << io::writeWorldTransforms(skeleton, buffers.world);
+  return kExitOk;
+}
+
+int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  std::optional<std::string> filePath, rigPath;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (isHelp(arg)) {
+      out << kValidateUsage << kValidateHelp;
+      return kExitOk;
+    }
+    if (arg == "--rig") {
+      if (i + 1 == args.size()) throw UsageError{"--rig needs a value", kValidateUsage};
+      rigPath = std::string(args[++i]);
+    } else if (arg.starts_with("--")) {
+      throw UsageError{"unknown option " + std::string(arg), kValidateUsage};
+    } else if (!filePath) {
+      filePath = std::string(arg);
+    } else {
+      throw UsageError{"unexpected argument " + std::string(arg), kValidateUsage};
+    }
+  }
+  if (!filePath) throw UsageError{"missing FILE", kValidateUsage};
+
+  const auto text = io::readTextFile(*filePath);
+  if (!text) {
+    err << text.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  const io::FormatTag tag = io::sniffFormat(text.value());
+  if (tag.format != "posekit-pose") {  // rigs, and anything else: the rig reader says what is wrong
+    const auto rig = io::readRig(text.value(), *filePath);
+    if (!rig) {
+      err << rig.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    printWarnings(rig.warnings(), err);
+    out << "ok: " << rig.value().jointCount() << " joints, " << rig.value().paramCount() << " DOFs\n";
+    return kExitOk;
+  }
+
+  if (!rigPath) {
+    if (tag.rig.empty()) throw UsageError{*filePath + ": the pose names no rig; give --rig RIG", kValidateUsage};
+    rigPath = (assetDirectory() / "rigs" / (tag.rig + ".json")).string();
+    std::error_code ec;
+    if (!std::filesystem::exists(*rigPath, ec)) {
+      throw UsageError{*filePath + ": no bundled rig \"" + tag.rig + "\"; give --rig RIG", kValidateUsage};
+    }
+  }
+  const auto rig = io::loadRigFile(*rigPath);
+  if (!rig) {
+    err << rig.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  const auto pose = io::readPose(text.value(), *filePath, rig.value());
+  if (!pose) {
+    err << pose.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  printWarnings(pose.warnings(), err);
+  out << "ok: pose of " << rig.value().paramCount() << " DOFs for rig \"" << rig.value().name() << "\" ("
+      << *rigPath << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+std::filesystem::path assetDirectory() {
+  if (const char* env = std::getenv("POSEKIT_ASSETS"); env && *env) return env;
+  return POSEKIT_ASSET_DIR;
+}
+
+int run(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    err << kMainUsage;
+    return kExitUsage;
+  }
+  const std::string_view command = args[0];
+  const auto rest = args.subspan(1);
+  try {
+    if (isHelp(command) || command == "help") {
+      out << kMainUsage;
+      return kExitOk;
+    }
+    if (command == "--version") {
+      out << "posekit " << POSEKIT_VERSION << '\n';
+      return kExitOk;
+    }
+    if (command == "fk") return runFk(rest, out, err);
+    if (command == "validate") return runValidate(rest, out, err);
+    throw UsageError{"unknown command " + std::string(command), kMainUsage};
+  } catch (const UsageError& e) {
+    err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'
+        << e.usage;
+    return kExitUsage;
+  }
+}
+
+}  // namespace posekit::cli

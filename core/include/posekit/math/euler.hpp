@@ -1,0 +1,54 @@
+#pragma once
+// Euler angles in the six Tait-Bryan orders.
+//
+// An order names the axes in the order they act on a vector: "XYZ" rotates about x first, then y,
+// then z, so R = Rz(z) * Ry(y) * Rx(x) (the chapter's equation 5). Angles are always stored as
+// (x, y, z) whatever the order; the order only says how they compose.
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+namespace posekit {
+
+enum class EulerOrder : unsigned char { XYZ, XZY, YXZ, YZX, ZXY, ZYX };
+
+inline constexpr std::array<EulerOrder, 6> kAllEulerOrders = {
+    EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ,
+    EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX};
+
+std::string_view toString(EulerOrder order);
+std::optional<EulerOrder> parseEulerOrder(std::string_view text);
+
+// The axis index (0 = x, 1 = y, 2 = z) that acts `step`-th (0 = first, 2 = last) in `order`.
+int eulerAxis(EulerOrder order, int step);
+
+// Elementary right-handed rotation about axis 0, 1 or 2 (the chapter's equation 4 for axis 0).
+glm::mat3 axisRotation(int axis, float angle);
+
+// R(order, angles): the product of the three elementary rotations, first axis rightmost.
+glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles);
+
+// Decomposes a rotation into angles (x, y, z) for `order`, with the middle angle in [-pi/2, pi/2]
+// and the others in (-pi, pi]. At gimbal lock (middle angle at +-90 degrees) the first angle is
+// set to 0 and the last carries the whole remaining rotation about the shared axis.
+glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& rotation);
+
+// Both angle triples for a rotation: the one from matrixToEuler and its alternate (middle angle
+// outside [-pi/2, pi/2]). At gimbal lock there are infinitely many; both entries are then equal.
+std::array<glm::vec3, 2> matrixToEulerBoth(EulerOrder order, const glm::mat3& rotation);
+
+// The other triple giving the same rotation: first and last angles + pi, middle pi - middle, all
+// wrapped to (-pi, pi].
+glm::vec3 alternateEuler(EulerOrder order, const glm::vec3& angles);
+
+// How far the middle angle is from +-90 degrees, in radians: 0 at gimbal lock, pi/2 at its furthest.
+float gimbalLockDistance(EulerOrder order, const glm::vec3& angles);
+
+// `angle` wrapped to (-pi, pi].
+float wrapAngle(float angle);
+
+}  // namespace posekit

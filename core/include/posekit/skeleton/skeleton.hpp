@@ -1,0 +1,118 @@
+#pragma once
+// The skeleton: an immutable tree of joints, stored parent-before-child in flat arrays.
+// Build one with SkeletonBuilder; share it as std::shared_ptr<const Skeleton>.
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "posekit/joint/joint_type.hpp"
+#include "posekit/math/euler.hpp"
+#include "posekit/math/transform.hpp"
+
+namespace posekit {
+
+using JointIndex = int;
+inline constexpr JointIndex kNoParent = -1;
+
+// One parameter's range and default, in radians or metres. Unlimited ends are infinite.
+struct ParamLimit {
+  float min = -std::numeric_limits<float>::infinity();
+  float max = std::numeric_limits<float>::infinity();
+  float defaultValue = 0.0f;
+
+  bool isLimited() const { return min > -std::numeric_limits<float>::infinity() ||
+                                  max < std::numeric_limits<float>::infinity(); }
+  bool operator==(const ParamLimit&) const = default;
+};
+
+// The rest offset T0 as written: a translation, then a rotation of Euler angles (radians) in `order`.
+struct RestOffset {
+  glm::vec3 translation{0.0f};
+  glm::vec3 rotation{0.0f};
+  EulerOrder order = EulerOrder::XYZ;
+
+  Transform toTransform() const;  // Translate(translation) * R(order, rotation)
+  bool operator==(const RestOffset&) const = default;
+};
+
+// The box the app draws for a joint, in the joint's frame: centred at `center`, rotated by Euler
+// angles `rotation` (radians, XYZ), with full edge lengths `size`. A zero size draws nothing.
+struct ProxyBox {
+  glm::vec3 center{0.0f};
+  glm::vec3 size{0.0f};
+  glm::vec3 rotation{0.0f};
+
+  Transform jointFromBox() const;
+  bool operator==(const ProxyBox&) const = default;
+};
+
+struct JointDesc {
+  std::string name;
+  JointIndex parent = kNoParent;
+  JointType type = JointType::Fixed;
+  RestOffset offset;                 // T0: the joint frame relative to the parent's, at rest
+  Transform parentFromRest;          // offset.toTransform(), computed once
+  glm::vec3 axis{0.0f, 0.0f, 1.0f};  // unit length; revolute and prismatic only
+  EulerOrder order = EulerOrder::XYZ;  // spherical and free only
+  int firstParam = 0;                // where this joint's values start in a pose
+  std::array<ParamLimit, kMaxParamsPerJoint> limits{};  // the first paramCount() are used
+  std::optional<ProxyBox> explicitProxy;  // as given; nullopt: derived along the bone
+  ProxyBox proxy;                    // the box to draw: explicit, or derived from the first child
+
+  int paramCount() const { return posekit::paramCount(type); }
+  std::string_view paramName(int i) const { return traits(type).paramNames[i]; }
+  ParamKind paramKind(int i) const { return traits(type).paramKinds[i]; }
+};
+
+class Skeleton {
+ public:
+  const std::string& name() const { return name_; }
+  int jointCount() const { return static_cast<int>(joints_.size()); }
+  int paramCount() const { return paramCount_; }
+
+  const JointDesc& joint(JointIndex i) const { return joints_[i]; }
+  std::span<const JointDesc> joints() const { return joints_; }
+  // parents()[i] < i for every joint but the root, which holds kNoParent.
+  std::span<const JointIndex> parents() const { return parents_; }
+  // The children of joint i, in skeleton order.
+  std::span<const JointIndex> children(JointIndex i) const;
+
+  std::optional<JointIndex> findJoint(std::string_view name) const;
+  // The pose index of the parameter named `paramName` of joint `joint`, if it has one.
+  std::optional<int> findParam(JointIndex joint, std::string_view paramName) const;
+  // The joint owning pose parameter `param`.
+  JointIndex jointOfParam(int param) const { return paramJoint_[param]; }
+  const ParamLimit& paramLimit(int param) const;
+
+  // The joint on the other side (`arm_l` <-> `arm_r`, `arm.L` <-> `arm.R`, `LeftArm` <->
+  // `RightArm`), or the joint itself when it has no counterpart.
+  JointIndex mirror(JointIndex i) const { return mirror_[i]; }
+
+ private:
+  friend class SkeletonBuilder;
+  Skeleton() = default;
+
+  std::string name_;
+  std::vector<JointDesc> joints_;
+  std::vector<JointIndex> parents_;
+  std::vector<JointIndex> childStart_;  // children of i: childList_[childStart_[i] .. childStart_[i+1])
+  std::vector<JointIndex> childList_;
+  std::vector<JointIndex> paramJoint_;
+  std::vector<JointIndex> mirror_;
+  std::vector<std::pair<std::string, JointIndex>> byName_;  // sorted by name
+  int paramCount_ = 0;
+};
+
+// The name of the other side's counterpart ("hand_l" -> "hand_r"), or nullopt when `name` has no
+// side marker.
+std::optional<std::string> mirroredName(std::string_view name);
+
+}  // namespace posekit

@@ -1,0 +1,65 @@
+#pragma once
+// Builds a Skeleton from joints given in any order, with parents named.
+// build() checks everything at once and throws SkeletonError on the first problem.
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit {
+
+// A joint as a caller describes it. Angles in radians, lengths in metres.
+struct JointSpec {
+  std::string name;
+  std::optional<std::string> parent;  // nullopt for the root
+  JointType type = JointType::Fixed;
+  RestOffset offset;
+  glm::vec3 axis{0.0f, 0.0f, 1.0f};   // normalized by build(); must not be zero
+  EulerOrder order = EulerOrder::XYZ;
+  std::array<ParamLimit, kMaxParamsPerJoint> limits{};
+  std::optional<ProxyBox> proxy;
+};
+
+// What build() rejected. `joint` is the index of the offending spec in the order they were added
+// (-1 when the problem is not one joint's), `field` the spec field ("name", "parent", "axis",
+// "offset.translation", "offset.rotation", "limits.<param>", "proxy"), `param` the parameter index
+// within the joint for limit problems (-1 otherwise), and `detail` the message without context
+// (limits in degrees or metres, as files write them).
+class SkeletonError : public std::runtime_error {
+ public:
+  SkeletonError(int joint, std::string jointName, std::string field, std::string detail,
+                int param = -1);
+  int joint() const { return joint_; }
+  const std::string& field() const { return field_; }
+  int param() const { return param_; }
+  const std::string& detail() const { return detail_; }
+
+ private:
+  int joint_;
+  std::string field_;
+  int param_;
+  std::string detail_;
+};
+
+class SkeletonBuilder {
+ public:
+  explicit SkeletonBuilder(std::string name = {}) : name_(std::move(name)) {}
+
+  // Adds a joint and returns its index among the added specs (not its final skeleton index).
+  int addJoint(JointSpec spec);
+  int specCount() const { return static_cast<int>(specs_.size()); }
+
+  // Orders the joints parent-before-child and checks them: at least one joint, exactly one root,
+  // non-empty unique names, known parents, no cycles, non-zero axes, finite numbers, limits with
+  // min <= default <= max. Throws SkeletonError naming the first problem.
+  Skeleton build() const;
+
+ private:
+  std::string name_;
+  std::vector<JointSpec> specs_;
+};
+
+}  // namespace posekit

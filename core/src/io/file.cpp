@@ -1,0 +1,64 @@
+#include "posekit/io/file.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace posekit::io {
+
+LoadResult<std::string> readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return LoadError{path.string(), 0, 0, "", "cannot read: is a directory"};
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return LoadError{path.string(), 0, 0, "", std::string("cannot open: ") + std::strerror(errno)};
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) return LoadError{path.string(), 0, 0, "", std::string("cannot read: ") + std::strerror(errno)};
+  return bytes.str();
+}
+
+std::optional<std::string> writeTextFileAtomic(const std::filesystem::path& path, std::string_view text) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::string name = ".";  // built step by step: GCC 12 warns falsely (-Wrestrict) on "." + s + "..."
+  name += path.filename().string();
+  name += ".XXXXXX";
+  std::string temp = (dir / name).string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) return path.string() + ": cannot write: " + std::strerror(errno);
+  const char* data = text.data();
+  std::size_t left = text.size();
+  bool ok = true;
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      ok = false;
+      break;
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+  const int savedErrno = errno;
+  ok = ok && ::fsync(fd) == 0;
+  ::close(fd);
+  if (!ok) {
+    std::remove(temp.c_str());
+    return path.string() + ": cannot write: " + std::strerror(savedErrno);
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::remove(temp.c_str());
+    return path.string() + ": cannot write: " + ec.message();
+  }
+  return std::nullopt;
+}
+
+}  // namespace posekit::io

@@ -1,0 +1,131 @@
+#include "posekit/io/pose_json.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "json_support.hpp"
+#include "posekit/io/file.hpp"
+#include "posekit/math/conventions.hpp"
+
+namespace posekit::io {
+namespace {
+
+using detail::Cursor;
+using detail::FieldError;
+using detail::Json;
+using detail::OrderedJson;
+
+constexpr double kDegrees = kPi / 180.0;
+
+std::string formatFileValue(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+double paramToFileUnits(ParamKind kind, float value) {
+  return detail::shortestForFloat(value, kind == ParamKind::Angle ? kDegrees : 1.0);
+}
+
+float paramFromFileUnits(ParamKind kind, double value) {
+  return static_cast<float>(kind == ParamKind::Angle ? value * kDegrees : value);
+}
+
+LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, const Skeleton& skeleton) {
+  auto parsed = detail::parseJson(text, displayName);
+  if (!parsed) return parsed.error();
+  std::vector<std::string> warnings;
+  try {
+    const Cursor root(parsed.value());
+    root.expectObject({"format", "version", "rig", "values", "comment"});
+    const Cursor format = root.field("format");
+    if (format.string() != "posekit-pose") {
+      format.fail("expected \"posekit-pose\", found \"" + format.string() + "\"");
+    }
+    const Cursor version = root.field("version");
+    if (version.integer() != 1) {
+      version.fail("unsupported version " + std::to_string(version.integer()) + "; this posekit reads version 1");
+    }
+    if (const auto rig = root.optionalField("rig")) {
+      if (rig->string() != skeleton.name()) {
+        warnings.push_back(detail::toLoadError(FieldError{rig->path(), "pose is for rig \"" + rig->string() +
+                                                          "\", applied to rig \"" + skeleton.name() + "\""},
+                                               text, displayName).toString());
+      }
+    }
+    const Cursor values = root.field("values");
+    if (!values.json().is_object()) values.fail("expected an object, found " + detail::describeType(values.json()));
+    Pose pose = defaultPose(skeleton);
+    for (auto it = values.json().begin(); it != values.json().end(); ++it) {
+      const Cursor jointValues = values.field(it.key());
+      const auto joint = skeleton.findJoint(it.key());
+      if (!joint) throw FieldError{jointValues.path(), "unknown joint \"" + it.key() + "\"", true};
+      const JointDesc& desc = skeleton.joint(*joint);
+      if (!jointValues.json().is_object()) {
+        jointValues.fail("expected an object of DOF values, found " + detail::describeType(jointValues.json()));
+      }
+      for (auto dof = jointValues.json().begin(); dof != jointValues.json().end(); ++dof) {
+        const Cursor valueField = jointValues.field(dof.key());
+        const auto param = skeleton.findParam(*joint, dof.key());
+        if (!param) {
+          std::string names;
+          for (int p = 0; p < desc.paramCount(); ++p) names += (p ? ", " : "") + std::string(desc.paramName(p));
+          throw FieldError{valueField.path(),
+                           "joint \"" + desc.name + "\" (" + std::string(toString(desc.type)) + ") has no DOF \"" +
+                               dof.key() + "\"" + (names.empty() ? "; it has none" : "; it has " + names),
+                           true};
+        }
+        const ParamKind kind = desc.paramKind(*param - desc.firstParam);
+        const double fileValue = valueField.number();
+        const float value = paramFromFileUnits(kind, fileValue);
+        const ParamLimit& limit = skeleton.paramLimit(*param);
+        const float clamped = std::clamp(value, limit.min, limit.max);
+        if (clamped != value) {
+          const char* side = value < limit.min ? "below the minimum " : "above the maximum ";
+          const std::string unit = kind == ParamKind::Angle ? " deg" : " m";
+          warnings.push_back(
+              detail::toLoadError(FieldError{valueField.path(), formatFileValue(fileValue) + unit + " is " + side +
+                                                                    formatFileValue(paramToFileUnits(kind, clamped)) + unit + "; clamped"},
+                                  text, displayName).toString());
+        }
+        pose.params[*param] = clamped;
+      }
+    }
+    return LoadResult<Pose>(std::move(pose), std::move(warnings));
+  } catch (const FieldError& e) {
+    return detail::toLoadError(e, text, displayName);
+  }
+}
+
+LoadResult<Pose> loadPoseFile(const std::filesystem::path& path, const Skeleton& skeleton) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return readPose(text.value(), path.string(), skeleton);
+}
+
+std::string writePose(const Skeleton& skeleton, const Pose& pose) {
+  OrderedJson root;
+  root["format"] = "posekit-pose";
+  root["version"] = 1;
+  root["rig"] = skeleton.name();
+  OrderedJson values = OrderedJson::object();
+  for (const JointDesc& joint : skeleton.joints()) {
+    if (joint.paramCount() == 0) continue;
+    OrderedJson dofs = OrderedJson::object();
+    for (int p = 0; p < joint.paramCount(); ++p) {
+      dofs[std::string(joint.paramName(p))] = paramToFileUnits(joint.paramKind(p), pose.params[joint.firstParam + p]);
+    }
+    values[joint.name] = dofs;
+  }
+  root["values"] = values;
+  return detail::formatJson(root);
+}
+
+std::optional<std::string> savePoseFile(const std::filesystem::path& path, const Skeleton& skeleton,
+                                        const Pose& pose) {
+  return writeTextFileAtomic(path, writePose(skeleton, pose));
+}
+
+}  // namespace posekit::io

@@ -1,0 +1,108 @@
+#include "posekit/math/euler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "posekit/math/conventions.hpp"
+
+namespace posekit {
+namespace {
+
+constexpr std::array<std::string_view, 6> kOrderNames = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+
+// The axes of each order, first-acting first.
+constexpr std::array<std::array<int, 3>, 6> kOrderAxes = {{
+    {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+
+// Even permutations of (x, y, z) decompose with one sign pattern, odd ones with the mirrored one.
+constexpr bool isEvenPermutation(EulerOrder order) {
+  return order == EulerOrder::XYZ || order == EulerOrder::YZX || order == EulerOrder::ZXY;
+}
+
+constexpr float kPiF = static_cast<float>(kPi);
+
+}  // namespace
+
+std::string_view toString(EulerOrder order) { return kOrderNames[static_cast<int>(order)]; }
+
+std::optional<EulerOrder> parseEulerOrder(std::string_view text) {
+  for (EulerOrder order : kAllEulerOrders) {
+    if (toString(order) == text) return order;
+  }
+  return std::nullopt;
+}
+
+int eulerAxis(EulerOrder order, int step) { return kOrderAxes[static_cast<int>(order)][step]; }
+
+glm::mat3 axisRotation(int axis, float angle) {
+  const float c = std::cos(angle);
+  const float s = std::sin(angle);
+  glm::mat3 r(1.0f);
+  const int a = (axis + 1) % 3;  // the two axes that turn, in right-handed order
+  const int b = (axis + 2) % 3;
+  r[a][a] = c;
+  r[a][b] = s;   // column a is the image of axis a: c * e_a + s * e_b
+  r[b][a] = -s;
+  r[b][b] = c;
+  return r;
+}
+
+glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles) {
+  const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
+  return axisRotation(k, angles[k]) * axisRotation(j, angles[j]) * axisRotation(i, angles[i]);
+}
+
+// With R = Rk(c) Rj(b) Ri(a) for the cyclic (even) order i, j, k, entries in glm's [column][row]:
+//   R[i][k] = -sin b,  R[j][k] = sin a cos b,  R[k][k] = cos a cos b,
+//   R[i][j] = cos b sin c,  R[i][i] = cos b cos c.
+// An odd order is the even one seen in a mirror, which flips the sign of every angle; the same
+// formulas hold with the off-diagonal signs flipped.
+glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& r) {
+  const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
+  const float sign = isEvenPermutation(order) ? 1.0f : -1.0f;
+
+  const float sinMiddle = std::clamp(-sign * r[i][k], -1.0f, 1.0f);
+  const float cosMiddle = std::hypot(r[i][i], r[i][j]);
+  glm::vec3 angles(0.0f);
+  angles[j] = std::atan2(sinMiddle, cosMiddle);
+  if (cosMiddle > 1e-6f) {
+    angles[i] = std::atan2(sign * r[j][k], r[k][k]);
+    angles[k] = std::atan2(sign * r[i][j], r[i][i]);
+  } else {
+    // Gimbal lock: the first and last axes coincide. Put all of their shared turn in the last.
+    angles[i] = 0.0f;
+    // Column j is then Rk(c) e_j = cos c e_j - sin c e_i (mirrored for odd orders), whatever b is.
+    angles[k] = std::atan2(-sign * r[j][i], r[j][j]);
+  }
+  return angles;
+}
+
+std::array<glm::vec3, 2> matrixToEulerBoth(EulerOrder order, const glm::mat3& rotation) {
+  const glm::vec3 first = matrixToEuler(order, rotation);
+  const int j = eulerAxis(order, 1);
+  if (std::abs(std::abs(first[j]) - kPiF / 2) < 1e-6f) return {first, first};
+  return {first, alternateEuler(order, first)};
+}
+
+glm::vec3 alternateEuler(EulerOrder order, const glm::vec3& angles) {
+  const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
+  glm::vec3 alt;
+  alt[i] = wrapAngle(angles[i] + kPiF);
+  alt[j] = wrapAngle(kPiF - angles[j]);
+  alt[k] = wrapAngle(angles[k] + kPiF);
+  return alt;
+}
+
+float gimbalLockDistance(EulerOrder order, const glm::vec3& angles) {
+  const float middle = wrapAngle(angles[eulerAxis(order, 1)]);
+  // Distance to the nearer of +90 and -90 degrees on the circle.
+  return std::min(std::abs(middle - kPiF / 2), std::abs(middle + kPiF / 2));
+}
+
+float wrapAngle(float angle) {
+  float wrapped = std::remainder(angle, 2.0f * kPiF);  // in [-pi, pi]
+  if (wrapped <= -kPiF) wrapped += 2.0f * kPiF;
+  return wrapped;
+}
+
+}  // namespace posekit

@@ -1,0 +1,46 @@
+#include "posekit/pose/pose.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace posekit {
+namespace {
+
+void checkSize(const char* function, const Skeleton& skeleton, const Pose& pose) {
+  if (static_cast<int>(pose.params.size()) != skeleton.paramCount()) {
+    throw std::invalid_argument(std::string(function) + ": pose has " +
+                                std::to_string(pose.params.size()) + " values, skeleton has " +
+                                std::to_string(skeleton.paramCount()) + " parameters");
+  }
+}
+
+}  // namespace
+
+Pose defaultPose(const Skeleton& skeleton) {
+  Pose pose;
+  pose.params.resize(skeleton.paramCount());
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    pose.params[p] = skeleton.paramLimit(p).defaultValue;
+  }
+  return pose;
+}
+
+void clampToLimits(const Skeleton& skeleton, Pose& pose) {
+  checkSize("clampToLimits", skeleton, pose);
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    const ParamLimit& limit = skeleton.paramLimit(p);
+    pose.params[p] = std::clamp(pose.params[p], limit.min, limit.max);
+  }
+}
+
+bool withinLimits(const Skeleton& skeleton, const Pose& pose) {
+  checkSize("withinLimits", skeleton, pose);
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    const ParamLimit& limit = skeleton.paramLimit(p);
+    if (!(pose.params[p] >= limit.min && pose.params[p] <= limit.max)) return false;
+  }
+  return true;
+}
+
+}  // namespace posekit

@@ -1,0 +1,237 @@
+#include "posekit/skeleton/skeleton_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "posekit/math/conventions.hpp"
+
+namespace posekit {
+namespace {
+
+// A limit as the user wrote it: degrees for angles, metres for lengths.
+std::string formatLimit(ParamKind kind, float value) {
+  std::ostringstream out;
+  if (kind == ParamKind::Angle) {
+    out << radiansToDegrees(static_cast<double>(value)) << " deg";
+  } else {
+    out << value << " m";
+  }
+  return out.str();
+}
+
+bool isFinite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// `axis` scaled to unit length. An axis already unit to float precision is kept as it is, so a
+// saved rig reads back bit for bit.
+glm::vec3 unitAxis(const glm::vec3& axis) {
+  const float length = glm::length(axis);
+  return std::abs(length - 1.0f) <= 1e-7f ? axis : axis / length;
+}
+
+// The rotation taking +Y onto the unit vector `dir` along the shortest arc.
+glm::mat3 rotationFromYTo(const glm::vec3& dir) {
+  const glm::vec3 y(0.0f, 1.0f, 0.0f);
+  const float c = glm::dot(y, dir);
+  if (c > 1.0f - 1e-6f) return glm::mat3(1.0f);
+  if (c < -1.0f + 1e-6f) return axisRotation(0, static_cast<float>(kPi));
+  const glm::vec3 axis = glm::normalize(glm::cross(y, dir));
+  return axisAngleRotation(axis, std::acos(std::clamp(c, -1.0f, 1.0f)));
+}
+
+// A box along the bone from the joint to its first child, for joints whose rig gives none.
+ProxyBox boneBox(const glm::vec3& toChild) {
+  const float length = glm::length(toChild);
+  if (length < 1e-6f) return {};
+  const float thickness = std::clamp(0.2f * length, 0.01f, 0.08f);
+  ProxyBox box;
+  box.center = 0.5f * toChild;
+  box.size = glm::vec3(thickness, length, thickness);
+  box.rotation = matrixToEuler(EulerOrder::XYZ, rotationFromYTo(toChild / length));
+  return box;
+}
+
+}  // namespace
+
+SkeletonError::SkeletonError(int joint, std::string jointName, std::string field,
+                             std::string detail, int param)
+    : std::runtime_error(joint < 0 ? field + ": " + detail
+                                   : "joint " + std::to_string(joint) +
+                                         (jointName.empty() ? "" : " '" + jointName + "'") +
+                                         ": " + field + ": " + detail),
+      joint_(joint), field_(std::move(field)), param_(param), detail_(std::move(detail)) {}
+
+int SkeletonBuilder::addJoint(JointSpec spec) {
+  specs_.push_back(std::move(spec));
+  return static_cast<int>(specs_.size()) - 1;
+}
+
+Skeleton SkeletonBuilder::build() const {
+  const int count = static_cast<int>(specs_.size());
+  if (count == 0) throw SkeletonError(-1, "", "joints", "no joints");
+
+  // Names and numbers, joint by joint.
+  std::map<std::string_view, int> specByName;
+  for (int s = 0; s < count; ++s) {
+    const JointSpec& spec = specs_[s];
+    auto fail = [&](const char* field, const std::string& detail, int param = -1) {
+      throw SkeletonError(s, spec.name, field, detail, param);
+    };
+    if (spec.name.empty()) fail("name", "empty name");
+    if (const auto [it, inserted] = specByName.emplace(spec.name, s); !inserted) {
+      fail("name", "duplicate name \"" + spec.name + "\" (joint " + std::to_string(it->second) + " has it too)");
+    }
+    if (!isFinite(spec.offset.translation)) fail("offset.translation", "not a finite number");
+    if (!isFinite(spec.offset.rotation)) fail("offset.rotation", "not a finite number");
+    if (traits(spec.type).hasAxis) {
+      if (!isFinite(spec.axis)) fail("axis", "not a finite number");
+      if (glm::length(spec.axis) < 1e-6f) fail("axis", "zero-length axis");
+    }
+    if (spec.proxy && (!isFinite(spec.proxy->center) || !isFinite(spec.proxy->size) ||
+                       !isFinite(spec.proxy->rotation))) {
+      fail("proxy", "not a finite number");
+    }
+    if (spec.proxy && (spec.proxy->size.x < 0 || spec.proxy->size.y < 0 || spec.proxy->size.z < 0)) {
+      fail("proxy", "negative size");
+    }
+    for (int p = 0; p < paramCount(spec.type); ++p) {
+      const ParamLimit& limit = spec.limits[p];
+      const std::string field = "limits." + std::string(traits(spec.type).paramNames[p]);
+      const ParamKind kind = traits(spec.type).paramKinds[p];
+      if (std::isnan(limit.min) || std::isnan(limit.max) || !std::isfinite(limit.defaultValue)) {
+        fail(field.c_str(), "not a finite number", p);
+      }
+      if (limit.min > limit.max) {
+        fail(field.c_str(), "min " + formatLimit(kind, limit.min) + " is above max " + formatLimit(kind, limit.max), p);
+      }
+      if (limit.defaultValue < limit.min || limit.defaultValue > limit.max) {
+        fail(field.c_str(), "default " + formatLimit(kind, limit.defaultValue) + " is outside [" +
+                                formatLimit(kind, limit.min) + ", " + formatLimit(kind, limit.max) + "]", p);
+      }
+    }
+  }
+
+  // Parents: known, exactly one root.
+  std::vector<int> parentSpec(count, -1);
+  int root = -1;
+  for (int s = 0; s < count; ++s) {
+    const JointSpec& spec = specs_[s];
+    if (!spec.parent) {
+      if (root >= 0) {
+        throw SkeletonError(s, spec.name, "parent", "a second root (\"" + specs_[root].name +
+                                                        "\" has no parent either); exactly one joint may have parent null");
+      }
+      root = s;
+      continue;
+    }
+    const auto it = specByName.find(*spec.parent);
+    if (it == specByName.end()) {
+      throw SkeletonError(s, spec.name, "parent", "unknown joint \"" + *spec.parent + "\"");
+    }
+    parentSpec[s] = it->second;
+  }
+
+  // Children in the order they were added; a depth-first walk from the root orders the skeleton
+  // parent-before-child and keeps each subtree contiguous.
+  std::vector<std::vector<int>> childSpecs(count);
+  for (int s = 0; s < count; ++s) {
+    if (parentSpec[s] >= 0) childSpecs[parentSpec[s]].push_back(s);
+  }
+  std::vector<int> order;
+  order.reserve(count);
+  if (root >= 0) {
+    std::vector<int> stack{root};
+    while (!stack.empty()) {
+      const int s = stack.back();
+      stack.pop_back();
+      order.push_back(s);
+      for (auto it = childSpecs[s].rbegin(); it != childSpecs[s].rend(); ++it) stack.push_back(*it);
+    }
+  }
+  if (static_cast<int>(order.size()) != count) {
+    // Some joint is not below the root: follow its parents until one repeats; that loop is a cycle.
+    std::vector<bool> reached(count, false);
+    for (int s : order) reached[s] = true;
+    int start = 0;
+    while (reached[start]) ++start;
+    std::vector<int> seenAt(count, -1);
+    std::vector<int> path;
+    int s = start;
+    while (seenAt[s] < 0) {
+      seenAt[s] = static_cast<int>(path.size());
+      path.push_back(s);
+      s = parentSpec[s];
+    }
+    std::string cycle;
+    for (std::size_t k = seenAt[s]; k < path.size(); ++k) cycle += "\"" + specs_[path[k]].name + "\" -> ";
+    cycle += "\"" + specs_[s].name + "\"";
+    const std::string prefix = root < 0 ? "no root (every joint has a parent); " : "";
+    throw SkeletonError(s, specs_[s].name, "parent", prefix + "the parents form a cycle: " + cycle);
+  }
+
+  Skeleton skeleton;
+  skeleton.name_ = name_;
+  std::vector<JointIndex> indexOfSpec(count);
+  for (int i = 0; i < count; ++i) indexOfSpec[order[i]] = i;
+
+  skeleton.joints_.resize(count);
+  skeleton.parents_.resize(count);
+  int nextParam = 0;
+  for (int i = 0; i < count; ++i) {
+    const JointSpec& spec = specs_[order[i]];
+    JointDesc& desc = skeleton.joints_[i];
+    desc.name = spec.name;
+    desc.parent = parentSpec[order[i]] < 0 ? kNoParent : indexOfSpec[parentSpec[order[i]]];
+    desc.type = spec.type;
+    desc.offset = spec.offset;
+    desc.parentFromRest = spec.offset.toTransform();
+    desc.axis = traits(spec.type).hasAxis ? unitAxis(spec.axis) : glm::vec3(0, 0, 1);
+    desc.order = spec.order;
+    desc.firstParam = nextParam;
+    for (int p = 0; p < desc.paramCount(); ++p) desc.limits[p] = spec.limits[p];
+    desc.explicitProxy = spec.proxy;
+    nextParam += desc.paramCount();
+    skeleton.parents_[i] = desc.parent;
+  }
+  skeleton.paramCount_ = nextParam;
+
+  skeleton.childStart_.assign(count + 1, 0);
+  for (int i = 1; i < count; ++i) ++skeleton.childStart_[skeleton.parents_[i] + 1];
+  for (int i = 0; i < count; ++i) skeleton.childStart_[i + 1] += skeleton.childStart_[i];
+  skeleton.childList_.resize(count > 0 ? count - 1 : 0);
+  std::vector<int> fill(skeleton.childStart_.begin(), skeleton.childStart_.end() - 1);
+  for (int i = 1; i < count; ++i) skeleton.childList_[fill[skeleton.parents_[i]]++] = i;
+
+  for (int i = 0; i < count; ++i) {
+    JointDesc& desc = skeleton.joints_[i];
+    const auto kids = skeleton.children(i);
+    desc.proxy = desc.explicitProxy ? *desc.explicitProxy
+                 : kids.empty()     ? ProxyBox{}
+                                    : boneBox(skeleton.joints_[kids.front()].offset.translation);
+  }
+
+  skeleton.paramJoint_.resize(nextParam);
+  for (int i = 0; i < count; ++i) {
+    const JointDesc& desc = skeleton.joints_[i];
+    for (int p = 0; p < desc.paramCount(); ++p) skeleton.paramJoint_[desc.firstParam + p] = i;
+  }
+
+  skeleton.byName_.reserve(count);
+  for (int i = 0; i < count; ++i) skeleton.byName_.emplace_back(skeleton.joints_[i].name, i);
+  std::sort(skeleton.byName_.begin(), skeleton.byName_.end());
+
+  skeleton.mirror_.resize(count);
+  for (int i = 0; i < count; ++i) {
+    const auto other = mirroredName(skeleton.joints_[i].name);
+    const auto j = other ? skeleton.findJoint(*other) : std::nullopt;
+    skeleton.mirror_[i] = j ? *j : i;
+  }
+  return skeleton;
+}
+
+}  // namespace posekit

@@ -1,0 +1,38 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every test that needs no GL context: core, io and the CLI run in-process.
+file(GLOB POSEKIT_CORE_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(posekit_core_tests support/doctest_main.cpp ${POSEKIT_CORE_TEST_SOURCES})
+target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(posekit_core_tests PRIVATE posekit_cli posekit_io doctest::doctest posekit_warnings)
+target_compile_definitions(posekit_core_tests PRIVATE
+  POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POSEKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(posekit_core_tests)
+
+# The command as a user runs it: the bundled files validate, a broken one is refused with exit 1.
+set(POSEKIT_EXE $<TARGET_FILE:posekit>)
+foreach(asset rigs/human.json rigs/robot_arm.json poses/t-pose.json poses/a-pose.json
+              poses/walk-contact.json poses/sitting.json poses/reaching.json)
+  add_test(NAME "smoke: validate assets/${asset}" COMMAND ${POSEKIT_EXE} validate ${PROJECT_SOURCE_DIR}/assets/${asset})
+  set_tests_properties("smoke: validate assets/${asset}" PROPERTIES PASS_REGULAR_EXPRESSION "^ok: ")
+endforeach()
+
+# posekit fk against an independent FK written in Python (double precision, quaternions,
+# recursion): the bundled rigs and poses to 1e-5, and random rigs of up to 40 joints to 1e-4.
+set(FK_CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/fk_check.py --posekit ${POSEKIT_EXE})
+add_test(NAME "fk_check: reference self-test" COMMAND ${FK_CHECK} --self-test)
+add_test(NAME "fk_check: bundled rigs and poses" COMMAND ${FK_CHECK}
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/human.json
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/human.json --pose ${PROJECT_SOURCE_DIR}/assets/poses/a-pose.json
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/human.json --pose ${PROJECT_SOURCE_DIR}/assets/poses/walk-contact.json
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/human.json --pose ${PROJECT_SOURCE_DIR}/assets/poses/sitting.json
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/human.json --pose ${PROJECT_SOURCE_DIR}/assets/poses/reaching.json
+  --rig ${PROJECT_SOURCE_DIR}/assets/rigs/robot_arm.json
+  --tol 1e-5)
+add_test(NAME "fk_check: 200 random rigs" COMMAND ${FK_CHECK} --random 200 --seed 7 --random-tol 1e-4)
