@@ -8,8 +8,10 @@ add_library(posekit_core
   src/skeleton/skeleton.cpp
   src/skeleton/skeleton_builder.cpp
   src/pose/pose.cpp
+  src/pose/mirror.cpp
   src/fk/forward_kinematics.cpp
   src/geometry/ray_box.cpp
+  src/geometry/bounds.cpp
 )
 add_library(posekit::core ALIAS posekit_core)
 target_include_directories(posekit_core PUBLIC include PRIVATE src)

@@ -6,10 +6,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB POSEKIT_CORE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(posekit_core_tests support/doctest_main.cpp ${POSEKIT_CORE_TEST_SOURCES})
 target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_core_tests PRIVATE posekit_cli posekit_io doctest::doctest posekit_warnings)
+target_link_libraries(posekit_core_tests PRIVATE posekit_cli posekit_io posekit_editor posekit_app
+  nlohmann_json::nlohmann_json doctest::doctest posekit_warnings)
 target_compile_definitions(posekit_core_tests PRIVATE
   POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POSEKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -36,3 +38,13 @@ add_test(NAME "fk_check: bundled rigs and poses" COMMAND ${FK_CHECK}
   --rig ${PROJECT_SOURCE_DIR}/assets/rigs/robot_arm.json
   --tol 1e-5)
 add_test(NAME "fk_check: 200 random rigs" COMMAND ${FK_CHECK} --random 200 --seed 7 --random-tol 1e-4)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/render_tests.cmake)
+
+# The real window under Xvfb, driven by --script, checked against the OSMesa render of the same
+# pose (ID passes). Exit 77 (no Xvfb here) is a skip, with the reason printed.
+if(POSEKIT_BUILD_APP)
+  add_test(NAME "e2e: scripted window pose matches the offscreen render"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_test.py ${POSEKIT_EXE}
+                   ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
+  set_tests_properties("e2e: scripted window pose matches the offscreen render" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -1,7 +1,7 @@
 #include "cli/cli.hpp"
 
-#include <algorithm>
-#include <charconv>
+#include "cli/cli_support.hpp"
+
 #include <cstdlib>
 #include <optional>
 #include <ostream>
@@ -28,6 +28,7 @@ constexpr std::string_view kMainUsage =
     "commands:\n"
     "  fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]   print world transforms as JSON\n"
     "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
+    "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -50,101 +51,24 @@ constexpr std::string_view kValidateHelp =
     "  FILE       a posekit-rig or posekit-pose file\n"
     "  --rig RIG  the rig a pose is checked against (default: the bundled rig the pose names)\n";
 
-// A command line that is wrong: message and the usage line to show.
-struct UsageError {
-  std::string message;
-  std::string_view usage;
-};
-
-bool isHelp(std::string_view arg) { return arg == "--help" || arg == "-h"; }
-
-// Splits "JOINT.DOF=VALUE" at the last dot before the '='.
-struct SetArg {
-  std::string joint;
-  std::string dof;
-  double value = 0.0;
-};
-
-std::optional<SetArg> parseSet(std::string_view text) {
-  const std::size_t equals = text.find('=');
-  if (equals == std::string_view::npos) return std::nullopt;
-  const std::string_view target = text.substr(0, equals);
-  const std::string_view number = text.substr(equals + 1);
-  const std::size_t dot = target.rfind('.');
-  if (dot == std::string_view::npos || dot == 0 || dot + 1 == target.size()) return std::nullopt;
-  SetArg set{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), 0.0};
-  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), set.value);
-  if (ec != std::errc() || end != number.data() + number.size() || number.empty()) return std::nullopt;
-  return set;
-}
-
-void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
-  for (const std::string& w : warnings) err << "warning: " << w << '\n';
-}
-
 int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> rigPath, posePath;
-  std::vector<std::string_view> sets;
+  FigureArgs figureArgs;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
       out << kFkUsage << kFkHelp;
       return kExitOk;
     }
-    if (arg == "--pose" || arg == "--set") {
-      if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", kFkUsage};
-      if (arg == "--pose") posePath = std::string(args[++i]);
-      else sets.push_back(args[++i]);
-    } else if (arg.starts_with("--")) {
-      throw UsageError{"unknown option " + std::string(arg), kFkUsage};
-    } else if (!rigPath) {
-      rigPath = std::string(arg);
-    } else {
-      throw UsageError{"unexpected argument " + std::string(arg), kFkUsage};
-    }
+    if (figureArgs.take(args, i, kFkUsage)) continue;
+    if (arg.starts_with("--")) throw UsageError{"unknown option " + std::string(arg), kFkUsage};
+    if (figureArgs.rigPath) throw UsageError{"unexpected argument " + std::string(arg), kFkUsage};
+    figureArgs.rigPath = std::string(arg);
   }
-  if (!rigPath) throw UsageError{"missing RIG", kFkUsage};
-
-  const auto rig = io::loadRigFile(*rigPath);
-  if (!rig) {
-    err << rig.error().toString() << '\n';
-    return kExitBadFile;
-  }
-  const Skeleton& skeleton = rig.value();
-  Pose pose = defaultPose(skeleton);
-  if (posePath) {
-    auto loaded = io::loadPoseFile(*posePath, skeleton);
-    if (!loaded) {
-      err << loaded.error().toString() << '\n';
-      return kExitBadFile;
-    }
-    printWarnings(loaded.warnings(), err);
-    pose = std::move(loaded).value();
-  }
-  for (std::string_view text : sets) {
-    const auto set = parseSet(text);
-    if (!set) throw UsageError{"--set " + std::string(text) + ": expected JOINT.DOF=VALUE", kFkUsage};
-    const auto joint = skeleton.findJoint(set->joint);
-    if (!joint) throw UsageError{"--set " + std::string(text) + ": unknown joint \"" + set->joint + "\"", kFkUsage};
-    const auto param = skeleton.findParam(*joint, set->dof);
-    if (!param) {
-      throw UsageError{"--set " + std::string(text) + ": joint \"" + set->joint + "\" has no DOF \"" + set->dof + "\"",
-                       kFkUsage};
-    }
-    const JointDesc& desc = skeleton.joint(*joint);
-    const ParamKind kind = desc.paramKind(*param - desc.firstParam);
-    const float value = io::paramFromFileUnits(kind, set->value);
-    const ParamLimit& limit = skeleton.paramLimit(*param);
-    pose.params[*param] = std::clamp(value, limit.min, limit.max);
-    if (pose.params[*param] != value) {
-      err << "warning: --set " << text << ": outside the limits, clamped to "
-          << io::paramToFileUnits(kind, pose.params[*param]) << '\n';
-    }
-  }
-
-  FkBuffers buffers(skeleton);
-  computeForwardKinematics(skeleton, pose, buffers);
-  out << io::writeWorldTransforms(skeleton, buffers.world);
+  const auto figure = loadFigure(figureArgs, kFkUsage, err);
+  if (!figure) return kExitBadFile;
+  FkBuffers buffers(figure->skeleton);
+  computeForwardKinematics(figure->skeleton, figure->pose, buffers);
+  out << io::writeWorldTransforms(figure->skeleton, buffers.world);
   return kExitOk;
 }
 
@@ -235,6 +159,7 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
     }
     if (command == "fk") return runFk(rest, out, err);
     if (command == "validate") return runValidate(rest, out, err);
+    if (command == "render") return runRender(rest, out, err);
     throw UsageError{"unknown command " + std::string(command), kMainUsage};
   } catch (const UsageError& e) {
     err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'

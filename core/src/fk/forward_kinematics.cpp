@@ -1,52 +1,57 @@
 #include "posekit/fk/forward_kinematics.hpp"
 
-#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
-
-#include <glm/vec4.hpp>
-
-#include "posekit/math/transform.hpp"
 
 namespace posekit {
 namespace {
 
 // sin and cos of every value in `x`, written to `sines` and `cosines`.
 //
-// FK spends most of its time on trigonometry, so this runs first over the whole parameter vector
-// as one branch-free loop the compiler vectorizes: Cody-Waite reduction by pi/2, then the
-// minimax polynomials of Cephes' sinf/cosf on [-pi/4, pi/4] (about 1 ulp). Values too large for
-// the reduction (|x| > 8192 radians, never a real joint angle) are redone with std::sin/std::cos.
+// FK spends much of its time on trigonometry, so this runs first, over the whole parameter
+// vector, as one loop the compiler vectorizes: Cody-Waite reduction by pi/2, then the minimax
+// polynomials of Cephes' sinf/cosf on [-pi/4, pi/4] (about 1 ulp). Every data-dependent choice
+// is integer bit arithmetic, because under GCC's default -ftrapping-math a float compare or
+// select blocks if-conversion and with it vectorization. Values too large for the reduction
+// (|x| > 8192 radians, never a real joint angle) and NaNs are redone with std::sin/std::cos.
 // Translation parameters get a sine too; computing it is cheaper than skipping it.
 void sinCosAll(const float* x, int count, float* sines, float* cosines) {
   constexpr float kTwoOverPi = 0.636619772367581343f;
-  constexpr float kPiOver2Hi = 1.5703125f;  // pi/2 split so q * part is exact in float
+  constexpr float kPiOver2Hi = 1.5703125f;  // pi/2 in three parts, so q * part is exact in float
   constexpr float kPiOver2Mid = 4.837512969970703125e-4f;
   constexpr float kPiOver2Lo = 7.54978995489188216e-8f;
-  constexpr float kReducible = 8192.0f;
+  constexpr float kRound = 12582912.0f;     // 1.5 * 2^23: y + kRound holds round(y) in its low bits
+  constexpr std::uint32_t kReducibleBits = std::bit_cast<std::uint32_t>(8192.0f);
 
-  float largest = 0.0f;
+  std::uint32_t outOfRange = 0;
   for (int i = 0; i < count; ++i) {
-    const float v = x[i];
-    largest = std::max(largest, std::abs(v));
-    const float q = std::nearbyint(v * kTwoOverPi);
-    const int quadrant = static_cast<int>(q);
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x[i]);
+    const std::uint32_t inRange = 0u - static_cast<std::uint32_t>((bits & 0x7fffffffu) <= kReducibleBits);
+    outOfRange |= ~inRange;
+    const float v = std::bit_cast<float>(bits & inRange);  // 0 when out of range; redone below
+    const float shifted = v * kTwoOverPi + kRound;
+    const std::uint32_t quadrant = std::bit_cast<std::uint32_t>(shifted);  // low bits: round(2v/pi) mod 4
+    const float q = shifted - kRound;
     const float r = ((v - q * kPiOver2Hi) - q * kPiOver2Mid) - q * kPiOver2Lo;
     const float r2 = r * r;
     const float s = r + r * r2 * (-1.6666654611e-1f + r2 * (8.3321608736e-3f + r2 * -1.9515295891e-4f));
     const float c = 1.0f - 0.5f * r2 +
                     r2 * r2 * (4.166664568298827e-2f + r2 * (-1.388731625493765e-3f + r2 * 2.443315711809948e-5f));
     // Quadrant n: sin(v) = (s, c, -s, -c)[n], cos(v) = (c, -s, -c, s)[n].
-    const bool swap = (quadrant & 1) != 0;
-    const float sinSign = (quadrant & 2) != 0 ? -1.0f : 1.0f;
-    const float cosSign = ((quadrant + 1) & 2) != 0 ? -1.0f : 1.0f;
-    sines[i] = sinSign * (swap ? c : s);
-    cosines[i] = cosSign * (swap ? s : c);
+    const std::uint32_t sb = std::bit_cast<std::uint32_t>(s), cb = std::bit_cast<std::uint32_t>(c);
+    const std::uint32_t swap = 0u - (quadrant & 1u);
+    const std::uint32_t sinBits = (cb & swap) | (sb & ~swap);
+    const std::uint32_t cosBits = (sb & swap) | (cb & ~swap);
+    sines[i] = std::bit_cast<float>(sinBits ^ ((quadrant & 2u) << 30));
+    cosines[i] = std::bit_cast<float>(cosBits ^ (((quadrant + 1u) & 2u) << 30));
   }
-  if (!(largest <= kReducible)) {
+  if (outOfRange != 0) {
     for (int i = 0; i < count; ++i) {
-      if (!(std::abs(x[i]) <= kReducible)) {
+      if (!(std::abs(x[i]) <= 8192.0f)) {
         sines[i] = std::sin(x[i]);
         cosines[i] = std::cos(x[i]);
       }
@@ -54,78 +59,108 @@ void sinCosAll(const float* x, int count, float* sines, float* cosines) {
   }
 }
 
-// Post-multiplies the rotation columns of `m` by the elementary rotation about `axis` with the
-// given sine and cosine: m = m * R_axis. Only the two columns that turn change.
-inline void turnColumns(glm::mat4& m, int axis, float s, float c) {
-  const int a = (axis + 1) % 3;  // R_axis maps e_a to c e_a + s e_b, e_b to c e_b - s e_a
-  const int b = (axis + 2) % 3;
-  const glm::vec4 colA = m[a];
-  const glm::vec4 colB = m[b];
-  m[a] = c * colA + s * colB;
-  m[b] = c * colB - s * colA;
+// The pass works on 4-wide float vectors (GCC and Clang vector extensions: SSE on x86-64, NEON
+// on ARM), one per matrix column, so every column operation is a single instruction.
+using Vec4 = float __attribute__((vector_size(16)));
+struct Mat4 {
+  Vec4 col[4];
+};
+
+inline Vec4 load(const float* f) {
+  Vec4 v;
+  std::memcpy(&v, f, sizeof v);
+  return v;
 }
 
-// m = m * R(order) for Euler angles whose sines and cosines start at `s` and `c`, (x, y, z).
-inline void turnEuler(glm::mat4& m, EulerOrder order, const float* s, const float* c) {
-  const int last = eulerAxis(order, 2), middle = eulerAxis(order, 1), first = eulerAxis(order, 0);
-  turnColumns(m, last, s[last], c[last]);
-  turnColumns(m, middle, s[middle], c[middle]);
-  turnColumns(m, first, s[first], c[first]);
+// m = m * R_axis(angle): only the two columns that turn change. The axis is a template
+// parameter so the columns stay in registers.
+template <int Axis>
+inline void turn(Mat4& m, float s, float c) {
+  constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;  // R_axis: e_a -> c e_a + s e_b, e_b -> c e_b - s e_a
+  const Vec4 colA = m.col[a], colB = m.col[b];
+  m.col[a] = c * colA + s * colB;
+  m.col[b] = c * colB - s * colA;
+}
+
+// m = m * R(order) = m * R_last * R_middle * R_first, for angles stored (x, y, z).
+template <int First, int Middle, int Last>
+inline void turnEuler(Mat4& m, const float* s, const float* c) {
+  turn<Last>(m, s[Last], c[Last]);
+  turn<Middle>(m, s[Middle], c[Middle]);
+  turn<First>(m, s[First], c[First]);
+}
+
+inline void turnEuler(Mat4& m, EulerOrder order, const float* s, const float* c) {
+  switch (order) {
+    case EulerOrder::XYZ: turnEuler<0, 1, 2>(m, s, c); break;
+    case EulerOrder::XZY: turnEuler<0, 2, 1>(m, s, c); break;
+    case EulerOrder::YXZ: turnEuler<1, 0, 2>(m, s, c); break;
+    case EulerOrder::YZX: turnEuler<1, 2, 0>(m, s, c); break;
+    case EulerOrder::ZXY: turnEuler<2, 0, 1>(m, s, c); break;
+    case EulerOrder::ZYX: turnEuler<2, 1, 0>(m, s, c); break;
+  }
 }
 
 // parentFromJoint = T0 * M(q), from the joint's parameters and their sines and cosines.
-inline glm::mat4 localMatrix(const JointDesc& joint, const float* q, const float* s, const float* c) {
-  glm::mat4 m = toMat4(joint.parentFromRest);
-  switch (joint.type) {
-    case JointType::Fixed:
+inline Mat4 localMatrix(const FkJoint& joint, const float* q, const float* s, const float* c) {
+  Mat4 m{{load(joint.rest), load(joint.rest + 4), load(joint.rest + 8), load(joint.rest + 12)}};
+  const float ax = joint.axis[0], ay = joint.axis[1], az = joint.axis[2];
+  switch (joint.motion) {
+    case FkMotion::Fixed:
       break;
-    case JointType::Revolute: {
-      // Rodrigues' formula from the precomputed sine and cosine, then m = T0 * R.
-      const glm::vec3 a = joint.axis;
+    // About +-x, +-y, +-z: R(-axis, t) = R(axis, -t), so the axis' sign goes onto the sine.
+    case FkMotion::RevoluteX:
+      turn<0>(m, ax * s[0], c[0]);
+      break;
+    case FkMotion::RevoluteY:
+      turn<1>(m, ay * s[0], c[0]);
+      break;
+    case FkMotion::RevoluteZ:
+      turn<2>(m, az * s[0], c[0]);
+      break;
+    case FkMotion::Revolute: {
+      // m = T0 * R with R from Rodrigues' formula: c I + s [axis]x + (1 - c) axis axis^T.
       const float k = 1.0f - c[0];
-      const glm::vec3 col0(c[0] + k * a.x * a.x, k * a.x * a.y + s[0] * a.z, k * a.x * a.z - s[0] * a.y);
-      const glm::vec3 col1(k * a.x * a.y - s[0] * a.z, c[0] + k * a.y * a.y, k * a.y * a.z + s[0] * a.x);
-      const glm::vec3 col2(k * a.x * a.z + s[0] * a.y, k * a.y * a.z - s[0] * a.x, c[0] + k * a.z * a.z);
-      const glm::vec4 r0 = m[0], r1 = m[1], r2 = m[2];
-      m[0] = r0 * col0.x + r1 * col0.y + r2 * col0.z;
-      m[1] = r0 * col1.x + r1 * col1.y + r2 * col1.z;
-      m[2] = r0 * col2.x + r1 * col2.y + r2 * col2.z;
+      const Vec4 r0 = m.col[0], r1 = m.col[1], r2 = m.col[2];
+      m.col[0] = r0 * (c[0] + k * ax * ax) + r1 * (k * ax * ay + s[0] * az) + r2 * (k * ax * az - s[0] * ay);
+      m.col[1] = r0 * (k * ax * ay - s[0] * az) + r1 * (c[0] + k * ay * ay) + r2 * (k * ay * az + s[0] * ax);
+      m.col[2] = r0 * (k * ax * az + s[0] * ay) + r1 * (k * ay * az - s[0] * ax) + r2 * (c[0] + k * az * az);
       break;
     }
-    case JointType::Prismatic:
-      m[3] += (m[0] * joint.axis.x + m[1] * joint.axis.y + m[2] * joint.axis.z) * q[0];
+    case FkMotion::Prismatic:
+      m.col[3] += (m.col[0] * ax + m.col[1] * ay + m.col[2] * az) * q[0];
       break;
-    case JointType::Spherical:
+    case FkMotion::Spherical:
       turnEuler(m, joint.order, s, c);
       break;
-    case JointType::Free:
-      m[3] += m[0] * q[0] + m[1] * q[1] + m[2] * q[2];
+    case FkMotion::Free:
+      m.col[3] += m.col[0] * q[0] + m.col[1] * q[1] + m.col[2] * q[2];
       turnEuler(m, joint.order, s + 3, c + 3);
       break;
   }
   return m;
 }
 
-// a * b for affine matrices whose last row is (0, 0, 0, 1).
-inline glm::mat4 affineProduct(const glm::mat4& a, const glm::mat4& b) {
-  glm::mat4 r;
-  r[0] = a[0] * b[0].x + a[1] * b[0].y + a[2] * b[0].z;
-  r[1] = a[0] * b[1].x + a[1] * b[1].y + a[2] * b[1].z;
-  r[2] = a[0] * b[2].x + a[1] * b[2].y + a[2] * b[2].z;
-  r[3] = a[0] * b[3].x + a[1] * b[3].y + a[2] * b[3].z + a[3];
-  return r;
-}
-
 // The forward pass. Parents come before children, so world[parent] is ready when a child needs it.
-void runForwardPass(const Skeleton& skeleton, const float* params, const float* sines,
+void runForwardPass(std::span<const FkJoint> joints, const float* params, const float* sines,
                     const float* cosines, glm::mat4* local, glm::mat4* world) {
-  const std::span<const JointDesc> joints = skeleton.joints();
   const int count = static_cast<int>(joints.size());
   for (int i = 0; i < count; ++i) {
-    const JointDesc& joint = joints[i];
+    const FkJoint& joint = joints[i];
     const int p = joint.firstParam;
-    local[i] = localMatrix(joint, params + p, sines + p, cosines + p);
-    world[i] = joint.parent == kNoParent ? local[i] : affineProduct(world[joint.parent], local[i]);
+    const Mat4 m = localMatrix(joint, params + p, sines + p, cosines + p);
+    std::memcpy(static_cast<void*>(&local[i]), &m, sizeof m);
+    if (joint.parent == kNoParent) {
+      std::memcpy(static_cast<void*>(&world[i]), &m, sizeof m);
+      continue;
+    }
+    // world = world(parent) * local, for affine matrices (last row 0 0 0 1).
+    const float* pw = &world[joint.parent][0][0];
+    const Vec4 p0 = load(pw), p1 = load(pw + 4), p2 = load(pw + 8), p3 = load(pw + 12);
+    Mat4 w;
+    for (int k = 0; k < 4; ++k) w.col[k] = p0 * m.col[k][0] + p1 * m.col[k][1] + p2 * m.col[k][2];
+    w.col[3] += p3;
+    std::memcpy(static_cast<void*>(&world[i]), &w, sizeof w);
   }
 }
 
@@ -134,10 +169,11 @@ void checkScratch(const char* function, const Skeleton& skeleton, const FkBuffer
   const auto params = static_cast<std::size_t>(skeleton.paramCount());
   if (buffers.local.size() != joints || buffers.world.size() != joints ||
       buffers.sines.size() != params || buffers.cosines.size() != params) {
-    throw std::invalid_argument(std::string(function) + ": buffers sized for " +
-                                std::to_string(buffers.world.size()) + " joints and " +
-                                std::to_string(buffers.sines.size()) + " parameters, skeleton has " +
-                                std::to_string(joints) + " and " + std::to_string(params));
+    throw std::invalid_argument(std::string(function) + ": buffers hold " + std::to_string(buffers.local.size()) +
+                                " local and " + std::to_string(buffers.world.size()) + " world transforms and " +
+                                std::to_string(buffers.sines.size()) + " sines and " +
+                                std::to_string(buffers.cosines.size()) + " cosines; the skeleton has " +
+                                std::to_string(joints) + " joints and " + std::to_string(params) + " parameters");
   }
 }
 
@@ -158,7 +194,7 @@ void computeForwardKinematics(const Skeleton& skeleton, std::span<const float> p
                                 std::to_string(skeleton.paramCount()) + " parameters");
   }
   sinCosAll(params.data(), skeleton.paramCount(), buffers.sines.data(), buffers.cosines.data());
-  runForwardPass(skeleton, params.data(), buffers.sines.data(), buffers.cosines.data(),
+  runForwardPass(skeleton.fkJoints(), params.data(), buffers.sines.data(), buffers.cosines.data(),
                  buffers.local.data(), buffers.world.data());
 }
 
@@ -178,8 +214,8 @@ void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float
   for (std::size_t k = 0; k < poses; ++k) {
     const float* q = params.data() + k * paramCount;
     sinCosAll(q, static_cast<int>(paramCount), scratch.sines.data(), scratch.cosines.data());
-    runForwardPass(skeleton, q, scratch.sines.data(), scratch.cosines.data(), scratch.local.data(),
-                   world.data() + k * jointCount);
+    runForwardPass(skeleton.fkJoints(), q, scratch.sines.data(), scratch.cosines.data(),
+                   scratch.local.data(), world.data() + k * jointCount);
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -34,6 +36,10 @@ std::optional<float> intersectOrientedBox(const Ray& ray, const glm::mat4& world
 
 std::optional<JointHit> pickJoint(const Skeleton& skeleton, std::span<const glm::mat4> world,
                                   const Ray& ray) {
+  if (static_cast<int>(world.size()) != skeleton.jointCount()) {
+    throw std::invalid_argument("pickJoint: world has " + std::to_string(world.size()) + " entries, skeleton has " +
+                                std::to_string(skeleton.jointCount()) + " joints");
+  }
   std::optional<JointHit> best;
   for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
     const ProxyBox& box = skeleton.joint(i).proxy;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace posekit::io {
@@ -26,12 +27,19 @@ LoadResult<std::string> readTextFile(const std::filesystem::path& path) {
 
 std::optional<std::string> writeTextFileAtomic(const std::filesystem::path& path, std::string_view text) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::string name = ".";  // built step by step: GCC 12 warns falsely (-Wrestrict) on "." + s + "..."
-  name += path.filename().string();
-  name += ".XXXXXX";
-  std::string temp = (dir / name).string();
+  std::string temp = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) return path.string() + ": cannot write: " + std::strerror(errno);
+  // mkstemp makes the file private (0600); give it the mode a plain create would: the replaced
+  // file's, or 0666 less the umask.
+  struct stat existing {};
+  if (::stat(path.c_str(), &existing) == 0) {
+    ::fchmod(fd, existing.st_mode & 07777);
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+  }
   const char* data = text.data();
   std::size_t left = text.size();
   bool ok = true;
@@ -45,8 +53,8 @@ std::optional<std::string> writeTextFileAtomic(const std::filesystem::path& path
     data += written;
     left -= static_cast<std::size_t>(written);
   }
-  const int savedErrno = errno;
   ok = ok && ::fsync(fd) == 0;
+  const int savedErrno = errno;
   ::close(fd);
   if (!ok) {
     std::remove(temp.c_str());

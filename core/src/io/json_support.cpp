@@ -139,6 +139,9 @@ void formatCompact(const OrderedJson& value, std::string& out) {
       formatCompact(it.value(), out);
     }
     out += '}';
+  } else if (value.is_number_float() && std::abs(value.get<double>()) < 1e15 &&
+             value.get<double>() == std::floor(value.get<double>())) {
+    out += std::to_string(static_cast<long long>(value.get<double>()));  // 35, not 35.0
   } else {
     out += value.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
   }
@@ -248,6 +251,7 @@ double Cursor::number() const {
   if (!value_->is_number()) fail("expected a number, found " + describeType(*value_));
   const double v = value_->get<double>();
   if (!std::isfinite(v)) fail("expected a finite number");
+  if (std::abs(v) > 3.0e38) fail("number too large");  // beyond single precision, where values live
   return v;
 }
 
@@ -263,11 +267,7 @@ glm::vec3 Cursor::vec3() const {
          (value_->is_array() ? "an array of " + std::to_string(value_->size()) : describeType(*value_)));
   }
   glm::vec3 v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double x = at(i).number();
-    if (std::abs(x) > 3.0e38) at(i).fail("number too large");
-    v[static_cast<int>(i)] = static_cast<float>(x);
-  }
+  for (std::size_t i = 0; i < 3; ++i) v[static_cast<int>(i)] = static_cast<float>(at(i).number());
   return v;
 }
 
@@ -286,10 +286,25 @@ LoadResult<Json> parseJson(std::string_view text, std::string_view displayName) 
     // error while parsing ..."; keep the part after the position.
     std::string message = e.what();
     const std::size_t colon = message.find(": ", message.find("column"));
-    error.message = colon == std::string::npos ? message : message.substr(colon + 2);
-    if (error.message.rfind("syntax error while parsing value - ", 0) == 0) {
-      error.message = "invalid JSON: " + error.message.substr(35);
+    message = colon == std::string::npos ? message : message.substr(colon + 2);
+    constexpr std::string_view kValueNoise = "syntax error while parsing value - ";
+    if (message.starts_with(kValueNoise)) message = message.substr(kValueNoise.size());
+    error.message = "invalid JSON: " + message;
+    return error;
+  } catch (const Json::out_of_range& e) {
+    // A number too large for a double ("number overflow parsing '1e999'"): point at it.
+    LoadError error;
+    error.path = std::string(displayName);
+    const std::string message = e.what();
+    const std::size_t open = message.find('\'');
+    const std::size_t close = message.rfind('\'');
+    const std::string number = open != std::string::npos && close > open ? message.substr(open + 1, close - open - 1) : "";
+    if (const std::size_t at = number.empty() ? std::string_view::npos : text.find(number); at != std::string_view::npos) {
+      const TextPosition pos = positionOfOffset(text, at);
+      error.line = pos.line;
+      error.column = pos.column;
     }
+    error.message = "number too large: " + (number.empty() ? message : number);
     return error;
   }
 }

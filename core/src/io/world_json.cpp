@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "json_support.hpp"
 
@@ -16,6 +17,10 @@ std::string formatFloat(float value) {
 }
 
 std::string writeWorldTransforms(const Skeleton& skeleton, std::span<const glm::mat4> world) {
+  if (static_cast<int>(world.size()) != skeleton.jointCount()) {
+    throw std::invalid_argument("writeWorldTransforms: world has " + std::to_string(world.size()) +
+                                " entries, skeleton has " + std::to_string(skeleton.jointCount()) + " joints");
+  }
   std::string out = "{\"joints\": [\n";
   for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
     const JointDesc& joint = skeleton.joint(i);

@@ -1,6 +1,7 @@
 #include "posekit/pose/pose.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -30,7 +31,8 @@ void clampToLimits(const Skeleton& skeleton, Pose& pose) {
   checkSize("clampToLimits", skeleton, pose);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
-    pose.params[p] = std::clamp(pose.params[p], limit.min, limit.max);
+    float& value = pose.params[p];
+    value = std::isnan(value) ? limit.defaultValue : std::clamp(value, limit.min, limit.max);
   }
 }
 

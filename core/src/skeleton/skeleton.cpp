@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <tuple>
 #include <utility>
 
 namespace posekit {
@@ -38,30 +39,46 @@ const ParamLimit& Skeleton::paramLimit(int param) const {
   return desc.limits[param - desc.firstParam];
 }
 
+namespace {
+
+// Side markers, left form first: suffixes, then motion-capture style prefixes (LeftArm, left_arm).
+constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kSideSuffixes = {{
+    {"_l", "_r"}, {"_L", "_R"}, {".L", ".R"}, {".l", ".r"}}};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 2> kSidePrefixes = {{
+    {"Left", "Right"}, {"left", "right"}}};
+
+struct SideMarker {
+  Side side = Side::Center;
+  std::string_view other;  // the marker of the other side
+  bool prefix = false;
+  std::size_t length = 0;
+};
+
+SideMarker findSideMarker(std::string_view name) {
+  for (const auto& [left, right] : kSideSuffixes) {
+    if (name.size() > left.size() && name.ends_with(left)) return {Side::Left, right, false, left.size()};
+    if (name.size() > right.size() && name.ends_with(right)) return {Side::Right, left, false, right.size()};
+  }
+  for (const auto& [left, right] : kSidePrefixes) {
+    for (const auto& [marker, other, side] : {std::tuple(left, right, Side::Left), std::tuple(right, left, Side::Right)}) {
+      if (name.size() > marker.size() && name.starts_with(marker)) {
+        const char next = name[marker.size()];
+        if (next == '_' || (next >= 'A' && next <= 'Z')) return {side, other, true, marker.size()};
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Side sideOfName(std::string_view name) { return findSideMarker(name).side; }
+
 std::optional<std::string> mirroredName(std::string_view name) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kSuffixes = {{
-      {"_l", "_r"}, {"_L", "_R"}, {".L", ".R"}, {".l", ".r"}}};
-  for (const auto& [left, right] : kSuffixes) {
-    for (const auto& [from, to] : {std::pair(left, right), std::pair(right, left)}) {
-      if (name.size() > from.size() && name.ends_with(from)) {
-        return std::string(name.substr(0, name.size() - from.size())) + std::string(to);
-      }
-    }
-  }
-  // Motion-capture style prefixes: LeftArm, Left_Arm, left_arm.
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 2> kPrefixes = {{
-      {"Left", "Right"}, {"left", "right"}}};
-  for (const auto& [left, right] : kPrefixes) {
-    for (const auto& [from, to] : {std::pair(left, right), std::pair(right, left)}) {
-      if (name.size() > from.size() && name.starts_with(from)) {
-        const char next = name[from.size()];
-        if (next == '_' || (next >= 'A' && next <= 'Z')) {
-          return std::string(to) + std::string(name.substr(from.size()));
-        }
-      }
-    }
-  }
-  return std::nullopt;
+  const SideMarker marker = findSideMarker(name);
+  if (marker.side == Side::Center) return std::nullopt;
+  if (marker.prefix) return std::string(marker.other) + std::string(name.substr(marker.length));
+  return std::string(name.substr(0, name.size() - marker.length)) + std::string(marker.other);
 }
 
 }  // namespace posekit

@@ -27,11 +27,16 @@ bool isFinite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// `axis` scaled to unit length. An axis already unit to float precision is kept as it is, so a
-// saved rig reads back bit for bit.
+float largestComponent(const glm::vec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// `axis` scaled to unit length. An axis already unit to float precision (a few ulps: normalizing
+// in float lands within that) is kept as it is, so a saved rig reads back bit for bit.
 glm::vec3 unitAxis(const glm::vec3& axis) {
-  const float length = glm::length(axis);
-  return std::abs(length - 1.0f) <= 1e-7f ? axis : axis / length;
+  if (std::abs(glm::length(axis) - 1.0f) <= 1e-6f) return axis;
+  const glm::vec3 scaled = axis / largestComponent(axis);  // so the length cannot overflow
+  return scaled / glm::length(scaled);
 }
 
 // The rotation taking +Y onto the unit vector `dir` along the shortest arc.
@@ -90,7 +95,7 @@ Skeleton SkeletonBuilder::build() const {
     if (!isFinite(spec.offset.rotation)) fail("offset.rotation", "not a finite number");
     if (traits(spec.type).hasAxis) {
       if (!isFinite(spec.axis)) fail("axis", "not a finite number");
-      if (glm::length(spec.axis) < 1e-6f) fail("axis", "zero-length axis");
+      if (largestComponent(spec.axis) < 1e-6f) fail("axis", "zero-length axis");
     }
     if (spec.proxy && (!isFinite(spec.proxy->center) || !isFinite(spec.proxy->size) ||
                        !isFinite(spec.proxy->rotation))) {
@@ -215,6 +220,37 @@ Skeleton SkeletonBuilder::build() const {
                                     : boneBox(skeleton.joints_[kids.front()].offset.translation);
   }
 
+  skeleton.fkJoints_.resize(count);
+  for (int i = 0; i < count; ++i) {
+    const JointDesc& desc = skeleton.joints_[i];
+    FkJoint& fk = skeleton.fkJoints_[i];
+    const glm::mat4 rest = toMat4(desc.parentFromRest);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) fk.rest[c * 4 + r] = rest[c][r];
+    fk.axis[0] = desc.axis.x;
+    fk.axis[1] = desc.axis.y;
+    fk.axis[2] = desc.axis.z;
+    fk.axis[3] = 0.0f;
+    fk.parent = desc.parent;
+    fk.firstParam = desc.firstParam;
+    fk.order = desc.order;
+    switch (desc.type) {
+      case JointType::Fixed: fk.motion = FkMotion::Fixed; break;
+      case JointType::Revolute: {
+        // About +-x, +-y or +-z exactly: the kernel turns two columns instead.
+        const auto onAxis = [&](int k) {
+          return std::abs(desc.axis[k]) == 1.0f && desc.axis[(k + 1) % 3] == 0.0f && desc.axis[(k + 2) % 3] == 0.0f;
+        };
+        fk.motion = onAxis(0) ? FkMotion::RevoluteX : onAxis(1) ? FkMotion::RevoluteY : onAxis(2) ? FkMotion::RevoluteZ
+                                                                                            : FkMotion::Revolute;
+        break;
+      }
+      case JointType::Prismatic: fk.motion = FkMotion::Prismatic; break;
+      case JointType::Spherical: fk.motion = FkMotion::Spherical; break;
+      case JointType::Free: fk.motion = FkMotion::Free; break;
+    }
+  }
+
   skeleton.paramJoint_.resize(nextParam);
   for (int i = 0; i < count; ++i) {
     const JointDesc& desc = skeleton.joints_[i];
@@ -226,7 +262,9 @@ Skeleton SkeletonBuilder::build() const {
   std::sort(skeleton.byName_.begin(), skeleton.byName_.end());
 
   skeleton.mirror_.resize(count);
+  skeleton.side_.resize(count);
   for (int i = 0; i < count; ++i) {
+    skeleton.side_[i] = sideOfName(skeleton.joints_[i].name);
     const auto other = mirroredName(skeleton.joints_[i].name);
     const auto j = other ? skeleton.findJoint(*other) : std::nullopt;
     skeleton.mirror_[i] = j ? *j : i;

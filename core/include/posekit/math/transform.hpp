@@ -36,8 +36,9 @@ bool isRotation(const glm::mat3& r, float tolerance = 1e-5f);
 // True when the upper 3x3 is a rotation and the last row is (0, 0, 0, 1), all within `tolerance`.
 bool isRigid(const glm::mat4& m, float tolerance = 1e-5f);
 
-// The nearest rotation to a nearly orthonormal `r` (Gram-Schmidt on the columns, x first, then y),
-// for re-rigidifying a transform after accumulated rounding. A reflection stays a reflection:
+// A rotation close to a nearly orthonormal `r`, by Gram-Schmidt on the columns: x keeps its
+// direction, y loses its x part, z completes the frame (not the polar-decomposition nearest, but
+// as good for repairing accumulated rounding, and it keeps the x axis where it was). A reflection stays a reflection:
 // callers check det first when that matters.
 glm::mat3 orthonormalize(const glm::mat3& r);
 

@@ -21,7 +21,8 @@ struct Pose {
 // Every parameter at its default.
 Pose defaultPose(const Skeleton& skeleton);
 
-// Clamps every parameter into [min, max]. Throws std::invalid_argument on a size mismatch.
+// Clamps every parameter into [min, max]; a NaN becomes the default. Throws std::invalid_argument
+// on a size mismatch.
 void clampToLimits(const Skeleton& skeleton, Pose& pose);
 
 // True when every parameter lies within its limits.

@@ -3,6 +3,7 @@
 // Build one with SkeletonBuilder; share it as std::shared_ptr<const Skeleton>.
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
@@ -20,6 +21,8 @@
 namespace posekit {
 
 using JointIndex = int;
+
+enum class Side : std::uint8_t { Center, Left, Right };
 inline constexpr JointIndex kNoParent = -1;
 
 // One parameter's range and default, in radians or metres. Unlimited ends are infinite.
@@ -72,6 +75,21 @@ struct JointDesc {
   ParamKind paramKind(int i) const { return traits(type).paramKinds[i]; }
 };
 
+// How the FK kernel moves a joint: its type, with revolute joints about a coordinate axis (the
+// common case: elbows, knees) split out, since turning two columns beats a general rotation.
+enum class FkMotion : std::uint8_t { Fixed, RevoluteX, RevoluteY, RevoluteZ, Revolute, Prismatic, Spherical, Free };
+
+// What the FK kernel reads per joint, packed for it: the rest transform T0 as four aligned
+// columns of a 4x4, the axis, and the indices. Built once by SkeletonBuilder.
+struct alignas(16) FkJoint {
+  float rest[16];   // column-major T0
+  float axis[4];    // xyz: the unit axis (revolute, prismatic); +-1 on a coordinate axis
+  JointIndex parent;
+  int firstParam;
+  FkMotion motion;
+  EulerOrder order;
+};
+
 class Skeleton {
  public:
   const std::string& name() const { return name_; }
@@ -82,6 +100,8 @@ class Skeleton {
   std::span<const JointDesc> joints() const { return joints_; }
   // parents()[i] < i for every joint but the root, which holds kNoParent.
   std::span<const JointIndex> parents() const { return parents_; }
+  // The joints as the FK kernel reads them, in skeleton order.
+  std::span<const FkJoint> fkJoints() const { return fkJoints_; }
   // The children of joint i, in skeleton order.
   std::span<const JointIndex> children(JointIndex i) const;
 
@@ -95,6 +115,8 @@ class Skeleton {
   // The joint on the other side (`arm_l` <-> `arm_r`, `arm.L` <-> `arm.R`, `LeftArm` <->
   // `RightArm`), or the joint itself when it has no counterpart.
   JointIndex mirror(JointIndex i) const { return mirror_[i]; }
+  // The side joint i is on, from its name (see sideOfName).
+  Side side(JointIndex i) const { return side_[i]; }
 
  private:
   friend class SkeletonBuilder;
@@ -103,13 +125,19 @@ class Skeleton {
   std::string name_;
   std::vector<JointDesc> joints_;
   std::vector<JointIndex> parents_;
+  std::vector<FkJoint> fkJoints_;
   std::vector<JointIndex> childStart_;  // children of i: childList_[childStart_[i] .. childStart_[i+1])
   std::vector<JointIndex> childList_;
   std::vector<JointIndex> paramJoint_;
   std::vector<JointIndex> mirror_;
+  std::vector<Side> side_;
   std::vector<std::pair<std::string, JointIndex>> byName_;  // sorted by name
   int paramCount_ = 0;
 };
+
+// Which side a joint is on, from its name's marker: suffixes _l/_r, _L/_R, .L/.R, .l/.r, and
+// prefixes Left/Right or left/right followed by '_' or a capital (LeftArm, left_arm).
+Side sideOfName(std::string_view name);
 
 // The name of the other side's counterpart ("hand_l" -> "hand_r"), or nullopt when `name` has no
 // side marker.

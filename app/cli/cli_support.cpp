@@ -1,0 +1,105 @@
+#include "cli/cli_support.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <ostream>
+
+#include "posekit/io/pose_json.hpp"
+#include "posekit/io/rig_json.hpp"
+
+namespace posekit::cli {
+namespace {
+
+// "JOINT.DOF=VALUE", split at the last dot before the '=' (joint names may contain dots).
+struct SetArg {
+  std::string joint;
+  std::string dof;
+  double value = 0.0;
+};
+
+std::optional<SetArg> parseSet(std::string_view text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string_view::npos) return std::nullopt;
+  const std::string_view target = text.substr(0, equals);
+  const std::string_view number = text.substr(equals + 1);
+  const std::size_t dot = target.rfind('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == target.size()) return std::nullopt;
+  SetArg set{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), 0.0};
+  const std::string_view digits = number.starts_with('+') ? number.substr(1) : number;  // from_chars takes no '+'
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), set.value);
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) return std::nullopt;
+  if (!std::isfinite(set.value) || std::abs(set.value) > 3.0e38) return std::nullopt;  // nan, inf, beyond float
+  return set;
+}
+
+}  // namespace
+
+bool isHelp(std::string_view arg) { return arg == "--help" || arg == "-h"; }
+
+bool FigureArgs::take(std::span<const std::string_view> args, std::size_t& i, std::string_view usage) {
+  const std::string_view arg = args[i];
+  if (arg != "--pose" && arg != "--set") return false;
+  if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", usage};
+  if (arg == "--pose") posePath = std::string(args[++i]);
+  else sets.push_back(args[++i]);
+  return true;
+}
+
+void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
+  for (const std::string& w : warnings) err << "warning: " << w << '\n';
+}
+
+std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err) {
+  if (!args.rigPath) throw UsageError{"missing RIG", usage};
+  auto rig = io::loadRigFile(*args.rigPath);
+  if (!rig) {
+    err << rig.error().toString() << '\n';
+    return std::nullopt;
+  }
+  Figure figure{std::move(rig).value(), {}};
+  const Skeleton& skeleton = figure.skeleton;
+  figure.pose = defaultPose(skeleton);
+  if (args.posePath) {
+    auto loaded = io::loadPoseFile(*args.posePath, skeleton);
+    if (!loaded) {
+      err << loaded.error().toString() << '\n';
+      return std::nullopt;
+    }
+    printWarnings(loaded.warnings(), err);
+    figure.pose = std::move(loaded).value();
+  }
+  for (std::string_view text : args.sets) {
+    const std::string context = "--set " + std::string(text) + ": ";
+    const auto set = parseSet(text);
+    if (!set) throw UsageError{context + "expected JOINT.DOF=VALUE", usage};
+    const auto joint = skeleton.findJoint(set->joint);
+    if (!joint) throw UsageError{context + "unknown joint \"" + set->joint + "\"", usage};
+    const auto param = skeleton.findParam(*joint, set->dof);
+    if (!param) throw UsageError{context + "joint \"" + set->joint + "\" has no DOF \"" + set->dof + "\"", usage};
+    const JointDesc& desc = skeleton.joint(*joint);
+    const ParamKind kind = desc.paramKind(*param - desc.firstParam);
+    const float value = io::paramFromFileUnits(kind, set->value);
+    const ParamLimit& limit = skeleton.paramLimit(*param);
+    float& slot = figure.pose.params[*param];
+    slot = std::clamp(value, limit.min, limit.max);
+    if (slot != value) {
+      err << "warning: " << context << "outside the limits, clamped to " << io::paramToFileUnits(kind, slot) << '\n';
+    }
+  }
+  return figure;
+}
+
+std::optional<std::pair<int, int>> parseSize(std::string_view text) {
+  const std::size_t x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  int width = 0, height = 0;
+  const auto parse = [](std::string_view part, int& out) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+    return ec == std::errc() && end == part.data() + part.size() && !part.empty() && out >= 1 && out <= 16384;
+  };
+  if (!parse(text.substr(0, x), width) || !parse(text.substr(x + 1), height)) return std::nullopt;
+  return std::pair(width, height);
+}
+
+}  // namespace posekit::cli

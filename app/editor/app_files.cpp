@@ -1,0 +1,106 @@
+#include "editor/app_files.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "posekit/io/file.hpp"
+#include "posekit/io/pose_json.hpp"
+
+namespace posekit::editor {
+namespace {
+
+// A value read from the file, or the default when it does not parse completely.
+void readBool(const std::string& text, bool& out) {
+  if (text == "1" || text == "true") out = true;
+  else if (text == "0" || text == "false") out = false;
+}
+
+void readInt(const std::string& text, int lo, int hi, int& out) {
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) out = std::clamp(value, lo, hi);
+}
+
+}  // namespace
+
+std::filesystem::path configDirectory() {
+  if (const char* dir = std::getenv("POSEKIT_CONFIG_DIR"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "posekit";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".config" / "posekit";
+  return std::filesystem::temp_directory_path() / "posekit";
+}
+
+void Settings::addRecent(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::string absolute = std::filesystem::absolute(path, ec).lexically_normal().string();
+  std::erase(recentFiles, absolute);
+  recentFiles.insert(recentFiles.begin(), absolute);
+  if (recentFiles.size() > kMaxRecent) recentFiles.resize(kMaxRecent);
+}
+
+Settings loadSettings(const std::filesystem::path& file) {
+  Settings settings;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t equals = line.find('=');
+    if (line.empty() || line[0] == '#' || line[0] == '[' || equals == std::string::npos) continue;
+    const std::string key = line.substr(0, equals);
+    const std::string value = line.substr(equals + 1);
+    if (key == "window_width") readInt(value, 320, 16384, settings.windowWidth);
+    else if (key == "window_height") readInt(value, 240, 16384, settings.windowHeight);
+    else if (key == "light_theme") readBool(value, settings.lightTheme);
+    else if (key == "grid") readBool(value, settings.grid);
+    else if (key == "bones") readBool(value, settings.bones);
+    else if (key == "local_axes") readBool(value, settings.localAxes);
+    else if (key == "recent" && !value.empty() && settings.recentFiles.size() < Settings::kMaxRecent) {
+      settings.recentFiles.push_back(value);
+    }
+  }
+  return settings;
+}
+
+std::optional<std::string> saveSettings(const std::filesystem::path& file, const Settings& settings) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  std::ostringstream out;
+  out << "# posekit settings, rewritten when posekit exits\n[window]\n"
+      << "window_width=" << settings.windowWidth << "\nwindow_height=" << settings.windowHeight << "\n"
+      << "[view]\nlight_theme=" << settings.lightTheme << "\ngrid=" << settings.grid << "\nbones=" << settings.bones
+      << "\nlocal_axes=" << settings.localAxes << "\n[recent]\n";
+  for (const std::string& path : settings.recentFiles) out << "recent=" << path << "\n";
+  return io::writeTextFileAtomic(file, out.str());
+}
+
+std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  std::ostringstream out;
+  // Line one and two name the files; the rest is the pose document itself.
+  out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n"
+      << "pose=" << (editor.document().posePath.empty() ? std::string()
+                                                         : std::filesystem::absolute(editor.document().posePath, ec).string())
+      << "\n"
+      << io::writePose(editor.skeleton(), editor.pose());
+  return io::writeTextFileAtomic(file, out.str());
+}
+
+std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
+  auto text = io::readTextFile(file);
+  if (!text) return std::nullopt;
+  std::istringstream in(text.value());
+  std::string rigLine, poseLine;
+  if (!std::getline(in, rigLine) || !std::getline(in, poseLine)) return std::nullopt;
+  if (!rigLine.starts_with("rig=") || !poseLine.starts_with("pose=")) return std::nullopt;
+  Recovery recovery{rigLine.substr(4), poseLine.substr(5), {}};
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  recovery.poseJson = rest.str();
+  if (recovery.rigPath.empty() || recovery.poseJson.find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
+  return recovery;
+}
+
+}  // namespace posekit::editor

@@ -1,0 +1,123 @@
+#pragma once
+// The posing editor's state, with no UI in it: the open document (rig, pose, file paths, dirty
+// flag), the selection, locks, a clipboard and the undo history. The ImGui layer and the script
+// runner only read this state and call its commands, so everything a user can do is testable here.
+
+#include <cstddef>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "posekit/pose/mirror.hpp"
+#include "posekit/pose/pose.hpp"
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit::editor {
+
+struct Document {
+  std::shared_ptr<const Skeleton> skeleton;
+  std::filesystem::path rigPath;
+  Pose pose;
+  std::filesystem::path posePath;  // empty until the pose is saved or opened
+};
+
+// One undoable step: the pose before and after, and a label for the Edit menu ("Set elbow_l.angle").
+struct UndoStep {
+  std::string label;
+  Pose before;
+  Pose after;
+};
+
+class Editor {
+ public:
+  static constexpr std::size_t kUndoLimit = 500;
+
+  explicit Editor(Document document);
+
+  const Document& document() const { return document_; }
+  const Skeleton& skeleton() const { return *document_.skeleton; }
+  const Pose& pose() const { return document_.pose; }
+
+  // Replaces the document (after File > Open): clears the history, the selection and the dirty flag.
+  void replaceDocument(Document document);
+
+  // Unsaved changes: the pose differs from the one last opened or saved.
+  bool dirty() const { return document_.pose != savedPose_; }
+  // Call after saving the pose to `path`.
+  void markSaved(const std::filesystem::path& path);
+
+  // --- selection ---
+  std::optional<JointIndex> selected() const { return selected_; }
+  void select(std::optional<JointIndex> joint);
+
+  // --- edits: each is one undo step; values are radians and metres, clamped to limits, and a
+  // locked parameter keeps its value. A no-op edit records nothing. ---
+  void setParam(int param, float value);
+  void resetParam(int param);
+  void resetJoint(JointIndex joint);
+  void resetAll();
+  void mirror(MirrorMode mode);
+  void applyPose(const Pose& pose, std::string label);  // presets, opened pose files, paste
+  // Switches a spherical or free joint to the other Euler triple with the same orientation.
+  // Returns false (and changes nothing) when the alternate lies outside the joint's limits.
+  bool useAlternateEuler(JointIndex joint);
+
+  // A continuous edit (a slider drag): everything between begin and end is one undo step.
+  // dragParam() starts a drag when none is under way, and beginDrag() during one does nothing,
+  // so the UI may call them in either order on a drag's first frame.
+  void beginDrag(std::string label);
+  void dragParam(int param, float value);
+  void endDrag();
+  bool dragging() const { return dragBefore_.has_value(); }
+
+  // --- locks ---
+  bool locked(int param) const { return locked_[param]; }
+  void setLocked(int param, bool locked) { locked_[param] = locked; }
+
+  // --- clipboard ---
+  void copyJoint(JointIndex joint);
+  bool pasteJoint(JointIndex joint);  // false when the clipboard holds no values of the same type
+  void copyPose();
+  bool pastePose();                   // false when the clipboard holds no whole pose of this rig
+
+  // --- history ---
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+  const std::string& undoLabel() const;  // empty when there is nothing to undo
+  const std::string& redoLabel() const;
+  void undo();
+  void redo();
+  std::size_t undoDepth() const { return undo_.size(); }
+
+  // Changes since the last call; the UI re-runs FK only when this is true.
+  bool consumeChanged();
+
+ private:
+  // Applies `next` as one step named `label`, honouring locks and limits.
+  void commit(Pose next, std::string label);
+  void enforce(Pose& next) const;  // limits and locks, relative to the current pose
+
+  Document document_;
+  Pose savedPose_;
+  std::optional<JointIndex> selected_;
+  std::vector<bool> locked_;
+  std::deque<UndoStep> undo_;
+  std::vector<UndoStep> redo_;
+  std::optional<Pose> dragBefore_;
+  std::string dragLabel_;
+  struct Clipboard {
+    JointType type = JointType::Fixed;
+    std::vector<float> jointValues;  // one joint's parameters
+    std::string rigName;
+    std::vector<float> poseValues;   // a whole pose
+  } clipboard_;
+  bool changed_ = true;
+};
+
+// "elbow_l.angle" for a parameter, as labels and the script language name it.
+std::string paramLabel(const Skeleton& skeleton, int param);
+
+}  // namespace posekit::editor

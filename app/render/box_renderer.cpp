@@ -1,0 +1,285 @@
+#include "render/box_renderer.hpp"
+
+#include <cstddef>
+#include <vector>
+
+#include <glad/gl.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/shader_program.hpp"
+
+namespace posekit::render {
+namespace {
+
+struct CubeVertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+};
+
+// A unit cube, four vertices per face so each face has its own normal (flat shading).
+void makeCube(std::vector<CubeVertex>& vertices, std::vector<unsigned short>& indices) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      glm::vec3 normal(0.0f);
+      normal[axis] = sign;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const auto base = static_cast<unsigned short>(vertices.size());
+      for (int corner = 0; corner < 4; ++corner) {
+        glm::vec3 p(0.0f);
+        p[axis] = 0.5f * sign;
+        p[u] = (corner == 1 || corner == 2) ? 0.5f : -0.5f;
+        p[v] = (corner >= 2) ? 0.5f : -0.5f;
+        vertices.push_back({p, normal});
+      }
+      // Counter-clockwise seen from outside: flip the winding on the negative faces.
+      const unsigned short a = base, b = base + 1, c = base + 2, d = base + 3;
+      if (sign > 0) indices.insert(indices.end(), {a, b, c, a, c, d});
+      else indices.insert(indices.end(), {a, c, b, a, d, c});
+    }
+  }
+}
+
+// The ground grid on y = 0: minor lines every half metre, major every metre, and the world x
+// (red) and z (blue) axes through the origin.
+std::vector<LineVertex> makeGrid(const Palette& palette) {
+  constexpr int kHalfLines = 10;  // out to 5 m
+  constexpr float kStep = 0.5f;
+  constexpr float kExtent = kHalfLines * kStep;
+  std::vector<LineVertex> lines;
+  for (int i = -kHalfLines; i <= kHalfLines; ++i) {
+    const float t = i * kStep;
+    const bool major = i % 2 == 0;
+    const glm::vec4 along = i == 0 ? palette.axisX : (major ? palette.gridMajor : palette.gridMinor);
+    const glm::vec4 across = i == 0 ? palette.axisZ : (major ? palette.gridMajor : palette.gridMinor);
+    lines.push_back({{-kExtent, 0, t}, along});  // parallel to x; at z = 0 this is the x axis
+    lines.push_back({{kExtent, 0, t}, along});
+    lines.push_back({{t, 0, -kExtent}, across});  // parallel to z
+    lines.push_back({{t, 0, kExtent}, across});
+  }
+  return lines;
+}
+
+// Grows `buffer` (bound to GL_ARRAY_BUFFER) when `bytes` exceed its capacity, then writes them.
+void upload(GLuint buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  if (bytes > capacity) {
+    capacity = std::max(bytes, 2 * capacity);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
+  }
+  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+}
+
+void setupLineAttributes() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<void*>(offsetof(LineVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<void*>(offsetof(LineVertex, color)));
+}
+
+}  // namespace
+
+struct BoxRenderer::Gl {
+  ShaderProgram boxProgram{"box.vert", "box.frag"};
+  ShaderProgram idProgram{"box.vert", "box_id.frag"};
+  ShaderProgram lineProgram{"line.vert", "line.frag"};
+  ShaderProgram backgroundProgram{"background.vert", "background.frag"};
+
+  GLuint cubeVertices = 0, cubeIndices = 0;
+  GLsizei cubeIndexCount = 0;
+  // Two box streams (the figure and the overlay), each a VAO over the cube and its own instances.
+  GLuint boxVao[2] = {0, 0};
+  GLuint instanceBuffer[2] = {0, 0};
+  std::size_t instanceCapacity[2] = {0, 0};
+  GLuint lineVao = 0, lineBuffer = 0;
+  std::size_t lineCapacity = 0;
+  GLuint gridVao = 0, gridBuffer = 0;
+  GLsizei gridVertexCount = 0;
+  Palette gridPalette = darkPalette();
+  GLuint emptyVao = 0;
+
+  Gl() {
+    std::vector<CubeVertex> vertices;
+    std::vector<unsigned short> indices;
+    makeCube(vertices, indices);
+    cubeIndexCount = static_cast<GLsizei>(indices.size());
+    glGenBuffers(1, &cubeVertices);
+    glBindBuffer(GL_ARRAY_BUFFER, cubeVertices);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(CubeVertex)), vertices.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &cubeIndices);
+
+    glGenVertexArrays(2, boxVao);
+    glGenBuffers(2, instanceBuffer);
+    for (int stream = 0; stream < 2; ++stream) {
+      glBindVertexArray(boxVao[stream]);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cubeIndices);
+      if (stream == 0) {
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned short)),
+                     indices.data(), GL_STATIC_DRAW);
+      }
+      glBindBuffer(GL_ARRAY_BUFFER, cubeVertices);
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(CubeVertex), reinterpret_cast<void*>(offsetof(CubeVertex, position)));
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(CubeVertex), reinterpret_cast<void*>(offsetof(CubeVertex, normal)));
+      glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer[stream]);
+      for (int column = 0; column < 4; ++column) {
+        const GLuint location = 2 + column;
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance),
+                              reinterpret_cast<void*>(offsetof(BoxInstance, worldFromBox) + column * sizeof(glm::vec4)));
+        glVertexAttribDivisor(location, 1);
+      }
+      glEnableVertexAttribArray(6);
+      glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance), reinterpret_cast<void*>(offsetof(BoxInstance, sizeAndId)));
+      glVertexAttribDivisor(6, 1);
+      glEnableVertexAttribArray(7);
+      glVertexAttribPointer(7, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance), reinterpret_cast<void*>(offsetof(BoxInstance, color)));
+      glVertexAttribDivisor(7, 1);
+    }
+
+    glGenVertexArrays(1, &lineVao);
+    glGenBuffers(1, &lineBuffer);
+    glBindVertexArray(lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, lineBuffer);
+    setupLineAttributes();
+
+    glGenVertexArrays(1, &gridVao);
+    glGenBuffers(1, &gridBuffer);
+    glBindVertexArray(gridVao);
+    glBindBuffer(GL_ARRAY_BUFFER, gridBuffer);
+    setupLineAttributes();
+    writeGrid(gridPalette);
+
+    glGenVertexArrays(1, &emptyVao);
+    glBindVertexArray(0);
+  }
+
+  ~Gl() {
+    glDeleteVertexArrays(2, boxVao);
+    glDeleteBuffers(2, instanceBuffer);
+    glDeleteBuffers(1, &cubeVertices);
+    glDeleteBuffers(1, &cubeIndices);
+    glDeleteVertexArrays(1, &lineVao);
+    glDeleteBuffers(1, &lineBuffer);
+    glDeleteVertexArrays(1, &gridVao);
+    glDeleteBuffers(1, &gridBuffer);
+    glDeleteVertexArrays(1, &emptyVao);
+  }
+
+  void writeGrid(const Palette& palette) {
+    const std::vector<LineVertex> grid = makeGrid(palette);
+    gridVertexCount = static_cast<GLsizei>(grid.size());
+    glBindBuffer(GL_ARRAY_BUFFER, gridBuffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(LineVertex)), grid.data(), GL_STATIC_DRAW);
+    gridPalette = palette;
+  }
+
+  void drawBoxes(int stream, std::span<const BoxInstance> boxes) {
+    upload(instanceBuffer[stream], instanceCapacity[stream], boxes.data(), boxes.size_bytes());
+    if (boxes.empty()) return;
+    glBindVertexArray(boxVao[stream]);
+    glDrawElementsInstanced(GL_TRIANGLES, cubeIndexCount, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(boxes.size()));
+  }
+
+  void drawLines(std::span<const LineVertex> vertices, GLenum mode) {
+    if (vertices.empty()) return;
+    upload(lineBuffer, lineCapacity, vertices.data(), vertices.size_bytes());
+    glBindVertexArray(lineVao);
+    glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
+  }
+};
+
+BoxRenderer::BoxRenderer() : gl_(std::make_unique<Gl>()) {}
+BoxRenderer::~BoxRenderer() = default;
+
+void BoxRenderer::draw(const DrawList& list, const OrbitCamera& camera, const FrameSettings& frame) {
+  Gl& gl = *gl_;
+  const float aspect = static_cast<float>(frame.width) / static_cast<float>(std::max(frame.height, 1));
+  const glm::mat4 clipFromWorld = camera.clipFromWorld(aspect);
+  const glm::mat3 worldFromView = glm::transpose(glm::mat3(camera.viewFromWorld()));
+
+  // Everything stays inside the viewport rectangle, clears included.
+  glViewport(frame.x, frame.y, frame.width, frame.height);
+  glScissor(frame.x, frame.y, frame.width, frame.height);
+  glEnable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  // Background: no depth, behind everything.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glUseProgram(gl.backgroundProgram.id());
+  glUniform3fv(gl.backgroundProgram.uniform("uTop"), 1, glm::value_ptr(frame.palette.backgroundTop));
+  glUniform3fv(gl.backgroundProgram.uniform("uBottom"), 1, glm::value_ptr(frame.palette.backgroundBottom));
+  glBindVertexArray(gl.emptyVao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  glUseProgram(gl.lineProgram.id());
+  glUniformMatrix4fv(gl.lineProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  glUniform1f(gl.lineProgram.uniform("uPointSize"), 7.0f);
+  glEnable(GL_BLEND);
+  // Colour blends; the framebuffer's alpha stays opaque, so saved images have no see-through lines.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  if (frame.grid) {
+    // The grid lies on the ground under everything: depth-tested, but it writes no depth, so
+    // boxes resting on y = 0 cover it instead of fighting it.
+    if (!(frame.palette == gl.gridPalette)) {
+      gl.writeGrid(frame.palette);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(gl.gridVao);
+    glDrawArrays(GL_LINES, 0, gl.gridVertexCount);
+    glDepthMask(GL_TRUE);
+  }
+
+  // The boxes, lit from the camera's upper left (key) and lower right (fill).
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glUseProgram(gl.boxProgram.id());
+  glUniformMatrix4fv(gl.boxProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  const glm::vec3 key = glm::normalize(worldFromView * glm::vec3(-0.45f, 0.65f, 0.6f));
+  const glm::vec3 fill = glm::normalize(worldFromView * glm::vec3(0.6f, -0.2f, 0.5f));
+  glUniform3fv(gl.boxProgram.uniform("uKeyDirection"), 1, glm::value_ptr(key));
+  glUniform3fv(gl.boxProgram.uniform("uFillDirection"), 1, glm::value_ptr(fill));
+  glUniform1f(gl.boxProgram.uniform("uAmbient"), 0.28f);
+  gl.drawBoxes(0, list.boxes.boxes());
+
+  // Bones and dots over the boxes, then the overlay boxes on a fresh depth buffer.
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glUseProgram(gl.lineProgram.id());
+  gl.drawLines(list.lines, GL_LINES);
+  gl.drawLines(list.dots, GL_POINTS);
+
+  if (!list.overlay.boxes().empty()) {
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glUseProgram(gl.boxProgram.id());
+    glUniform1f(gl.boxProgram.uniform("uAmbient"), 0.55f);
+    gl.drawBoxes(1, list.overlay.boxes());
+  }
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+}
+
+void BoxRenderer::drawIds(const DrawList& list, const OrbitCamera& camera, int width, int height) {
+  Gl& gl = *gl_;
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+  glViewport(0, 0, width, height);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(gl.idProgram.id());
+  glUniformMatrix4fv(gl.idProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(camera.clipFromWorld(aspect)));
+  gl.drawBoxes(0, list.boxes.boxes());
+  glBindVertexArray(0);
+}
+
+}  // namespace posekit::render

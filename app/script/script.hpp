@@ -1,0 +1,58 @@
+#pragma once
+// Scripted mode: `posekit --script FILE` runs one command a frame in the real window, through the
+// same commands the UI issues. Lines:
+//   open RIG | open-pose POSE | save-pose POSE | select JOINT | select-none
+//   set JOINT.DOF VALUE (degrees or metres) | reset | reset-joint | undo | redo
+//   mirror left-to-right|right-to-left|flip | camera PRESET|YAW,PITCH,DIST | frame
+//   screenshot PNG | screenshot-viewport PNG | id-pass PNG | wait FRAMES | quit
+// Blank lines and lines starting with # are skipped. Relative paths are relative to the
+// working directory.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "ui/app_state.hpp"
+
+namespace posekit::script {
+
+struct Line {
+  int number = 0;
+  std::string command;
+  std::vector<std::string> args;
+};
+
+struct Script {
+  std::string path;
+  std::vector<Line> lines;
+};
+
+// The script, or "FILE:LINE: message" for the first line that is not a known command with the
+// right number of arguments.
+std::variant<Script, std::string> parseScript(std::string_view text, std::string_view displayName);
+
+// What only the window can do: read its framebuffer.
+struct Host {
+  std::function<std::optional<std::string>(const std::string& path)> screenshot;          // whole window
+  std::function<std::optional<std::string>(const std::string& path)> screenshotViewport;  // the 3D view
+  std::function<std::optional<std::string>(const std::string& path)> idPass;              // pick ids
+};
+
+class Runner {
+ public:
+  explicit Runner(Script script) : script_(std::move(script)) {}
+
+  bool done() const { return next_ >= script_.lines.size() && waitFrames_ == 0; }
+  // Runs the next line (or waits a frame). Returns "FILE:LINE: message" when the line failed.
+  std::optional<std::string> step(ui::AppState& state, const Host& host);
+
+ private:
+  Script script_;
+  std::size_t next_ = 0;
+  int waitFrames_ = 0;
+};
+
+}  // namespace posekit::script

@@ -1,0 +1,140 @@
+#include "ui/app_commands.hpp"
+
+#include "posekit/geometry/bounds.hpp"
+#include "posekit/io/pose_json.hpp"
+#include "posekit/io/rig_json.hpp"
+
+namespace posekit::ui {
+
+void setStatus(AppState& state, std::string message, bool error) {
+  state.statusMessage = std::move(message);
+  state.statusIsError = error;
+}
+
+void requestQuit(AppState& state) {
+  if (state.editor.dirty()) state.pending = PendingAction::Quit;
+  else state.quit = true;
+}
+
+bool openRig(AppState& state, const std::filesystem::path& path) {
+  auto rig = io::loadRigFile(path);
+  if (!rig) {
+    setStatus(state, rig.error().toString(), true);
+    return false;
+  }
+  auto skeleton = std::make_shared<const Skeleton>(std::move(rig).value());
+  editor::Document document{skeleton, path, defaultPose(*skeleton), {}};
+  state.editor.replaceDocument(std::move(document));
+  state.fk = FkBuffers(*skeleton);
+  state.hovered.reset();
+  state.settings.addRecent(path);
+  state.frameRequested = true;
+  setStatus(state, "Opened " + path.string());
+  refresh(state);
+  return true;
+}
+
+bool openPose(AppState& state, const std::filesystem::path& path) {
+  auto pose = io::loadPoseFile(path, state.editor.skeleton());
+  if (!pose) {
+    setStatus(state, pose.error().toString(), true);
+    return false;
+  }
+  state.editor.applyPose(pose.value(), "Open " + path.filename().string());
+  state.editor.markSaved(path);
+  state.settings.addRecent(path);
+  setStatus(state, pose.warnings().empty() ? "Opened " + path.string() : "warning: " + pose.warnings().front(),
+            !pose.warnings().empty());
+  return true;
+}
+
+bool savePose(AppState& state, const std::filesystem::path& path) {
+  if (const auto error = io::savePoseFile(path, state.editor.skeleton(), state.editor.pose())) {
+    setStatus(state, *error, true);
+    return false;
+  }
+  state.editor.markSaved(path);
+  state.settings.addRecent(path);
+  removeRecovery(state);
+  setStatus(state, "Saved " + path.string());
+  return true;
+}
+
+bool selectJoint(AppState& state, std::string_view name) {
+  const auto joint = state.editor.skeleton().findJoint(name);
+  if (!joint) {
+    setStatus(state, "no joint named \"" + std::string(name) + "\"", true);
+    return false;
+  }
+  state.editor.select(*joint);
+  return true;
+}
+
+bool setDof(AppState& state, std::string_view jointDotDof, double value) {
+  const std::size_t dot = jointDotDof.rfind('.');
+  const Skeleton& skeleton = state.editor.skeleton();
+  const auto joint = dot == std::string_view::npos ? std::nullopt : skeleton.findJoint(jointDotDof.substr(0, dot));
+  if (!joint) {
+    setStatus(state, "no joint for \"" + std::string(jointDotDof) + "\" (expected JOINT.DOF)", true);
+    return false;
+  }
+  const auto param = skeleton.findParam(*joint, jointDotDof.substr(dot + 1));
+  if (!param) {
+    setStatus(state, "joint \"" + skeleton.joint(*joint).name + "\" has no DOF \"" +
+                         std::string(jointDotDof.substr(dot + 1)) + "\"", true);
+    return false;
+  }
+  const JointDesc& desc = skeleton.joint(*joint);
+  state.editor.setParam(*param, io::paramFromFileUnits(desc.paramKind(*param - desc.firstParam), value));
+  return true;
+}
+
+void frameAll(AppState& state) {
+  refresh(state);
+  const float aspect = static_cast<float>(state.viewport.width) / static_cast<float>(std::max(state.viewport.height, 1));
+  state.camera.frame(proxyBounds(state.editor.skeleton(), state.fk.world), aspect);
+}
+
+void frameSelected(AppState& state) {
+  if (!state.editor.selected()) return frameAll(state);
+  refresh(state);
+  const float aspect = static_cast<float>(state.viewport.width) / static_cast<float>(std::max(state.viewport.height, 1));
+  state.camera.frame(proxyBounds(state.editor.skeleton(), state.fk.world, *state.editor.selected()), aspect);
+}
+
+void applyCameraPreset(AppState& state, render::CameraPreset preset) {
+  state.camera.applyPreset(preset);
+  frameAll(state);
+}
+
+void setTheme(AppState& state, bool light) {
+  state.lightTheme = light;
+  state.scene.palette = light ? render::lightPalette() : render::darkPalette();
+}
+
+void refresh(AppState& state) {
+  if (state.editor.consumeChanged()) {
+    computeForwardKinematics(state.editor.skeleton(), state.editor.pose(), state.fk);
+    state.recoveryStale = state.editor.dirty();
+  }
+  state.scene.selected = state.editor.selected();
+  state.scene.hovered = state.hovered;
+  state.scene.axesJoint = state.localAxes ? state.editor.selected() : std::nullopt;
+}
+
+void maybeWriteRecovery(AppState& state, double intervalSeconds) {
+  if (!state.recoveryStale || state.recoveryPath.empty()) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - state.lastRecoveryWrite).count() < intervalSeconds) return;
+  state.lastRecoveryWrite = now;
+  state.recoveryStale = false;
+  if (const auto error = editor::writeRecovery(state.recoveryPath, state.editor)) setStatus(state, *error, true);
+}
+
+void removeRecovery(AppState& state) {
+  std::error_code ec;
+  if (!state.recoveryPath.empty()) std::filesystem::remove(state.recoveryPath, ec);
+  state.recoveryStale = false;
+}
+
+}  // namespace posekit::ui

@@ -1,0 +1,65 @@
+#pragma once
+// Everything the window shows and the commands act on. Panels get AppState&; nothing is static.
+
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor/app_files.hpp"
+#include "editor/editor.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
+#include "render/camera.hpp"
+#include "render/scene_style.hpp"
+
+namespace posekit::ui {
+
+// The 3D viewport's place in the window's framebuffer, in pixels from the top-left corner.
+struct ViewportRect {
+  int x = 0, y = 0, width = 1, height = 1;
+  bool contains(float px, float py) const { return px >= x && py >= y && px < x + width && py < y + height; }
+};
+
+// A file action that waits for the user to confirm discarding unsaved changes.
+enum class PendingAction { None, Quit, OpenRig, OpenPose };
+
+struct AppState {
+  explicit AppState(editor::Document document) : editor(std::move(document)), fk(editor.skeleton()) {}
+
+  editor::Editor editor;
+  FkBuffers fk;  // resized when a rig opens
+  render::OrbitCamera camera;
+  render::SceneOptions scene;  // grid, bones, selection and hover for the renderer
+  bool localAxes = true;       // show the selected joint's axes
+  bool lightTheme = false;
+  std::optional<JointIndex> hovered;
+  ViewportRect viewport;
+  std::array<char, 128> hierarchyFilter{};  // the hierarchy panel's name filter
+  std::optional<JointIndex> channelBoxOpened;  // the selection whose pose-panel group was last opened
+
+  editor::Settings settings;
+  std::filesystem::path settingsPath;
+  std::filesystem::path recoveryPath;
+  std::chrono::steady_clock::time_point lastRecoveryWrite = std::chrono::steady_clock::now();
+  bool recoveryStale = false;  // edits since the recovery file was last written
+
+  std::vector<std::filesystem::path> presets;  // assets/poses/*.json
+  std::string statusMessage;
+  bool statusIsError = false;
+  double frameMilliseconds = 0.0;
+
+  std::filesystem::path screenshotPath;  // taken at the end of the next frame, then cleared
+  bool showShortcuts = false;
+  bool showAbout = false;
+
+  PendingAction pending = PendingAction::None;
+  std::filesystem::path pendingPath;
+  bool quit = false;             // leave the frame loop
+  bool frameRequested = false;   // frame the camera on the figure next frame (after a rig opens)
+  std::optional<editor::Recovery> offeredRecovery;  // shown once at start after a crash
+};
+
+}  // namespace posekit::ui

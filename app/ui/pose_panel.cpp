@@ -1,0 +1,64 @@
+#include <imgui.h>
+
+#include "posekit/io/pose_json.hpp"
+#include "ui/app_commands.hpp"
+#include "ui/panels.hpp"
+
+namespace posekit::ui {
+
+void drawPosePanel(AppState& state) {
+  editor::Editor& editor = state.editor;
+  const Skeleton& skeleton = editor.skeleton();
+  ImGui::TextUnformatted("Pose");
+  if (ImGui::Button("Reset all")) editor.resetAll();
+  ImGui::SameLine();
+  if (ImGui::Button("Mirror L>R")) editor.mirror(MirrorMode::LeftToRight);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Right side takes the mirrored left side");
+  ImGui::SameLine();
+  if (ImGui::Button("Mirror R>L")) editor.mirror(MirrorMode::RightToLeft);
+  ImGui::SameLine();
+  if (ImGui::Button("Flip")) editor.mirror(MirrorMode::Flip);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The whole pose as seen in a mirror");
+  if (ImGui::Button("Copy pose")) editor.copyPose();
+  ImGui::SameLine();
+  if (ImGui::Button("Paste pose") && !editor.pastePose()) {
+    setStatus(state, "No pose of rig \"" + skeleton.name() + "\" to paste", true);
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##preset", "Preset...")) {
+    for (const auto& path : state.presets) {
+      if (ImGui::Selectable(path.stem().string().c_str())) {
+        auto pose = io::loadPoseFile(path, skeleton);
+        if (pose) editor.applyPose(pose.value(), "Preset " + path.stem().string());
+        else setStatus(state, pose.error().toString(), true);
+      }
+    }
+    if (state.presets.empty()) ImGui::TextDisabled("no presets in assets/poses");
+    ImGui::EndCombo();
+  }
+
+  // The channel box: every joint's DOFs, one collapsible group per joint.
+  ImGui::BeginChild("channels");
+  for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
+    const JointDesc& joint = skeleton.joint(i);
+    if (joint.paramCount() == 0) continue;
+    const bool selected = editor.selected() == i;
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_SpanAvailWidth | (selected ? ImGuiTreeNodeFlags_Selected : 0);
+    if (selected && state.channelBoxOpened != i) {  // a new selection opens its group once
+      ImGui::SetNextItemOpen(true);
+      ImGui::SetScrollHereY();
+      state.channelBoxOpened = i;
+    }
+    const bool open = ImGui::TreeNodeEx(joint.name.c_str(), flags);
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select(i);
+    if (ImGui::IsItemHovered()) state.hovered = i;
+    if (open) {
+      for (int p = 0; p < joint.paramCount(); ++p) dofSlider(state, joint.firstParam + p, false);
+      ImGui::TreePop();
+    }
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace posekit::ui

@@ -1,0 +1,19 @@
+# bench/fk_bench: forward kinematics against a naive glm baseline, with Google Benchmark.
+# Run it from a Release build; figures from other build types mean nothing.
+find_package(benchmark REQUIRED)
+
+add_executable(fk_bench
+  fk_bench.cpp
+  naive_fk.cpp
+)
+target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+# The human rig the benchmark loads; the POSEKIT_HUMAN_RIG environment variable overrides it.
+target_compile_definitions(fk_bench PRIVATE
+  POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+
+# bench/render_bench: whole frames through OSMesa, beside a clear-only frame and bare instanced boxes.
+if(POSEKIT_BUILD_APP)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE posekit_offscreen posekit_io benchmark::benchmark posekit_warnings)
+  target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+endif()

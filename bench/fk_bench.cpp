@@ -1,0 +1,264 @@
+// fk_bench: posekit's forward kinematics against the naive glm baseline in naive_fk.hpp.
+//
+// Benchmarks come in pairs, posekit first, then naive on the same input:
+//   HumanPose    the human rig (assets/rigs/human.json), one random pose within limits
+//   Tree1000     a random 1,000-joint tree of every joint type and Euler order
+//   HumanBatch   1,000 random human poses through computeWorldTransformsBatch
+// The ns_per_joint column is CPU time per joint (per pose-joint for the batch), printed with its
+// unit; the Time column is per call (per 1,000 poses for the batch).
+// Before anything is timed, each input is run through both implementations once and the program
+// aborts if any world matrix element differs by more than 1e-4.
+//
+// Typical run (Release build):
+//   fk_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <glm/mat4x4.hpp>
+
+#include "naive_fk.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/rig_json.hpp"
+#include "posekit/pose/pose.hpp"
+#include "posekit/skeleton/skeleton.hpp"
+#include "posekit/skeleton/skeleton_builder.hpp"
+
+namespace {
+
+using namespace posekit;
+using posekit::bench::NaiveRig;
+
+constexpr unsigned kSeed = 20240611u;
+constexpr int kTreeJoints = 1000;
+constexpr int kBatchPoses = 1000;
+constexpr float kPiF = std::numbers::pi_v<float>;
+
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "fk_bench: %s\n", message.c_str());
+  std::abort();
+}
+
+// A random value for one parameter: within its limits, or within +-pi (angles) / +-0.5 m
+// (lengths) where a side is unlimited.
+float randomParam(std::mt19937& rng, const ParamLimit& limit, ParamKind kind) {
+  const float span = kind == ParamKind::Angle ? kPiF : 0.5f;
+  const float lo = std::isfinite(limit.min) ? limit.min : -span;
+  const float hi = std::isfinite(limit.max) ? limit.max : span;
+  return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+
+std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng) {
+  std::vector<float> params(skeleton.paramCount());
+  for (const JointDesc& joint : skeleton.joints()) {
+    for (int p = 0; p < joint.paramCount(); ++p) {
+      params[joint.firstParam + p] = randomParam(rng, joint.limits[p], joint.paramKind(p));
+    }
+  }
+  return params;
+}
+
+Skeleton loadHuman() {
+  const char* env = std::getenv("POSEKIT_HUMAN_RIG");
+  const std::string path = env != nullptr ? env : POSEKIT_HUMAN_RIG_PATH;
+  auto rig = io::loadRigFile(path);
+  if (!rig) fail("cannot load the human rig: " + rig.error().toString());
+  return std::move(rig).value();
+}
+
+// kTreeJoints joints; each joint's parent is the previous joint half the time (chains) and a
+// uniformly random earlier joint otherwise (branching).
+std::string treeJointName(int i) { return "j" + std::to_string(i); }
+
+Skeleton makeRandomTree() {
+  std::mt19937 rng(kSeed + 1);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> typeOf(0, static_cast<int>(kAllJointTypes.size()) - 1);
+  std::uniform_int_distribution<int> orderOf(0, static_cast<int>(kAllEulerOrders.size()) - 1);
+  SkeletonBuilder builder("random_tree");
+  for (int i = 0; i < kTreeJoints; ++i) {
+    JointSpec spec;
+    spec.name = treeJointName(i);
+    if (i > 0) {
+      const int parent = std::bernoulli_distribution(0.5)(rng)
+                             ? i - 1
+                             : std::uniform_int_distribution<int>(0, i - 1)(rng);
+      spec.parent = treeJointName(parent);
+    }
+    spec.type = kAllJointTypes[typeOf(rng)];
+    spec.offset.translation = 0.3f * glm::vec3(unit(rng), unit(rng), unit(rng));
+    spec.offset.rotation = kPiF * glm::vec3(unit(rng), unit(rng), unit(rng));
+    spec.offset.order = kAllEulerOrders[orderOf(rng)];
+    glm::vec3 axis(unit(rng), unit(rng), unit(rng));
+    if (glm::length(axis) < 0.1f) axis = glm::vec3(0.0f, 0.0f, 1.0f);
+    spec.axis = axis;
+    spec.order = kAllEulerOrders[orderOf(rng)];
+    builder.addJoint(std::move(spec));
+  }
+  return builder.build();
+}
+
+void checkSame(const char* input, const std::vector<glm::mat4>& posekit,
+               const std::vector<glm::mat4>& naive, int jointCount) {
+  if (posekit.size() != naive.size()) fail(std::string(input) + ": result sizes differ");
+  float worst = 0.0f;
+  for (std::size_t m = 0; m < posekit.size(); ++m) {
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        const float diff = std::abs(posekit[m][c][r] - naive[m][c][r]);
+        if (!(diff <= 1e-4f)) {
+          fail(std::string(input) + ": naive and posekit disagree at pose " +
+               std::to_string(m / jointCount) + ", joint " + std::to_string(m % jointCount) +
+               ", element [" + std::to_string(c) + "][" + std::to_string(r) + "]: posekit " +
+               std::to_string(posekit[m][c][r]) + ", naive " + std::to_string(naive[m][c][r]) +
+               " (tolerance 1e-4); the comparison would be meaningless");
+        }
+        worst = std::max(worst, diff);
+      }
+    }
+  }
+  std::fprintf(stderr, "fk_bench: %s: naive matches posekit, largest difference %.3g\n", input,
+               static_cast<double>(worst));
+}
+
+struct Input {
+  Skeleton skeleton;
+  NaiveRig naive;
+  std::vector<float> params;  // one pose, or poseCount poses back to back
+  int poseCount;
+};
+
+Input makeSinglePoseInput(const char* name, Skeleton skeleton, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<float> params = randomPose(skeleton, rng);
+  NaiveRig naive = bench::makeNaiveRig(skeleton);
+
+  FkBuffers buffers(skeleton);
+  computeForwardKinematics(skeleton, params, buffers);
+  std::vector<glm::mat4> naiveWorld(skeleton.jointCount());
+  bench::naiveForwardKinematics(naive, params, naiveWorld);
+  checkSame(name, buffers.world, naiveWorld, skeleton.jointCount());
+  return {std::move(skeleton), std::move(naive), std::move(params), 1};
+}
+
+const Input& humanPose() {
+  static const Input input = makeSinglePoseInput("HumanPose", loadHuman(), kSeed);
+  return input;
+}
+
+const Input& tree1000() {
+  static const Input input = makeSinglePoseInput("Tree1000", makeRandomTree(), kSeed + 2);
+  return input;
+}
+
+const Input& humanBatch() {
+  static const Input input = [] {
+    Skeleton skeleton = loadHuman();
+    std::mt19937 rng(kSeed + 3);
+    std::vector<float> params;
+    params.reserve(static_cast<std::size_t>(kBatchPoses) * skeleton.paramCount());
+    for (int k = 0; k < kBatchPoses; ++k) {
+      const std::vector<float> pose = randomPose(skeleton, rng);
+      params.insert(params.end(), pose.begin(), pose.end());
+    }
+    NaiveRig naive = bench::makeNaiveRig(skeleton);
+    const std::size_t total = static_cast<std::size_t>(kBatchPoses) * skeleton.jointCount();
+    std::vector<glm::mat4> world(total);
+    FkBuffers scratch(skeleton);
+    computeWorldTransformsBatch(skeleton, params, world, scratch);
+    std::vector<glm::mat4> naiveWorld(total);
+    bench::naiveForwardKinematicsBatch(naive, params, naiveWorld);
+    checkSame("HumanBatch", world, naiveWorld, skeleton.jointCount());
+    return Input{std::move(skeleton), std::move(naive), std::move(params), kBatchPoses};
+  }();
+  return input;
+}
+
+// ns_per_joint = CPU time / (iterations * joints): an inverted per-joint rate, so it is in seconds
+// and the console prints it with its unit ("12.3ns"); JSON output holds seconds. For the batch the
+// joints are pose-joints (poses * joints per iteration). Also reports what each row measured.
+void report(benchmark::State& state, const Input& input) {
+  const double jointsPerIteration =
+      static_cast<double>(input.skeleton.jointCount()) * input.poseCount;
+  state.counters["ns_per_joint"] = benchmark::Counter(
+      jointsPerIteration,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["joints"] = input.skeleton.jointCount();
+  state.counters["poses"] = input.poseCount;
+}
+
+// Both implementations get an opaque input (DoNotOptimize on the parameters) and have their
+// output forced to memory after every call (DoNotOptimize on the result plus ClobberMemory).
+void runPosekitSingle(benchmark::State& state, const Input& input) {
+  FkBuffers buffers(input.skeleton);
+  const std::span<const float> params(input.params);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(params.data());
+    computeForwardKinematics(input.skeleton, params, buffers);
+    benchmark::DoNotOptimize(buffers.world.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, input);
+}
+
+void runNaiveSingle(benchmark::State& state, const Input& input) {
+  std::vector<glm::mat4> world(input.skeleton.jointCount());
+  const std::span<const float> params(input.params);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(params.data());
+    bench::naiveForwardKinematics(input.naive, params, world);
+    benchmark::DoNotOptimize(world.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, input);
+}
+
+void BM_HumanPose_posekit(benchmark::State& state) { runPosekitSingle(state, humanPose()); }
+void BM_HumanPose_naive(benchmark::State& state) { runNaiveSingle(state, humanPose()); }
+void BM_Tree1000_posekit(benchmark::State& state) { runPosekitSingle(state, tree1000()); }
+void BM_Tree1000_naive(benchmark::State& state) { runNaiveSingle(state, tree1000()); }
+
+void BM_HumanBatch_posekit(benchmark::State& state) {
+  const Input& input = humanBatch();
+  FkBuffers scratch(input.skeleton);
+  std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
+  const std::span<const float> params(input.params);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(params.data());
+    computeWorldTransformsBatch(input.skeleton, params, world, scratch);
+    benchmark::DoNotOptimize(world.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, input);
+}
+
+void BM_HumanBatch_naive(benchmark::State& state) {
+  const Input& input = humanBatch();
+  std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
+  const std::span<const float> params(input.params);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(params.data());
+    bench::naiveForwardKinematicsBatch(input.naive, params, world);
+    benchmark::DoNotOptimize(world.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, input);
+}
+
+// Registered in pairs: posekit, then naive, for each input.
+BENCHMARK(BM_HumanPose_posekit);
+BENCHMARK(BM_HumanPose_naive);
+BENCHMARK(BM_Tree1000_posekit);
+BENCHMARK(BM_Tree1000_naive);
+BENCHMARK(BM_HumanBatch_posekit);
+BENCHMARK(BM_HumanBatch_naive);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,192 @@
+// render_bench: whole frames through OSMesa (llvmpipe) at 1280x720.
+//
+//   ClearOnly          bind the target, clear, glFinish: the floor every frame pays
+//   BareBoxes/N        N boxes in one instanced draw with the flat ID shader, no grid or
+//                      background: the "bare instanced-box program" the targets are set against
+//   Frame/Human        FK + draw list + upload + draw (background, grid, shaded boxes,
+//                      selection axes) + glFinish, for the human rig
+//   Frame/Crowd1000    the same for 1,000 humans in different poses (27,000 boxes, one draw)
+// Counters split a frame into its stages, in milliseconds: fk_ms, build_ms (instances on the
+// CPU), submit_ms (upload and draw calls), finish_ms (glFinish: llvmpipe rasterizes here).
+//
+//   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <glad/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "platform/osmesa_context.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/geometry/bounds.hpp"
+#include "posekit/io/rig_json.hpp"
+#include "render/box_renderer.hpp"
+#include "render/offscreen_target.hpp"
+
+namespace {
+
+using namespace posekit;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+constexpr int kCrowd = 1000;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// One GL context, renderer, target and rig for the whole run.
+struct Fixture {
+  platform::OsMesaContext context;
+  render::BoxRenderer renderer;
+  render::OffscreenTarget target{kWidth, kHeight, 0};
+  Skeleton skeleton;
+
+  static Skeleton loadHuman() {
+    const char* path = std::getenv("POSEKIT_HUMAN_RIG");
+    auto rig = io::loadRigFile(path ? path : POSEKIT_HUMAN_RIG_PATH);
+    if (!rig) {
+      std::fprintf(stderr, "render_bench: %s\n", rig.error().toString().c_str());
+      std::exit(1);
+    }
+    return std::move(rig).value();
+  }
+  Fixture() : skeleton(loadHuman()) {}
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+std::vector<float> randomPoses(const Skeleton& skeleton, int count) {
+  std::mt19937 rng(7);
+  std::vector<float> params(static_cast<std::size_t>(count) * skeleton.paramCount());
+  for (int k = 0; k < count; ++k) {
+    for (int p = 0; p < skeleton.paramCount(); ++p) {
+      const ParamLimit& limit = skeleton.paramLimit(p);
+      const float lo = std::isfinite(limit.min) ? limit.min : -0.5f;
+      const float hi = std::isfinite(limit.max) ? limit.max : 0.5f;
+      // Half the range around the default keeps the crowd standing, not tangled.
+      const float mid = limit.defaultValue;
+      params[static_cast<std::size_t>(k) * skeleton.paramCount() + p] =
+          std::uniform_real_distribution<float>(mid + 0.3f * (lo - mid), mid + 0.3f * (hi - mid))(rng);
+    }
+  }
+  return params;
+}
+
+void ClearOnly(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) {
+    f.target.bind();
+    glClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
+  }
+}
+
+void BareBoxes(benchmark::State& state) {
+  Fixture& f = fixture();
+  const int count = static_cast<int>(state.range(0));
+  // A square wall of boxes facing the camera, filling the view as the crowd does.
+  render::DrawList list;
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 at((i % side - side / 2) * 0.5f, (i / side - side / 2) * 0.5f, 0.0f);
+    list.boxes.add({glm::translate(glm::mat4(1.0f), at), glm::vec4(0.3f, 0.3f, 0.3f, 1.0f), glm::vec4(0.8f)});
+  }
+  render::OrbitCamera camera;
+  camera.target = glm::vec3(0.0f);
+  camera.frame(Bounds{glm::vec3(-0.25f * side, -0.25f * side, -0.2f), glm::vec3(0.25f * side, 0.25f * side, 0.2f)},
+               static_cast<float>(kWidth) / kHeight);
+  for (auto _ : state) {
+    f.target.bind();
+    f.renderer.drawIds(list, camera, kWidth, kHeight);
+    glFinish();
+  }
+  state.counters["boxes"] = static_cast<double>(count);
+}
+
+// A whole frame for `figures` posed humans, with the stages timed separately.
+void Frame(benchmark::State& state, int figures) {
+  Fixture& f = fixture();
+  const Skeleton& skeleton = f.skeleton;
+  const std::vector<float> poses = randomPoses(skeleton, figures);
+  std::vector<glm::mat4> world(static_cast<std::size_t>(figures) * skeleton.jointCount());
+  FkBuffers scratch(skeleton);
+  // Figures stand on a grid, a metre apart.
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(figures))));
+  std::vector<glm::mat4> placement(figures);
+  for (int k = 0; k < figures; ++k) {
+    placement[k] = glm::translate(glm::mat4(1.0f), glm::vec3((k % columns - columns / 2) * 1.0f, 0.0f,
+                                                             -(k / columns) * 1.0f));
+  }
+  render::SceneOptions options;
+  options.selected = options.axesJoint = skeleton.findJoint("elbow_l");
+  render::DrawList list;
+  render::OrbitCamera camera;
+  camera.applyPreset(render::CameraPreset::ThreeQuarter);
+  computeWorldTransformsBatch(skeleton, poses, world, scratch);
+  Bounds bounds = proxyBounds(skeleton, std::span(world).first(skeleton.jointCount()));
+  if (figures > 1) {
+    bounds.min = glm::vec3(-0.5f * columns - 0.5f, 0.0f, -1.0f * columns);
+    bounds.max = glm::vec3(0.5f * columns + 0.5f, 1.8f, 0.5f);
+  }
+  camera.frame(bounds, static_cast<float>(kWidth) / kHeight);
+  render::FrameSettings frame;
+  frame.width = kWidth;
+  frame.height = kHeight;
+
+  double fkMs = 0, buildMs = 0, submitMs = 0, finishMs = 0;
+  for (auto _ : state) {
+    auto t = Clock::now();
+    computeWorldTransformsBatch(skeleton, poses, world, scratch);
+    fkMs += millisecondsSince(t);
+
+    t = Clock::now();
+    list.clear();
+    for (int k = 0; k < figures; ++k) {
+      const auto figureWorld = std::span<const glm::mat4>(world).subspan(static_cast<std::size_t>(k) * skeleton.jointCount(),
+                                                                          skeleton.jointCount());
+      if (k == 0) render::addFigureToDrawList(skeleton, figureWorld, options, list);
+      else list.boxes.addFigure(skeleton, figureWorld, options, placement[k]);
+    }
+    buildMs += millisecondsSince(t);
+
+    t = Clock::now();
+    f.target.bind();
+    f.renderer.draw(list, camera, frame);
+    submitMs += millisecondsSince(t);
+
+    t = Clock::now();
+    glFinish();
+    finishMs += millisecondsSince(t);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fk_ms"] = fkMs / n;
+  state.counters["build_ms"] = buildMs / n;
+  state.counters["submit_ms"] = submitMs / n;
+  state.counters["finish_ms"] = finishMs / n;
+  state.counters["boxes"] = static_cast<double>(list.boxes.boxes().size());
+}
+
+void FrameHuman(benchmark::State& state) { Frame(state, 1); }
+void FrameCrowd(benchmark::State& state) { Frame(state, kCrowd); }
+
+}  // namespace
+
+BENCHMARK(ClearOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BareBoxes)->Arg(20)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(FrameHuman)->Name("Frame/Human")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(FrameCrowd)->Name("Frame/Crowd1000")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

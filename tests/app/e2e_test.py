@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""End-to-end: the real posekit window under Xvfb, driven by --script.
+
+It raises the left arm and bends the elbow in the app, takes screenshots from the window's own
+framebuffer and an ID pass of its viewport, saves the pose, and quits. Then `posekit render`
+draws the same pose headless through OSMesa with the same camera, and the two ID passes must
+agree: the posed arm is where the offscreen renderer puts it.
+
+usage: e2e_test.py POSEKIT RIG
+Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb cannot run here.
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from png import pick_ids, read_png  # noqa: E402
+
+CAMERA = "35,15,4.5"
+
+
+def fail(message):
+    print(f"e2e: FAIL: {message}")
+    sys.exit(1)
+
+
+def centroid(ids, target):
+    xs = ys = n = 0
+    for y, row in enumerate(ids):
+        for x, value in enumerate(row):
+            if value == target:
+                xs, ys, n = xs + x, ys + y, n + 1
+    return (xs / n, ys / n, n) if n else (None, None, 0)
+
+
+def main():
+    posekit, rig = sys.argv[1], sys.argv[2]
+    if shutil.which("xvfb-run") is None:
+        print("e2e: SKIP: xvfb-run is not installed (scripts/setup installs xvfb)")
+        return 77
+    work = tempfile.mkdtemp(prefix="posekit_e2e_")
+    script = os.path.join(work, "pose-arm.txt")
+    with open(script, "w") as f:
+        f.write(f"""# raise the left arm, bend the elbow, look from three-quarter
+wait 2
+open {rig}
+select upper_arm_l
+set upper_arm_l.rz 60
+set elbow_l.angle 45
+camera {CAMERA}
+wait 2
+screenshot {work}/window.png
+screenshot-viewport {work}/viewport.png
+id-pass {work}/app_ids.png
+save-pose {work}/pose.json
+quit
+""")
+    env = dict(os.environ, POSEKIT_CONFIG_DIR=os.path.join(work, "config"))
+    # Under AddressSanitizer, Mesa's GLX driver (loaded and unloaded with dlopen) leaks a few
+    # bytes that LeakSanitizer can no longer attribute; our own code's leaks are checked by the
+    # unit tests, so the window process runs without leak detection.
+    env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", posekit, "--script", script],
+                         env=env, capture_output=True, text=True, timeout=300)
+    if "Xvfb failed" in run.stderr or "xvfb-run: error" in run.stderr:
+        print(f"e2e: SKIP: Xvfb cannot run here:\n{run.stderr}")
+        return 77
+    if run.returncode != 0:
+        fail(f"posekit --script exited {run.returncode}\n{run.stdout}\n{run.stderr}")
+
+    with open(os.path.join(work, "pose.json")) as f:
+        pose = json.load(f)
+    if pose["values"]["upper_arm_l"]["rz"] != 60 or pose["values"]["elbow_l"]["angle"] != 45:
+        fail(f"the saved pose does not hold the scripted values: {pose['values']['upper_arm_l']}, {pose['values']['elbow_l']}")
+
+    window_w, window_h, _ = read_png(os.path.join(work, "window.png"))
+    width, height, shaded = read_png(os.path.join(work, "viewport.png"))
+    if not (0 < width < window_w and 0 < height < window_h):
+        fail(f"viewport {width}x{height} should sit inside the window {window_w}x{window_h}")
+
+    # The same pose and camera through OSMesa, as an ID pass of the viewport's size.
+    cli_ids_path = os.path.join(work, "cli_ids.png")
+    render = subprocess.run([posekit, "render", rig, "--pose", os.path.join(work, "pose.json"), "--camera", CAMERA,
+                             "--size", f"{width}x{height}", "--ids", "--out", cli_ids_path],
+                            capture_output=True, text=True, timeout=120)
+    if render.returncode != 0:
+        fail(f"posekit render exited {render.returncode}: {render.stderr}")
+
+    fk = json.loads(subprocess.run([posekit, "fk", rig], capture_output=True, text=True, check=True).stdout)
+    arm_id = [j["name"] for j in fk["joints"]].index("upper_arm_l") + 1
+
+    aw, ah, app_ids = pick_ids(os.path.join(work, "app_ids.png"))
+    cw, ch, cli_ids = pick_ids(cli_ids_path)
+    if (aw, ah) != (cw, ch):
+        fail(f"ID pass sizes differ: app {aw}x{ah}, offscreen {cw}x{ch}")
+    same = sum(a == c for ra, rc in zip(app_ids, cli_ids) for a, c in zip(ra, rc))
+    share = same / (aw * ah)
+    # Both are exact ID passes of one scene; only rasterization of edge pixels may differ.
+    if share < 0.995:
+        fail(f"only {share:.2%} of ID-pass pixels agree between the window and the offscreen render (want 99.5%)")
+
+    ax, ay, an = centroid(app_ids, arm_id)
+    cx, cy, cn = centroid(cli_ids, arm_id)
+    if an < 50 or cn < 50:
+        fail(f"the left upper arm covers too few pixels to judge: app {an}, offscreen {cn}")
+    if abs(ax - cx) > 1.0 or abs(ay - cy) > 1.0:
+        fail(f"the left upper arm is at ({ax:.1f}, {ay:.1f}) in the window but ({cx:.1f}, {cy:.1f}) offscreen")
+
+    # In the shaded screenshot the selected arm is drawn in the selection colour (orange).
+    r, g, b = shaded[int(ay)][4 * int(ax):4 * int(ax) + 3]
+    if not (r > 1.5 * b and r > g):
+        fail(f"the selected arm's pixel at ({int(ax)}, {int(ay)}) is {r, g, b}, not the orange selection colour")
+
+    print(f"e2e: ok: {share:.2%} of ID pixels agree; upper_arm_l at ({ax:.1f}, {ay:.1f}) in both "
+          f"({an} px); window {window_w}x{window_h}, viewport {width}x{height}")
+    shutil.rmtree(work)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,25 @@
+# posekit_render_gl_tests: the OpenGL image tests, headless through OSMesa (Mesa's llvmpipe).
+# Included from tests/CMakeLists.txt (after doctest.cmake), so CMAKE_CURRENT_SOURCE_DIR is tests/.
+#   golden images:   tests/golden/<case>.png, changed only by scripts/update-goldens
+#   failure images:  <build>/tests/render_output/<case>.actual.png and <case>.diff.png
+if(POSEKIT_BUILD_GL_TESTS)
+  file(GLOB POSEKIT_RENDER_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_gl_test.cpp)
+  add_executable(posekit_render_gl_tests
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/doctest_main.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/image_compare.cpp
+    ${POSEKIT_RENDER_GL_TEST_SOURCES})
+  target_include_directories(posekit_render_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(posekit_render_gl_tests PRIVATE
+    posekit_offscreen posekit_cli posekit_io doctest::doctest posekit_warnings)
+  target_compile_definitions(posekit_render_gl_tests PRIVATE
+    POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    POSEKIT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    POSEKIT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
+  # Mesa's OSMesa keeps each context's framebuffer record (allocated in OSMesaMakeCurrent) after
+  # OSMesaDestroyContext, 480 bytes per context; LeakSanitizer (the asan preset) would fail every
+  # case for it. Suppress leaks inside libOSMesa only; ours are still reported.
+  set(POSEKIT_OSMESA_LSAN_SUPPRESSIONS ${CMAKE_CURRENT_BINARY_DIR}/osmesa_lsan.supp)
+  file(WRITE ${POSEKIT_OSMESA_LSAN_SUPPRESSIONS} "leak:libOSMesa.so\n")
+  doctest_discover_tests(posekit_render_gl_tests
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${POSEKIT_OSMESA_LSAN_SUPPRESSIONS}")
+endif()
