@@ -25,6 +25,11 @@ foreach(asset rigs/human.json rigs/robot_arm.json poses/t-pose.json poses/a-pose
   set_tests_properties("smoke: validate assets/${asset}" PROPERTIES PASS_REGULAR_EXPRESSION "^ok: ")
 endforeach()
 
+add_test(NAME "smoke: validate refuses tests/data/truncated.json with exit 1"
+         COMMAND sh -c "\"$0\" validate \"$1\"; test $? -eq 1" ${POSEKIT_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.json)
+set_tests_properties("smoke: validate refuses tests/data/truncated.json with exit 1" PROPERTIES
+  PASS_REGULAR_EXPRESSION "truncated.json:[0-9]+:[0-9]+: invalid JSON")
+
 # posekit fk against an independent FK written in Python (double precision, quaternions,
 # recursion): the bundled rigs and poses to 1e-5, and random rigs of up to 40 joints to 1e-4.
 set(FK_CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/fk_check.py --posekit ${POSEKIT_EXE})

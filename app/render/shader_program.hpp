@@ -2,6 +2,7 @@
 // A linked GLSL program built from embedded sources. Compile and link errors throw
 // std::runtime_error with the shader file and line: "box.frag:12:3: error: ...".
 
+#include <string>
 #include <string_view>
 
 namespace posekit::render {

@@ -118,6 +118,7 @@ int runApp(const AppOptions& options) {
   // POSEKIT_REPORT_FRAMES=1 prints frame-time statistics at exit (bench/app_bench.sh uses it).
   const bool reportFrames = std::getenv("POSEKIT_REPORT_FRAMES") != nullptr;
   std::vector<double> frameTimes;
+  bool imguiLight = false;  // ImGui starts dark
 
   const script::Host host{
       [&](const std::string& path) -> std::optional<std::string> {
@@ -159,6 +160,11 @@ int runApp(const AppOptions& options) {
       requestQuit(state);
     }
 
+    if (state.lightTheme != imguiLight) {  // the panels follow the viewport's theme
+      imguiLight = state.lightTheme;
+      if (imguiLight) ImGui::StyleColorsLight();
+      else ImGui::StyleColorsDark();
+    }
     window.beginFrame();
     const float scale = window.contentScale();
     const float ratio = window.pixelRatio();
@@ -172,6 +178,7 @@ int runApp(const AppOptions& options) {
       frameAll(state);
     }
 
+    state.hovered.reset();  // set again below by the viewport or a panel row under the mouse
     handleViewportInput(state, drag, ratio);
     drawMainMenu(state, dialog);
     drawHierarchyPanel(state, layout);

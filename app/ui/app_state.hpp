@@ -38,7 +38,8 @@ struct AppState {
   std::optional<JointIndex> hovered;
   ViewportRect viewport;
   std::array<char, 128> hierarchyFilter{};  // the hierarchy panel's name filter
-  std::optional<JointIndex> channelBoxOpened;  // the selection whose pose-panel group was last opened
+  std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
+  std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
 
   editor::Settings settings;
   std::filesystem::path settingsPath;

@@ -23,10 +23,13 @@ void drawNode(AppState& state, JointIndex joint, const ImGuiTextFilter& filter) 
   if (skeleton.children(joint).empty()) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
   if (state.editor.selected() == joint) flags |= ImGuiTreeNodeFlags_Selected;
   if (filter.IsActive()) ImGui::SetNextItemOpen(true);
-  // The selection follows viewport clicks: open the path to it and scroll it into view.
-  if (state.editor.selected() == joint && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
   const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(joint)), flags, "%s",
                                       desc.name.c_str());
+  // The selection follows viewport clicks: a newly selected joint scrolls into view once.
+  if (state.editor.selected() == joint && state.hierarchyScrolledTo != joint) {
+    ImGui::SetScrollHereY();
+    state.hierarchyScrolledTo = joint;
+  }
   if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) state.editor.select(joint);
   if (ImGui::IsItemHovered()) {
     state.hovered = joint;

@@ -13,8 +13,8 @@ void handleViewportInput(AppState& state, ViewportDrag& drag, float pixelRatio) 
   const ViewportRect& vp = state.viewport;
   const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse;
 
-  // Hover: the box under the cursor, when no drag is under way.
-  if (overViewport && !drag.active) {
+  // Hover: the box under the cursor, unless the camera is being dragged.
+  if (overViewport && !(drag.active && drag.moved)) {
     const Ray ray = state.camera.rayThroughPixel(mx - vp.x, my - vp.y, static_cast<float>(vp.width), static_cast<float>(vp.height));
     const auto hit = pickJoint(state.editor.skeleton(), state.fk.world, ray);
     state.hovered = hit ? std::optional(hit->joint) : std::nullopt;

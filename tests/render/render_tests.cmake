@@ -15,11 +15,6 @@ if(POSEKIT_BUILD_GL_TESTS)
     POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POSEKIT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     POSEKIT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
-  # Mesa's OSMesa keeps each context's framebuffer record (allocated in OSMesaMakeCurrent) after
-  # OSMesaDestroyContext, 480 bytes per context; LeakSanitizer (the asan preset) would fail every
-  # case for it. Suppress leaks inside libOSMesa only; ours are still reported.
-  set(POSEKIT_OSMESA_LSAN_SUPPRESSIONS ${CMAKE_CURRENT_BINARY_DIR}/osmesa_lsan.supp)
-  file(WRITE ${POSEKIT_OSMESA_LSAN_SUPPRESSIONS} "leak:libOSMesa.so\n")
-  doctest_discover_tests(posekit_render_gl_tests
-    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${POSEKIT_OSMESA_LSAN_SUPPRESSIONS}")
+  # Under the asan preset, LSAN_OPTIONS points at tests/lsan.supp (OSMesa's own leaks).
+  doctest_discover_tests(posekit_render_gl_tests)
 endif()
