@@ -1,6 +1,7 @@
 // posekit: `posekit COMMAND ...` runs a headless tool; anything else opens the posing window,
 // `posekit [RIG] [--pose POSE] [--script FILE]`, on the bundled human figure by default.
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string_view>
@@ -14,7 +15,7 @@ namespace {
 constexpr std::string_view kAppUsage = "usage: posekit [RIG] [--pose POSE] [--script FILE]   (the posing window)\n";
 
 bool isCommand(std::string_view arg) {
-  return arg == "fk" || arg == "validate" || arg == "render" || arg == "help" || arg == "--help" || arg == "-h" ||
+  return arg == "fk" || arg == "validate" || arg == "render" || arg == "sample" || arg == "help" || arg == "--help" || arg == "-h" ||
          arg == "--version";
 }
 
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
     return posekit::ui::runApp(options);
   } catch (const std::exception& e) {
     std::cerr << "posekit: " << e.what() << '\n';
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+      std::cerr << "posekit: there is no display; run the window under Xvfb (xvfb-run -a posekit), "
+                   "or use the headless commands (posekit --help)\n";
+    }
     return posekit::cli::kExitBadFile;
   }
 }

@@ -11,6 +11,12 @@ target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchm
 target_compile_definitions(fk_bench PRIVATE
   POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
 
+# bench/anim_bench: sampling a keyed human clip, alone and with FK, in playback and random order.
+add_executable(anim_bench anim_bench.cpp)
+target_link_libraries(anim_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+target_compile_definitions(anim_bench PRIVATE
+  POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+
 # bench/render_bench: whole frames through OSMesa, beside a clear-only frame and bare instanced boxes.
 if(POSEKIT_BUILD_APP)
   add_executable(render_bench render_bench.cpp)

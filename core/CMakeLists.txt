@@ -10,6 +10,8 @@ add_library(posekit_core
   src/pose/pose.cpp
   src/pose/mirror.cpp
   src/fk/forward_kinematics.cpp
+  src/animation/curve.cpp
+  src/animation/clip.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
 )
@@ -24,6 +26,7 @@ add_library(posekit_io
   src/io/json_support.cpp
   src/io/rig_json.cpp
   src/io/pose_json.cpp
+  src/io/anim_json.cpp
   src/io/world_json.cpp
   src/io/file_format.cpp
 )

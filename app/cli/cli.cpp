@@ -23,16 +23,21 @@ namespace posekit::cli {
 namespace {
 
 constexpr std::string_view kMainUsage =
-    "usage: posekit <command> [options]\n"
+    "usage: posekit [RIG] [--pose POSE] [--script FILE]   open the posing window (default: the human)\n"
+    "       posekit <command> [options]\n"
     "\n"
     "commands:\n"
-    "  fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]   print world transforms as JSON\n"
+    "  fk RIG [--pose POSE | --anim ANIM (--frame N | --time S)] [--set JOINT.DOF=VALUE ...]\n"
+    "                                                    print world transforms as JSON\n"
+    "  sample RIG --anim ANIM (--frame N | --time S) --out POSE.json\n"
+    "                                                    write the pose an animation has at a frame\n"
     "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
-constexpr std::string_view kFkUsage = "usage: posekit fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]\n";
+constexpr std::string_view kFkUsage =
+    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n";
 constexpr std::string_view kFkHelp =
     "\n"
     "Prints every joint's world transform, in skeleton order (parents before children), as\n"
@@ -40,6 +45,8 @@ constexpr std::string_view kFkHelp =
     "\n"
     "  RIG                    a posekit-rig file\n"
     "  --pose POSE            a posekit-pose file (default: every DOF at its default)\n"
+    "  --anim ANIM            a posekit-anim file, sampled at --frame N (fractional allowed) or\n"
+    "                         --time SECONDS (frame = seconds x fps)\n"
     "  --set JOINT.DOF=VALUE  set one DOF, in degrees or metres; applied after --pose, may repeat.\n"
     "                         The joint name may contain dots: the DOF follows the last one.\n"
     "Values outside a DOF's limits are clamped, with a warning.\n";
@@ -69,6 +76,44 @@ int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostrea
   FkBuffers buffers(figure->skeleton);
   computeForwardKinematics(figure->skeleton, figure->pose, buffers);
   out << io::writeWorldTransforms(figure->skeleton, buffers.world);
+  return kExitOk;
+}
+
+constexpr std::string_view kSampleUsage =
+    "usage: posekit sample RIG --anim ANIM (--frame N | --time SECONDS) --out POSE.json [--set JOINT.DOF=VALUE ...]\n";
+constexpr std::string_view kSampleHelp =
+    "\n"
+    "Writes the pose a posekit-anim file has at one frame as a posekit-pose file (degrees, metres).\n";
+
+int runSample(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  FigureArgs figureArgs;
+  std::optional<std::string> outPath;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (isHelp(arg)) {
+      out << kSampleUsage << kSampleHelp;
+      return kExitOk;
+    }
+    if (figureArgs.take(args, i, kSampleUsage)) continue;
+    if (arg == "--out") {
+      if (i + 1 == args.size()) throw UsageError{"--out needs a value", kSampleUsage};
+      outPath = std::string(args[++i]);
+    } else if (arg.starts_with("--")) {
+      throw UsageError{"unknown option " + std::string(arg), kSampleUsage};
+    } else if (figureArgs.rigPath) {
+      throw UsageError{"unexpected argument " + std::string(arg), kSampleUsage};
+    } else {
+      figureArgs.rigPath = std::string(arg);
+    }
+  }
+  if (!figureArgs.animPath) throw UsageError{"missing --anim ANIM", kSampleUsage};
+  if (!outPath) throw UsageError{"missing --out POSE.json", kSampleUsage};
+  const auto figure = loadFigure(figureArgs, kSampleUsage, err);
+  if (!figure) return kExitBadFile;
+  if (const auto error = io::savePoseFile(*outPath, figure->skeleton, figure->pose)) {
+    err << *error << '\n';
+    return kExitBadFile;
+  }
   return kExitOk;
 }
 
@@ -160,6 +205,7 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
     if (command == "fk") return runFk(rest, out, err);
     if (command == "validate") return runValidate(rest, out, err);
     if (command == "render") return runRender(rest, out, err);
+    if (command == "sample") return runSample(rest, out, err);
     throw UsageError{"unknown command " + std::string(command), kMainUsage};
   } catch (const UsageError& e) {
     err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -25,39 +26,64 @@ std::optional<SetArg> parseSet(std::string_view text) {
   const std::string_view number = text.substr(equals + 1);
   const std::size_t dot = target.rfind('.');
   if (dot == std::string_view::npos || dot == 0 || dot + 1 == target.size()) return std::nullopt;
-  SetArg set{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), 0.0};
-  const std::string_view digits = number.starts_with('+') ? number.substr(1) : number;  // from_chars takes no '+'
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), set.value);
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) return std::nullopt;
-  if (!std::isfinite(set.value) || std::abs(set.value) > 3.0e38) return std::nullopt;  // nan, inf, beyond float
-  return set;
+  const auto value = parseNumber(number);
+  if (!value) return std::nullopt;
+  return SetArg{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), *value};
 }
 
 }  // namespace
 
 bool isHelp(std::string_view arg) { return arg == "--help" || arg == "-h"; }
 
+std::optional<double> parseNumber(std::string_view text) {
+  if (text.starts_with('+')) text.remove_prefix(1);  // from_chars takes no '+'
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  if (!std::isfinite(value) || std::abs(value) > 3.0e38) return std::nullopt;  // nan, inf, beyond float
+  return value;
+}
+
 bool FigureArgs::take(std::span<const std::string_view> args, std::size_t& i, std::string_view usage) {
   const std::string_view arg = args[i];
-  if (arg != "--pose" && arg != "--set") return false;
+  if (arg != "--pose" && arg != "--set" && arg != "--anim" && arg != "--frame" && arg != "--time") return false;
   if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", usage};
-  if (arg == "--pose") posePath = std::string(args[++i]);
-  else sets.push_back(args[++i]);
+  const std::string_view value = args[++i];
+  if (arg == "--pose") posePath = std::string(value);
+  else if (arg == "--anim") animPath = std::string(value);
+  else if (arg == "--set") sets.push_back(value);
+  else {
+    const auto number = parseNumber(value);
+    if (!number) throw UsageError{std::string(arg) + " " + std::string(value) + ": expected a number", usage};
+    (arg == "--frame" ? frame : time) = *number;
+  }
   return true;
+}
+
+void Figure::sampleAt(double at) {
+  if (animation) {
+    sampleAnimation(skeleton, *animation, at, pose.params);
+    clampToLimits(skeleton, pose);  // Bezier handles and slerps may leave the limits
+  }
+  for (const auto& [param, value] : overrides) pose.params[param] = value;
 }
 
 void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
   for (const std::string& w : warnings) err << "warning: " << w << '\n';
 }
 
-std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err) {
+std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err, bool needFrame) {
   if (!args.rigPath) throw UsageError{"missing RIG", usage};
+  if (args.posePath && args.animPath) throw UsageError{"--pose and --anim cannot be combined", usage};
+  if (args.frame && args.time) throw UsageError{"--frame and --time cannot be combined", usage};
+  if ((args.frame || args.time) && !args.animPath) throw UsageError{"--frame and --time need --anim", usage};
+  if (args.animPath && needFrame && !args.frame && !args.time) throw UsageError{"--anim needs --frame N or --time SECONDS", usage};
   auto rig = io::loadRigFile(*args.rigPath);
   if (!rig) {
     err << rig.error().toString() << '\n';
     return std::nullopt;
   }
-  Figure figure{std::move(rig).value(), {}};
+  Figure figure{std::move(rig).value(), {}, std::nullopt, {}};
   const Skeleton& skeleton = figure.skeleton;
   figure.pose = defaultPose(skeleton);
   if (args.posePath) {
@@ -68,6 +94,15 @@ std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage,
     }
     printWarnings(loaded.warnings(), err);
     figure.pose = std::move(loaded).value();
+  }
+  if (args.animPath) {
+    auto loaded = io::loadAnimationFile(*args.animPath, skeleton);
+    if (!loaded) {
+      err << loaded.error().toString() << '\n';
+      return std::nullopt;
+    }
+    printWarnings(loaded.warnings(), err);
+    figure.animation = std::move(loaded).value();
   }
   for (std::string_view text : args.sets) {
     const std::string context = "--set " + std::string(text) + ": ";
@@ -81,11 +116,16 @@ std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage,
     const ParamKind kind = desc.paramKind(*param - desc.firstParam);
     const float value = io::paramFromFileUnits(kind, set->value);
     const ParamLimit& limit = skeleton.paramLimit(*param);
-    float& slot = figure.pose.params[*param];
-    slot = std::clamp(value, limit.min, limit.max);
-    if (slot != value) {
-      err << "warning: " << context << "outside the limits, clamped to " << io::paramToFileUnits(kind, slot) << '\n';
+    const float clamped = std::clamp(value, limit.min, limit.max);
+    if (clamped != value) {
+      err << "warning: " << context << "outside the limits, clamped to " << io::paramToFileUnits(kind, clamped) << '\n';
     }
+    figure.overrides.emplace_back(*param, clamped);
+  }
+  if (figure.animation && (args.frame || args.time)) {
+    figure.sampleAt(args.frame ? *args.frame : figure.animation->frameAtTime(*args.time));
+  } else {
+    for (const auto& [param, value] : figure.overrides) figure.pose.params[param] = value;
   }
   return figure;
 }

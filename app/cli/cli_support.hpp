@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "posekit/animation/clip.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
@@ -21,25 +22,36 @@ struct UsageError {
 
 bool isHelp(std::string_view arg);
 
-// The figure a command works on: RIG, --pose POSE and --set JOINT.DOF=VALUE arguments.
+// The figure a command works on: RIG, then --pose POSE or --anim ANIM with --frame N or
+// --time SECONDS, then --set JOINT.DOF=VALUE overrides.
 struct FigureArgs {
   std::optional<std::string> rigPath;
   std::optional<std::string> posePath;
+  std::optional<std::string> animPath;
+  std::optional<double> frame;
+  std::optional<double> time;
   std::vector<std::string_view> sets;
 
-  // Takes args[i] (and its value) if it is --pose or --set, advancing i. Throws UsageError on a
-  // missing value.
+  // Takes args[i] (and its value) if it is --pose, --anim, --frame, --time or --set, advancing i.
+  // Throws UsageError on a missing or malformed value.
   bool take(std::span<const std::string_view> args, std::size_t& i, std::string_view usage);
 };
 
 struct Figure {
   Skeleton skeleton;
-  Pose pose;
+  Pose pose;                              // the pose file, or the animation at --frame/--time
+  std::optional<Animation> animation;     // with --anim
+  std::vector<std::pair<int, float>> overrides;  // --set: parameter, clamped value
+
+  // Writes the animation at `frame` into `pose`, then the --set overrides.
+  void sampleAt(double frame);
 };
 
-// Loads the rig and pose and applies the --set values (clamped, with warnings on `err`).
-// Bad files: prints the error and returns nullopt (exit 1). Bad --set: throws UsageError.
-std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err);
+// Loads the rig, the pose or animation, and the --set values (clamped, with warnings on `err`).
+// With --anim, `needFrame` asks for --frame or --time (commands that sample one frame).
+// Bad files: prints the error and returns nullopt (exit 1). Bad arguments: throws UsageError.
+std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err,
+                                 bool needFrame = true);
 
 void printWarnings(const std::vector<std::string>& warnings, std::ostream& err);
 
@@ -49,6 +61,9 @@ std::optional<std::pair<int, int>> parseSize(std::string_view text);
 }  // namespace posekit::cli
 
 namespace posekit::cli {
+
+// Parses a finite number (a leading '+' allowed).
+std::optional<double> parseNumber(std::string_view text);
 
 // `posekit render ...` (render_command.cpp).
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

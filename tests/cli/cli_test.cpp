@@ -13,6 +13,8 @@
 #include <vector>
 
 #include <doctest/doctest.h>
+
+#include "support/cli_run.hpp"
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -30,25 +32,15 @@ const std::string kRobotArmRig = std::string(POSEKIT_SOURCE_DIR) + "/assets/rigs
 const std::string kPoses = std::string(POSEKIT_SOURCE_DIR) + "/assets/poses/";
 const std::string kData = std::string(POSEKIT_TEST_DATA_DIR) + "/";
 
-constexpr const char* kFkUsage = "usage: posekit fk RIG [--pose POSE] [--set JOINT.DOF=VALUE ...]\n";
+constexpr const char* kFkUsage =
+    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n";
 constexpr const char* kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
-constexpr const char* kMainUsageLine = "usage: posekit <command> [options]\n";
+constexpr const char* kMainUsageLine =
+    "usage: posekit [RIG] [--pose POSE] [--script FILE]   open the posing window (default: the human)\n";
 
-struct Run {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using Run = test::CliRun;
 
-Run run(const std::vector<std::string>& args) {
-  const std::vector<std::string_view> views(args.begin(), args.end());
-  std::ostringstream out, err;
-  Run result;
-  result.code = cli::run(views, out, err);
-  result.out = out.str();
-  result.err = err.str();
-  return result;
-}
+Run run(const std::vector<std::string>& args) { return test::runCli(args); }
 
 json readJson(const std::string& path) {
   std::ifstream in(path);

@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/cli_run.hpp"
+
 #include "cli/cli.hpp"
 #include "platform/offscreen_renderer.hpp"
 #include "render/image.hpp"
@@ -22,21 +24,9 @@ namespace {
 
 const std::string kHumanRig = std::string(POSEKIT_SOURCE_DIR) + "/assets/rigs/human.json";
 
-struct Run {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using Run = test::CliRun;
 
-Run run(const std::vector<std::string>& args) {
-  const std::vector<std::string_view> views(args.begin(), args.end());
-  std::ostringstream out, err;
-  Run result;
-  result.code = cli::run(views, out, err);
-  result.out = out.str();
-  result.err = err.str();
-  return result;
-}
+Run run(const std::vector<std::string>& args) { return test::runCli(args); }
 
 // A fresh path in the test output folder (an old file of that name is removed first).
 std::string outputFile(const std::string& name) {

@@ -273,6 +273,28 @@ glm::vec3 Cursor::vec3() const {
 
 void Cursor::fail(const std::string& message) const { throw FieldError{path_, message}; }
 
+void expectHeader(const Cursor& root, std::string_view format) {
+  if (!root.json().is_object()) root.fail("expected an object, found " + describeType(root.json()));
+  const Cursor formatField = root.field("format");
+  if (formatField.string() != format) {
+    formatField.fail("expected \"" + std::string(format) + "\", found \"" + formatField.string() + "\"");
+  }
+  const Cursor version = root.field("version");
+  if (version.integer() != 1) {
+    version.fail("unsupported version " + std::to_string(version.integer()) + "; this posekit reads version 1");
+  }
+}
+
+std::optional<std::string> otherRigWarning(const Cursor& root, const std::string& rigName, std::string_view what,
+                                           std::string_view text, std::string_view displayName) {
+  const auto rig = root.optionalField("rig");
+  if (!rig || rig->string() == rigName) return std::nullopt;
+  return toLoadError(FieldError{rig->path(), std::string(what) + " is for rig \"" + rig->string() + "\", applied to rig \"" +
+                                                 rigName + "\""},
+                     text, displayName)
+      .toString();
+}
+
 LoadResult<Json> parseJson(std::string_view text, std::string_view displayName) {
   try {
     return Json::parse(text.begin(), text.end());

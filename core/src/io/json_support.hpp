@@ -59,6 +59,15 @@ class Cursor {
   std::vector<PathStep> path_;
 };
 
+// Checks a posekit document's header: an object whose "format" is `format` and whose "version" is
+// 1. Checked before the field list, so a rig given where a pose is expected says what it is.
+void expectHeader(const Cursor& root, std::string_view format);
+
+// The warning for a document whose "rig" names another rig than `rigName`, if it does.
+// `what` is "pose" or "animation".
+std::optional<std::string> otherRigWarning(const Cursor& root, const std::string& rigName, std::string_view what,
+                                           std::string_view text, std::string_view displayName);
+
 // Parses `text` or returns the parser's error with its line and column.
 LoadResult<Json> parseJson(std::string_view text, std::string_view displayName);
 

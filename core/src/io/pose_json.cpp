@@ -39,21 +39,10 @@ LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, c
   std::vector<std::string> warnings;
   try {
     const Cursor root(parsed.value());
+    detail::expectHeader(root, "posekit-pose");
     root.expectObject({"format", "version", "rig", "values", "comment"});
-    const Cursor format = root.field("format");
-    if (format.string() != "posekit-pose") {
-      format.fail("expected \"posekit-pose\", found \"" + format.string() + "\"");
-    }
-    const Cursor version = root.field("version");
-    if (version.integer() != 1) {
-      version.fail("unsupported version " + std::to_string(version.integer()) + "; this posekit reads version 1");
-    }
-    if (const auto rig = root.optionalField("rig")) {
-      if (rig->string() != skeleton.name()) {
-        warnings.push_back(detail::toLoadError(FieldError{rig->path(), "pose is for rig \"" + rig->string() +
-                                                          "\", applied to rig \"" + skeleton.name() + "\""},
-                                               text, displayName).toString());
-      }
+    if (auto warning = detail::otherRigWarning(root, skeleton.name(), "pose", text, displayName)) {
+      warnings.push_back(std::move(*warning));
     }
     const Cursor values = root.field("values");
     if (!values.json().is_object()) values.fail("expected an object, found " + detail::describeType(values.json()));

@@ -198,15 +198,8 @@ LoadResult<Skeleton> readRig(std::string_view text, std::string_view displayName
   const Json& json = parsed.value();
   try {
     const Cursor root(json);
+    detail::expectHeader(root, "posekit-rig");
     root.expectObject({"format", "version", "name", "units", "up", "joints", "comment"});
-    const Cursor format = root.field("format");
-    if (format.string() != "posekit-rig") {
-      format.fail("expected \"posekit-rig\", found \"" + format.string() + "\"");
-    }
-    const Cursor version = root.field("version");
-    if (version.integer() != 1) {
-      version.fail("unsupported version " + std::to_string(version.integer()) + "; this posekit reads version 1");
-    }
     std::string name;
     if (const auto c = root.optionalField("name")) name = c->string();
     const Units units = readUnits(root);

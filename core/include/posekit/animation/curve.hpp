@@ -1,0 +1,101 @@
+#pragma once
+// An animation curve: one DOF's value over frames, as keys with an interpolation per segment.
+//
+// A key's `interp` shapes the segment that follows it (the last key's is kept but unused):
+//   Step    holds the key's value until the next key.
+//   Linear  a straight line to the next key.
+//   Cubic   Hermite with automatic tangents that never overshoot (monotone, as PCHIP /
+//           Fritsch-Carlson with Brodlie's weights): a key that is a local minimum or maximum, and
+//           the first and last keys, get slope 0; a key between a rise and a rise gets the weighted
+//           harmonic mean of the two neighbouring slopes. The curve stays within its two keys.
+//   Bezier  the 2D cubic Bezier P0 = (f0, v0), P1 = P0 + out0, P2 = (f1, v1) + in1, P3 = (f1, v1),
+//           evaluated by solving x(t) = frame for t, then y(t). Handle frame offsets are clamped
+//           to the segment (out.frame in [0, f1 - f0], in.frame in [-(f1 - f0), 0]) so x(t) is
+//           monotone. Zero handles (the default) give a straight line.
+// The tangents come from the neighbouring keys whatever their segments' interpolation.
+//
+// Frames are doubles (fractional allowed); values are radians or metres, like a Pose.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace posekit {
+
+enum class Interpolation : std::uint8_t { Step, Linear, Cubic, Bezier };
+
+inline constexpr std::array<Interpolation, 4> kAllInterpolations = {
+    Interpolation::Step, Interpolation::Linear, Interpolation::Cubic, Interpolation::Bezier};
+
+// "step", "linear", "cubic", "bezier"; parse returns nullopt for anything else.
+std::string_view toString(Interpolation interp);
+std::optional<Interpolation> parseInterpolation(std::string_view text);
+
+// Outside its first and last keys a curve either holds the end value, or repeats the key range
+// (frame f outside [first, last] reads the curve at first + ((f - first) mod (last - first))).
+enum class Extrapolation : std::uint8_t { Hold, Cycle };
+
+inline constexpr std::array<Extrapolation, 2> kAllExtrapolations = {Extrapolation::Hold,
+                                                                    Extrapolation::Cycle};
+
+std::string_view toString(Extrapolation extrapolation);  // "hold", "cycle"
+std::optional<Extrapolation> parseExtrapolation(std::string_view text);
+
+// A Bezier handle as an offset from its key: frames and value units (radians or metres).
+struct Handle {
+  double frame = 0.0;
+  float value = 0.0f;
+  bool operator==(const Handle&) const = default;
+};
+
+struct Key {
+  double frame = 0.0;
+  float value = 0.0f;
+  Interpolation interp = Interpolation::Linear;  // of the segment from this key to the next
+  Handle in;   // Bezier: the incoming handle, used when the segment before this key is Bezier
+  Handle out;  // Bezier: the outgoing handle, used when this key's own segment is Bezier
+  bool operator==(const Key&) const = default;
+};
+
+class Curve {
+ public:
+  // Needs at least one key, finite numbers and strictly increasing frames; throws
+  // std::invalid_argument naming the first offending key otherwise.
+  explicit Curve(std::vector<Key> keys, Extrapolation extrapolation = Extrapolation::Hold);
+
+  std::span<const Key> keys() const { return keys_; }
+  Extrapolation extrapolation() const { return extrapolation_; }
+  double firstFrame() const { return frames_.front(); }
+  double lastFrame() const { return frames_.back(); }
+
+  // The value at `frame`. A NaN frame gives the first key's value.
+  float evaluate(double frame) const;
+  // The same value, bit for bit; `hint` (any int, start with 0) is where the last call's segment
+  // was and is updated, so calls in frame order find their segment in constant time.
+  float evaluate(double frame, int& hint) const;
+
+  // The index of the last key at or before `frame` (no extrapolation), or -1 before the first.
+  // `hint` as above.
+  int keyAtOrBefore(double frame, int& hint) const;
+
+  // The cubic tangent at key i, in value units per frame.
+  float autoSlope(int i) const { return slopes_[i]; }
+
+  bool operator==(const Curve& other) const {
+    return keys_ == other.keys_ && extrapolation_ == other.extrapolation_;
+  }
+
+ private:
+  float evaluateInRange(double frame, int& hint) const;  // frame within [first, last]
+  float evaluateSegment(int i, double frame) const;      // frame within [keys[i], keys[i + 1]]
+
+  std::vector<Key> keys_;
+  std::vector<double> frames_;  // keys_[i].frame, packed for searching
+  std::vector<float> slopes_;   // cubic auto tangents, per key
+  Extrapolation extrapolation_ = Extrapolation::Hold;
+};
+
+}  // namespace posekit

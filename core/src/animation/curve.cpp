@@ -1,0 +1,187 @@
+#include "posekit/animation/curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace posekit {
+namespace {
+
+constexpr std::array<std::string_view, 4> kInterpolationNames = {"step", "linear", "cubic", "bezier"};
+constexpr std::array<std::string_view, 2> kExtrapolationNames = {"hold", "cycle"};
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+[[noreturn]] void badKey(std::size_t i, const std::string& what) {
+  throw std::invalid_argument("Curve: keys[" + std::to_string(i) + "]" + what);
+}
+
+// Fritsch-Carlson monotone tangents with Brodlie's weights (the PCHIP rule): zero at the ends and
+// at extremes, otherwise a weighted harmonic mean of the neighbouring secants. The mean is at most
+// three times the smaller secant, which keeps each Hermite segment monotone, so it never
+// overshoots its two keys.
+std::vector<float> autoSlopes(const std::vector<Key>& keys) {
+  std::vector<float> slopes(keys.size(), 0.0f);
+  for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+    const double h0 = keys[i].frame - keys[i - 1].frame;
+    const double h1 = keys[i + 1].frame - keys[i].frame;
+    const double d0 = (static_cast<double>(keys[i].value) - keys[i - 1].value) / h0;
+    const double d1 = (static_cast<double>(keys[i + 1].value) - keys[i].value) / h1;
+    if (d0 * d1 <= 0.0) continue;  // a local extreme or a flat side: flat tangent
+    const double w0 = 2.0 * h1 + h0;
+    const double w1 = h1 + 2.0 * h0;
+    slopes[i] = static_cast<float>((w0 + w1) / (w0 / d0 + w1 / d1));
+  }
+  return slopes;
+}
+
+// The t in [0, 1] with x(t) = s for the normalized Bezier x(t) with control abscissae 0, a, b, 1
+// (0 <= a, b <= 1, so x is monotone). Newton's method kept inside a shrinking bracket, bisecting
+// whenever Newton would leave it.
+double solveBezierParameter(double a, double b, double s) {
+  const double c3 = 1.0 + 3.0 * a - 3.0 * b;
+  const double c2 = 3.0 * b - 6.0 * a;
+  const double c1 = 3.0 * a;
+  double lo = 0.0;
+  double hi = 1.0;
+  double t = s;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double error = ((c3 * t + c2) * t + c1) * t - s;
+    if (std::abs(error) < 1e-14) break;
+    if (error < 0.0) lo = t; else hi = t;
+    if (hi - lo < 1e-15) break;
+    const double slope = (3.0 * c3 * t + 2.0 * c2) * t + c1;
+    const double next = slope > 0.0 ? t - error / slope : lo - 1.0;
+    t = next > lo && next < hi ? next : 0.5 * (lo + hi);
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string_view toString(Interpolation interp) { return kInterpolationNames[static_cast<int>(interp)]; }
+
+std::optional<Interpolation> parseInterpolation(std::string_view text) {
+  for (Interpolation interp : kAllInterpolations) {
+    if (toString(interp) == text) return interp;
+  }
+  return std::nullopt;
+}
+
+std::string_view toString(Extrapolation extrapolation) {
+  return kExtrapolationNames[static_cast<int>(extrapolation)];
+}
+
+std::optional<Extrapolation> parseExtrapolation(std::string_view text) {
+  for (Extrapolation extrapolation : kAllExtrapolations) {
+    if (toString(extrapolation) == text) return extrapolation;
+  }
+  return std::nullopt;
+}
+
+Curve::Curve(std::vector<Key> keys, Extrapolation extrapolation)
+    : keys_(std::move(keys)), extrapolation_(extrapolation) {
+  if (keys_.empty()) throw std::invalid_argument("Curve: no keys; a curve needs at least one");
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    const Key& key = keys_[i];
+    if (!std::isfinite(key.frame)) badKey(i, ".frame is not finite");
+    if (!std::isfinite(key.value)) badKey(i, ".value is not finite");
+    if (!std::isfinite(key.in.frame) || !std::isfinite(key.in.value) || !std::isfinite(key.out.frame) ||
+        !std::isfinite(key.out.value)) {
+      badKey(i, ": a handle is not finite");
+    }
+    if (i > 0 && !(key.frame > keys_[i - 1].frame)) {
+      badKey(i, ".frame " + formatNumber(key.frame) + " is not after keys[" + std::to_string(i - 1) +
+                    "].frame " + formatNumber(keys_[i - 1].frame));
+    }
+  }
+  frames_.reserve(keys_.size());
+  for (const Key& key : keys_) frames_.push_back(key.frame);
+  slopes_ = autoSlopes(keys_);
+}
+
+int Curve::keyAtOrBefore(double frame, int& hint) const {
+  const int n = static_cast<int>(frames_.size());
+  if (!(frame >= frames_[0])) {  // also NaN
+    hint = 0;
+    return -1;
+  }
+  // Playback mostly stays in the hinted segment or moves to the next one.
+  const int h = std::clamp(hint, 0, n - 1);
+  if (frames_[h] <= frame) {
+    if (h + 1 == n || frame < frames_[h + 1]) return h;
+    if (h + 2 == n || frame < frames_[h + 2]) return hint = h + 1;
+  }
+  const auto after = std::upper_bound(frames_.begin(), frames_.end(), frame);
+  return hint = static_cast<int>(after - frames_.begin()) - 1;
+}
+
+float Curve::evaluate(double frame) const {
+  int hint = 0;
+  return evaluate(frame, hint);
+}
+
+float Curve::evaluate(double frame, int& hint) const {
+  const double first = frames_.front();
+  const double last = frames_.back();
+  if (frame >= first && frame <= last) return evaluateInRange(frame, hint);
+  if (extrapolation_ == Extrapolation::Cycle && keys_.size() > 1 && std::isfinite(frame)) {
+    const double period = last - first;
+    double offset = std::fmod(frame - first, period);
+    if (offset < 0.0) offset += period;
+    if (!(offset < period)) offset = 0.0;  // -tiny + period rounded up to period
+    return evaluateInRange(std::min(first + offset, last), hint);
+  }
+  return frame >= last ? keys_.back().value : keys_.front().value;  // NaN reads the first key
+}
+
+float Curve::evaluateInRange(double frame, int& hint) const {
+  const int i = keyAtOrBefore(frame, hint);
+  if (i + 1 == static_cast<int>(keys_.size()) || frame == frames_[i]) return keys_[i].value;
+  return evaluateSegment(i, frame);
+}
+
+float Curve::evaluateSegment(int i, double frame) const {
+  const Key& k0 = keys_[i];
+  const Key& k1 = keys_[i + 1];
+  const double length = k1.frame - k0.frame;
+  const double u = (frame - k0.frame) / length;
+  const double v0 = k0.value;
+  const double v1 = k1.value;
+  switch (k0.interp) {
+    case Interpolation::Step:
+      return k0.value;
+    case Interpolation::Linear:
+      return static_cast<float>(v0 + (v1 - v0) * u);
+    case Interpolation::Cubic: {
+      // Hermite basis with tangents scaled from per-frame to per-segment.
+      const double m0 = static_cast<double>(slopes_[i]) * length;
+      const double m1 = static_cast<double>(slopes_[i + 1]) * length;
+      const double u2 = u * u;
+      const double u3 = u2 * u;
+      const double value = (2.0 * u3 - 3.0 * u2 + 1.0) * v0 + (u3 - 2.0 * u2 + u) * m0 +
+                           (3.0 * u2 - 2.0 * u3) * v1 + (u3 - u2) * m1;
+      // Monotone, so within [v0, v1]: the double's rounding error is far below half a float step,
+      // and both ends are floats, so the conversion cannot step outside either.
+      return static_cast<float>(value);
+    }
+    case Interpolation::Bezier: {
+      const double a = std::clamp(k0.out.frame, 0.0, length) / length;
+      const double b = (length + std::clamp(k1.in.frame, -length, 0.0)) / length;
+      const double t = solveBezierParameter(a, b, u);
+      const double p1 = v0 + k0.out.value;
+      const double p2 = v1 + k1.in.value;
+      const double s = 1.0 - t;
+      return static_cast<float>(s * s * s * v0 + 3.0 * s * s * t * p1 + 3.0 * s * t * t * p2 + t * t * t * v1);
+    }
+  }
+  return k0.value;
+}
+
+}  // namespace posekit
