@@ -80,6 +80,7 @@ add_library(posekit_app
   ui/main_menu.cpp
   ui/pose_panel.cpp
   ui/status_bar.cpp
+  ui/timeline_panel.cpp
   ui/viewport.cpp
   script/script.cpp)
 target_include_directories(posekit_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 #include "editor/editor.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "posekit/math/euler.hpp"
@@ -9,6 +11,13 @@ namespace posekit::editor {
 namespace {
 
 const std::string kEmpty;
+
+// "12", or "12.5" for a fractional frame.
+std::string formatFrame(double frame) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", frame);
+  return text;
+}
 
 }  // namespace
 
@@ -24,8 +33,14 @@ void Editor::replaceDocument(Document document) {
   if (static_cast<int>(document.pose.params.size()) != document.skeleton->paramCount()) {
     throw std::invalid_argument("Editor: the pose does not fit the skeleton");
   }
+  if (!document.animation) document.animation = Animation(*document.skeleton, 24.0, 0.0, 48.0);
+  if (document.animation->paramCount() != document.skeleton->paramCount()) {
+    throw std::invalid_argument("Editor: the animation does not fit the skeleton");
+  }
   document_ = std::move(document);
   savedPose_ = document_.pose;
+  savedAnimation_ = document_.animation;
+  frame_ = document_.animation->start();
   selected_.reset();
   locked_.assign(document_.skeleton->paramCount(), false);
   undo_.clear();
@@ -52,14 +67,146 @@ void Editor::enforce(Pose& next) const {
   clampToLimits(skeleton(), next);
 }
 
+void Editor::pushStep(UndoStep step) {
+  undo_.push_back(std::move(step));
+  if (undo_.size() > kUndoLimit) undo_.pop_front();
+  redo_.clear();
+}
+
+std::vector<int> Editor::changedParams(const Pose& before, const Pose& after) const {
+  std::vector<int> params;
+  for (int p = 0; p < skeleton().paramCount(); ++p) {
+    if (before.params[p] != after.params[p]) params.push_back(p);
+  }
+  return params;
+}
+
 void Editor::commit(Pose next, std::string label) {
   enforce(next);
   if (next == document_.pose) return;
-  undo_.push_back({std::move(label), document_.pose, next});
-  if (undo_.size() > kUndoLimit) undo_.pop_front();
-  redo_.clear();
+  UndoStep step{std::move(label), document_.pose, next, std::nullopt, std::nullopt};
+  if (autoKey_) {
+    step.animationBefore = *document_.animation;
+    document_.animation = withKeys(*document_.animation, next, changedParams(document_.pose, next));
+    step.animationAfter = *document_.animation;
+  }
+  pushStep(std::move(step));
   document_.pose = std::move(next);
   changed_ = true;
+}
+
+void Editor::commitAnimation(Animation next, std::string label) {
+  if (next == *document_.animation) return;
+  UndoStep step{std::move(label), document_.pose, document_.pose, *document_.animation, std::nullopt};
+  document_.animation = std::move(next);
+  step.animationAfter = *document_.animation;
+  setFrame(frame_);  // the pose follows the new curves at the playhead
+  step.after = document_.pose;
+  pushStep(std::move(step));
+  changed_ = true;
+}
+
+Animation Editor::withKeys(const Animation& animation, const Pose& pose, const std::vector<int>& params) const {
+  Animation next = animation;
+  for (int p : params) {
+    std::vector<Key> keys;
+    if (const Curve* curve = animation.curve(p)) keys.assign(curve->keys().begin(), curve->keys().end());
+    const Key key{frame_, pose.params[p], Interpolation::Cubic, {}, {}};
+    const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return std::abs(k.frame - frame_) < 1e-6; });
+    if (at != keys.end()) {
+      at->value = key.value;  // keep the key's interpolation and handles, change its value
+    } else {
+      keys.insert(std::upper_bound(keys.begin(), keys.end(), frame_, [](double f, const Key& k) { return f < k.frame; }), key);
+    }
+    const Extrapolation extrapolation = animation.curve(p) ? animation.curve(p)->extrapolation() : Extrapolation::Hold;
+    next.setCurve(p, Curve(std::move(keys), extrapolation));
+  }
+  return next;
+}
+
+void Editor::setFrame(double frame) {
+  if (!std::isfinite(frame)) return;
+  frame_ = frame;
+  const Animation& animation = *document_.animation;
+  if (animation.channels().empty()) return;
+  Pose sampled = document_.pose;
+  sampleAnimation(skeleton(), animation, frame, sampled.params);
+  // Unanimated DOFs keep their values: sampling gave them defaults.
+  for (int p = 0; p < skeleton().paramCount(); ++p) {
+    if (animation.channelOf(p) < 0) sampled.params[p] = document_.pose.params[p];
+  }
+  clampToLimits(skeleton(), sampled);
+  if (sampled != document_.pose) {
+    document_.pose = std::move(sampled);
+    changed_ = true;
+  }
+}
+
+void Editor::keyJoint(JointIndex joint) {
+  const JointDesc& desc = skeleton().joint(joint);
+  if (desc.paramCount() == 0) return;
+  std::vector<int> params(desc.paramCount());
+  for (int p = 0; p < desc.paramCount(); ++p) params[p] = desc.firstParam + p;
+  commitAnimation(withKeys(*document_.animation, document_.pose, params), "Key " + desc.name + " at " + formatFrame(frame_));
+}
+
+void Editor::keyAll() {
+  std::vector<int> params(skeleton().paramCount());
+  for (int p = 0; p < skeleton().paramCount(); ++p) params[p] = p;
+  commitAnimation(withKeys(*document_.animation, document_.pose, params), "Key all at " + formatFrame(frame_));
+}
+
+bool Editor::deleteKey(int param, double frame) {
+  const Curve* curve = document_.animation->curve(param);
+  if (!curve) return false;
+  std::vector<Key> keys(curve->keys().begin(), curve->keys().end());
+  const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return std::abs(k.frame - frame) < 1e-6; });
+  if (at == keys.end()) return false;
+  keys.erase(at);
+  Animation next = *document_.animation;
+  if (keys.empty()) next.removeCurve(param);
+  else next.setCurve(param, Curve(std::move(keys), curve->extrapolation()));
+  commitAnimation(std::move(next), "Delete key " + paramLabel(skeleton(), param) + " at " + formatFrame(frame));
+  return true;
+}
+
+std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint) const {
+  std::vector<double> frames;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    for (const Key& key : channel.curve.keys()) frames.push_back(key.frame);
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
+void Editor::replaceAnimation(Animation animation, std::filesystem::path path, std::string label) {
+  if (animation.paramCount() != skeleton().paramCount()) throw std::invalid_argument("Editor::replaceAnimation: wrong rig");
+  const bool same = animation == *document_.animation;
+  commitAnimation(std::move(animation), std::move(label));
+  if (same) setFrame(frame_);
+  document_.animPath = std::move(path);
+  savedAnimation_ = document_.animation;
+}
+
+void Editor::markAnimationSaved(const std::filesystem::path& path) {
+  document_.animPath = path;
+  savedAnimation_ = document_.animation;
+}
+
+void Editor::setFps(double fps) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) return;
+  Animation next = *document_.animation;
+  next.setFps(fps);
+  commitAnimation(std::move(next), "Set frame rate");
+}
+
+void Editor::setRange(double start, double end) {
+  if (!(start <= end) || !std::isfinite(start) || !std::isfinite(end)) return;
+  Animation next = *document_.animation;
+  next.setRange(start, end);
+  commitAnimation(std::move(next), "Set frame range");
 }
 
 void Editor::setParam(int param, float value) {
@@ -133,9 +280,13 @@ void Editor::endDrag() {
   Pose before = std::move(*dragBefore_);
   dragBefore_.reset();
   if (before == document_.pose) return;
-  undo_.push_back({std::move(dragLabel_), std::move(before), document_.pose});
-  if (undo_.size() > kUndoLimit) undo_.pop_front();
-  redo_.clear();
+  UndoStep step{std::move(dragLabel_), before, document_.pose, std::nullopt, std::nullopt};
+  if (autoKey_) {  // the drag's end value is keyed, in the same step
+    step.animationBefore = *document_.animation;
+    document_.animation = withKeys(*document_.animation, document_.pose, changedParams(before, document_.pose));
+    step.animationAfter = *document_.animation;
+  }
+  pushStep(std::move(step));
 }
 
 void Editor::copyJoint(JointIndex joint) {
@@ -176,6 +327,7 @@ void Editor::undo() {
   UndoStep step = std::move(undo_.back());
   undo_.pop_back();
   document_.pose = step.before;
+  if (step.animationBefore) document_.animation = *step.animationBefore;
   redo_.push_back(std::move(step));
   changed_ = true;
 }
@@ -186,6 +338,7 @@ void Editor::redo() {
   UndoStep step = std::move(redo_.back());
   redo_.pop_back();
   document_.pose = step.after;
+  if (step.animationAfter) document_.animation = *step.animationAfter;
   undo_.push_back(std::move(step));
   changed_ = true;
 }

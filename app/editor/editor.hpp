@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "posekit/animation/clip.hpp"
 #include "posekit/pose/mirror.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -22,13 +23,18 @@ struct Document {
   std::filesystem::path rigPath;
   Pose pose;
   std::filesystem::path posePath;  // empty until the pose is saved or opened
+  std::optional<Animation> animation;  // nullopt: the editor starts an empty one (24 fps, 0..48)
+  std::filesystem::path animPath;      // empty until the animation is saved or opened
 };
 
-// One undoable step: the pose before and after, and a label for the Edit menu ("Set elbow_l.angle").
+// One undoable step: the pose (and, for key edits, the animation) before and after, and a label
+// for the Edit menu ("Set elbow_l.angle", "Key elbow_l at 12").
 struct UndoStep {
   std::string label;
   Pose before;
   Pose after;
+  std::optional<Animation> animationBefore;  // set only by steps that change the animation
+  std::optional<Animation> animationAfter;
 };
 
 class Editor {
@@ -46,8 +52,34 @@ class Editor {
 
   // Unsaved changes: the pose differs from the one last opened or saved.
   bool dirty() const { return document_.pose != savedPose_; }
+  // Unsaved changes to the animation.
+  bool animationDirty() const { return *document_.animation != *savedAnimation_; }
   // Call after saving the pose to `path`.
   void markSaved(const std::filesystem::path& path);
+  void markAnimationSaved(const std::filesystem::path& path);
+
+  // --- animation: the playhead, keys and the animation itself ---
+  const Animation& animation() const { return *document_.animation; }
+  double frame() const { return frame_; }
+  // Moves the playhead; animated DOFs take their curves' values there (clamped to limits),
+  // others keep theirs. Not an undo step: time is not an edit.
+  void setFrame(double frame);
+  // With auto-key on, every edit of a DOF also keys it at the current frame, in the same step.
+  bool autoKey() const { return autoKey_; }
+  void setAutoKey(bool on) { autoKey_ = on; }
+  // Keys the joint's DOFs (locked ones too: a lock stops edits, not keys) at the current frame
+  // with their current values: one undo step. Fixed joints have nothing to key.
+  void keyJoint(JointIndex joint);
+  void keyAll();
+  // Removes the key of `param` at `frame` (within 1e-6); false when there is none.
+  bool deleteKey(int param, double frame);
+  // The frames holding a key of any of `joint`'s DOFs, or of any DOF, ascending and unique.
+  std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt) const;
+  // Replaces the animation (File > Open animation, or a new one) as one undo step.
+  void replaceAnimation(Animation animation, std::filesystem::path path, std::string label);
+  // Frame rate and playback range, each one undo step.
+  void setFps(double fps);
+  void setRange(double start, double end);
 
   // --- selection ---
   std::optional<JointIndex> selected() const { return selected_; }
@@ -96,8 +128,14 @@ class Editor {
   bool consumeChanged();
 
  private:
-  // Applies `next` as one step named `label`, honouring locks and limits.
+  // Applies `next` as one step named `label`, honouring locks and limits (and auto-key).
   void commit(Pose next, std::string label);
+  // Applies a new animation (and the pose it implies at the playhead) as one step.
+  void commitAnimation(Animation next, std::string label);
+  void pushStep(UndoStep step);
+  // `animation` with `params` keyed at the current frame to their values in `pose`.
+  Animation withKeys(const Animation& animation, const Pose& pose, const std::vector<int>& params) const;
+  std::vector<int> changedParams(const Pose& before, const Pose& after) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
 
   Document document_;
@@ -107,6 +145,9 @@ class Editor {
   std::deque<UndoStep> undo_;
   std::vector<UndoStep> redo_;
   std::optional<Pose> dragBefore_;
+  std::optional<Animation> savedAnimation_;  // always set after construction
+  double frame_ = 0.0;
+  bool autoKey_ = false;
   std::string dragLabel_;
   struct Clipboard {
     JointType type = JointType::Fixed;

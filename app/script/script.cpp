@@ -20,6 +20,8 @@ constexpr CommandShape kCommands[] = {
     {"set", 2},        {"reset", 0},      {"reset-joint", 0},         {"undo", 0},       {"redo", 0},
     {"mirror", 1},     {"camera", 1},     {"frame", 0},               {"screenshot", 1}, {"screenshot-viewport", 1},
     {"id-pass", 1},    {"wait", 1},       {"quit", 0},
+    {"frame", 1},      {"key", 0},        {"key-all", 0},             {"play", 0},       {"stop", 0},
+    {"auto-key", 1},   {"open-anim", 1},  {"save-anim", 1},           {"delete-key", 1},
 };
 
 // A finite number; a leading '+' is allowed.
@@ -48,14 +50,24 @@ std::variant<Script, std::string> parseScript(std::string_view text, std::string
     if (!(words >> line.command) || line.command[0] == '#') continue;
     for (std::string word; words >> word;) line.args.push_back(word);
     const auto where = std::string(displayName) + ":" + std::to_string(number) + ": ";
+    // A command may have more than one shape ("frame" and "frame N").
     const CommandShape* shape = nullptr;
+    bool fits = false;
     for (const CommandShape& c : kCommands) {
-      if (c.name == line.command) shape = &c;
+      if (c.name != line.command) continue;
+      if (!shape) shape = &c;
+      fits = fits || static_cast<int>(line.args.size()) == c.args;
     }
     if (!shape) return where + "unknown command \"" + line.command + "\"";
-    if (static_cast<int>(line.args.size()) != shape->args) {
+    if (!fits) {
       return where + line.command + " takes " + std::to_string(shape->args) + " argument" + (shape->args == 1 ? "" : "s") +
              ", found " + std::to_string(line.args.size());
+    }
+    if ((line.command == "frame" || line.command == "delete-key") && !line.args.empty() && !parseNumber(line.args[0])) {
+      return where + line.command + ": \"" + line.args[0] + "\" is not a number";
+    }
+    if (line.command == "auto-key" && line.args[0] != "on" && line.args[0] != "off") {
+      return where + "auto-key: expected on or off, found \"" + line.args[0] + "\"";
     }
     if (line.command == "set" && !parseNumber(line.args[1])) {
       return where + "set: \"" + line.args[1] + "\" is not a number";
@@ -134,7 +146,28 @@ std::optional<std::string> Runner::step(ui::AppState& state, const Host& host) {
       state.camera.distance = static_cast<float>(parts[2]);
     }
   }
-  if (cmd == "frame") ui::frameAll(state);
+  if (cmd == "frame" && line.args.empty()) ui::frameAll(state);
+  if (cmd == "frame" && !line.args.empty()) {
+    ui::stop(state);
+    editor.setFrame(*parseNumber(arg(0)));
+  }
+  if (cmd == "key") {
+    if (!editor.selected()) return where + "key: no joint is selected (select one, or use key-all)";
+    editor.keyJoint(*editor.selected());
+  }
+  if (cmd == "key-all") editor.keyAll();
+  if (cmd == "delete-key") {
+    if (!editor.selected()) return where + "delete-key: no joint is selected";
+    const JointDesc& joint = editor.skeleton().joint(*editor.selected());
+    bool any = false;
+    for (int p = 0; p < joint.paramCount(); ++p) any = editor.deleteKey(joint.firstParam + p, *parseNumber(arg(0))) || any;
+    if (!any) return where + "delete-key: " + joint.name + " has no key at frame " + arg(0);
+  }
+  if (cmd == "play") ui::play(state);
+  if (cmd == "stop") ui::stop(state);
+  if (cmd == "auto-key") editor.setAutoKey(arg(0) == "on");
+  if (cmd == "open-anim") return check(ui::openAnimation(state, arg(0)));
+  if (cmd == "save-anim") return check(ui::saveAnimation(state, arg(0)));
   if (cmd == "screenshot") return hostResult(host.screenshot(arg(0)));
   if (cmd == "screenshot-viewport") return hostResult(host.screenshotViewport(arg(0)));
   if (cmd == "id-pass") return hostResult(host.idPass(arg(0)));

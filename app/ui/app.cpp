@@ -35,7 +35,9 @@ bool hadInput(const ImGuiIO& io, ImVec2& lastMouse) {
 std::string windowTitle(const AppState& state) {
   const auto& doc = state.editor.document();
   const std::string pose = doc.posePath.empty() ? "untitled pose" : doc.posePath.filename().string();
-  return std::string(state.editor.dirty() ? "* " : "") + pose + " - " + doc.rigPath.filename().string() + " - posekit";
+  const std::string anim = doc.animPath.empty() ? "" : " + " + doc.animPath.filename().string();
+  const bool dirty = state.editor.dirty() || state.editor.animationDirty();
+  return std::string(dirty ? "* " : "") + pose + anim + " - " + doc.rigPath.filename().string() + " - posekit";
 }
 
 std::vector<std::filesystem::path> findPresets() {
@@ -148,7 +150,7 @@ int runApp(const AppOptions& options) {
     const auto frameStart = std::chrono::steady_clock::now();
     // Sleep until input when nothing is moving; keep drawing while the user interacts. A wait
     // that ends without an event draws nothing: only the recovery timer runs.
-    const bool busy = busyFrames > 0 || runner || state.editor.dragging();
+    const bool busy = busyFrames > 0 || runner || state.editor.dragging() || state.playing;
     const bool event = window.waitEvents(busy ? 0.0 : 2.0);
     if (busyFrames > 0) --busyFrames;
     if (!busy && !event && !window.closeRequested()) {
@@ -172,7 +174,8 @@ int runApp(const AppOptions& options) {
     const Layout layout = computeLayout(io.DisplaySize.x, io.DisplaySize.y, scale);
     state.viewport = {static_cast<int>(layout.leftWidth * ratio), static_cast<int>(layout.menuHeight * ratio),
                       std::max(1, static_cast<int>((io.DisplaySize.x - layout.leftWidth - layout.rightWidth) * ratio)),
-                      std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight) * ratio))};
+                      std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight -
+                                                    layout.timelineHeight) * ratio))};
     if (state.frameRequested) {
       state.frameRequested = false;
       frameAll(state);
@@ -184,8 +187,11 @@ int runApp(const AppOptions& options) {
     drawHierarchyPanel(state, layout);
     drawJointPanel(state, layout);
     drawStatusBar(state, layout);
+    drawTimelinePanel(state, layout);
     drawDialogs(state, dialog);
     handleShortcuts(state, dialog);
+    if (!dialog.isOpen()) handleTimelineShortcuts(state);
+    advancePlayback(state);
     refresh(state);
     maybeWriteRecovery(state, 10.0);
 

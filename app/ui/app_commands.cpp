@@ -1,6 +1,9 @@
 #include "ui/app_commands.hpp"
 
+#include <cmath>
+
 #include "posekit/geometry/bounds.hpp"
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -12,7 +15,7 @@ void setStatus(AppState& state, std::string message, bool error) {
 }
 
 void requestQuit(AppState& state) {
-  if (state.editor.dirty()) state.pending = PendingAction::Quit;
+  if (state.editor.dirty() || state.editor.animationDirty()) state.pending = PendingAction::Quit;
   else state.quit = true;
 }
 
@@ -58,6 +61,65 @@ bool savePose(AppState& state, const std::filesystem::path& path) {
   removeRecovery(state);
   setStatus(state, "Saved " + path.string());
   return true;
+}
+
+bool openAnimation(AppState& state, const std::filesystem::path& path) {
+  auto animation = io::loadAnimationFile(path, state.editor.skeleton());
+  if (!animation) {
+    setStatus(state, animation.error().toString(), true);
+    return false;
+  }
+  stop(state);
+  state.editor.replaceAnimation(std::move(animation).value(), path, "Open " + path.filename().string());
+  state.editor.setFrame(state.editor.animation().start());
+  state.settings.addRecent(path);
+  setStatus(state, animation.warnings().empty() ? "Opened " + path.string() : "warning: " + animation.warnings().front(),
+            !animation.warnings().empty());
+  return true;
+}
+
+bool saveAnimation(AppState& state, const std::filesystem::path& path) {
+  if (const auto error = io::saveAnimationFile(path, state.editor.skeleton(), state.editor.animation())) {
+    setStatus(state, *error, true);
+    return false;
+  }
+  state.editor.markAnimationSaved(path);
+  state.settings.addRecent(path);
+  setStatus(state, "Saved " + path.string());
+  return true;
+}
+
+void play(AppState& state) {
+  const Animation& animation = state.editor.animation();
+  if (state.editor.frame() >= animation.end()) state.editor.setFrame(animation.start());
+  state.playing = true;
+  state.playStartTime = std::chrono::steady_clock::now();
+  state.playStartFrame = state.editor.frame();
+}
+
+void stop(AppState& state) {
+  if (!state.playing) return;
+  state.playing = false;
+  state.editor.setFrame(std::round(state.editor.frame()));  // rest on a whole frame
+}
+
+bool advancePlayback(AppState& state) {
+  if (!state.playing) return false;
+  const Animation& animation = state.editor.animation();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.playStartTime).count();
+  // Whole frames at the animation's rate, taken from the clock: a slow frame skips ahead.
+  double frame = state.playStartFrame + std::floor(elapsed * animation.fps());
+  const double length = animation.end() - animation.start();
+  if (frame > animation.end()) {
+    if (state.loop && length > 0) {
+      frame = animation.start() + std::fmod(frame - animation.start(), length + 1.0);
+    } else {
+      frame = animation.end();
+      state.playing = false;
+    }
+  }
+  if (frame != state.editor.frame()) state.editor.setFrame(frame);
+  return state.playing;
 }
 
 bool selectJoint(AppState& state, std::string_view name) {

@@ -15,6 +15,15 @@ bool openPose(AppState& state, const std::filesystem::path& path);   // one undo
 bool savePose(AppState& state, const std::filesystem::path& path);   // atomic; marks saved
 
 // Selects a joint by name; false (and a message) when the rig has no such joint.
+bool openAnimation(AppState& state, const std::filesystem::path& path);  // one undo step
+bool saveAnimation(AppState& state, const std::filesystem::path& path);
+
+// Playback: start from the current frame (or the start when at the end), stop, and advance the
+// frame from the clock; returns true while playing.
+void play(AppState& state);
+void stop(AppState& state);
+bool advancePlayback(AppState& state);
+
 bool selectJoint(AppState& state, std::string_view name);
 // Sets JOINT.DOF (split at the last dot) to `value` in degrees or metres, as one undo step.
 bool setDof(AppState& state, std::string_view jointDotDof, double value);

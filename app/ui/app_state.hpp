@@ -24,7 +24,7 @@ struct ViewportRect {
 };
 
 // A file action that waits for the user to confirm discarding unsaved changes.
-enum class PendingAction { None, Quit, OpenRig, OpenPose };
+enum class PendingAction { None, Quit, OpenRig, OpenPose, OpenAnimation };
 
 struct AppState {
   explicit AppState(editor::Document document) : editor(std::move(document)), fk(editor.skeleton()) {}
@@ -55,6 +55,13 @@ struct AppState {
   std::filesystem::path screenshotPath;  // taken at the end of the next frame, then cleared
   bool showShortcuts = false;
   bool showAbout = false;
+
+  // Playback: while playing, the frame follows the clock at the animation's fps (frames that take
+  // too long are skipped, not slowed down).
+  bool playing = false;
+  bool loop = true;
+  std::chrono::steady_clock::time_point playStartTime;
+  double playStartFrame = 0.0;
 
   PendingAction pending = PendingAction::None;
   std::filesystem::path pendingPath;

@@ -1,3 +1,5 @@
+#include <functional>
+
 #include <imgui.h>
 
 #include "posekit/io/pose_json.hpp"
@@ -17,7 +19,39 @@ void runPending(AppState& state) {
     case PendingAction::Quit: state.quit = true; break;
     case PendingAction::OpenRig: openRig(state, state.pendingPath); break;
     case PendingAction::OpenPose: openPose(state, state.pendingPath); break;
+    case PendingAction::OpenAnimation: openAnimation(state, state.pendingPath); break;
   }
+}
+
+// Saves whatever has unsaved changes (asking for a file name where there is none), then runs
+// `then`. Stops without running it when a save fails or the user cancels a dialog.
+void saveDirtyThen(AppState& state, FileDialog& dialog, std::function<void()> then) {
+  const auto& doc = state.editor.document();
+  if (state.editor.dirty()) {
+    if (!doc.posePath.empty()) {
+      if (savePose(state, doc.posePath)) saveDirtyThen(state, dialog, std::move(then));
+      return;
+    }
+    dialog.open(FileDialog::Mode::Save, "Save pose as", std::filesystem::current_path(), {".json"},
+                [&state, &dialog, then](const std::filesystem::path& p) {
+                  if (savePose(state, p)) saveDirtyThen(state, dialog, then);
+                },
+                state.editor.skeleton().name() + "-pose.json");
+    return;
+  }
+  if (state.editor.animationDirty()) {
+    if (!doc.animPath.empty()) {
+      if (saveAnimation(state, doc.animPath)) then();
+      return;
+    }
+    dialog.open(FileDialog::Mode::Save, "Save animation as", std::filesystem::current_path(), {".json"},
+                [&state, then](const std::filesystem::path& p) {
+                  if (saveAnimation(state, p)) then();
+                },
+                state.editor.skeleton().name() + "-anim.json");
+    return;
+  }
+  then();
 }
 
 void drawUnsavedPrompt(AppState& state, FileDialog& dialog) {
@@ -25,26 +59,24 @@ void drawUnsavedPrompt(AppState& state, FileDialog& dialog) {
   if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   const auto& doc = state.editor.document();
-  ImGui::Text("The pose %s has unsaved changes.", doc.posePath.empty() ? "(untitled)" : doc.posePath.filename().string().c_str());
+  if (state.editor.dirty()) {
+    ImGui::Text("The pose %s has unsaved changes.", doc.posePath.empty() ? "(untitled)" : doc.posePath.filename().string().c_str());
+  }
+  if (state.editor.animationDirty()) {
+    ImGui::Text("The animation %s has unsaved changes.",
+                doc.animPath.empty() ? "(untitled)" : doc.animPath.filename().string().c_str());
+  }
   ImGui::TextUnformatted(state.pending == PendingAction::Quit ? "Save them before quitting?" : "Save them before opening another file?");
   if (ImGui::Button("Save")) {
     ImGui::CloseCurrentPopup();
-    if (!doc.posePath.empty()) {
-      if (savePose(state, doc.posePath)) runPending(state);
-      else state.pending = PendingAction::None;
-    } else {
-      // Save as first; the waiting action runs once the file is written.
-      dialog.open(FileDialog::Mode::Save, "Save pose as", std::filesystem::current_path(), {".json"},
-                  [&state, action = state.pending, path = state.pendingPath](const std::filesystem::path& p) {
-                    if (savePose(state, p)) {
-                      state.pending = action;
-                      state.pendingPath = path;
-                      runPending(state);
-                    }
-                  },
-                  state.editor.skeleton().name() + "-pose.json");
-      state.pending = PendingAction::None;
-    }
+    // The waiting action runs once everything is written; a failed save or a cancelled
+    // dialog leaves the document open.
+    saveDirtyThen(state, dialog, [&state, action = state.pending, path = state.pendingPath] {
+      state.pending = action;
+      state.pendingPath = path;
+      runPending(state);
+    });
+    state.pending = PendingAction::None;
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard changes")) {

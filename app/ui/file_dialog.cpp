@@ -112,7 +112,8 @@ void FileDialog::draw() {
     } else {
       open_ = false;
       ImGui::CloseCurrentPopup();
-      accept_(chosen);
+      Accept accept = std::move(accept_);  // the callback may open the dialog again
+      accept(chosen);
     }
   }
   ImGui::EndPopup();

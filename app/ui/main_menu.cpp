@@ -14,15 +14,21 @@ std::filesystem::path folderOf(const std::filesystem::path& file) {
   return file.has_parent_path() ? file.parent_path() : std::filesystem::current_path();
 }
 
-// Opening another file asks first when the pose has unsaved changes.
+// Opening another file asks first when what it replaces has unsaved changes: a rig replaces the
+// pose and the animation, a pose the pose, an animation the animation.
 void requestOpen(AppState& state, PendingAction action, const std::filesystem::path& path) {
-  if (state.editor.dirty()) {
+  const editor::Editor& editor = state.editor;
+  const bool losesWork = action == PendingAction::OpenRig    ? editor.dirty() || editor.animationDirty()
+                         : action == PendingAction::OpenPose ? editor.dirty()
+                                                             : editor.animationDirty();
+  if (losesWork) {
     state.pending = action;
     state.pendingPath = path;
     return;
   }
   if (action == PendingAction::OpenRig) openRig(state, path);
-  else openPose(state, path);
+  else if (action == PendingAction::OpenPose) openPose(state, path);
+  else openAnimation(state, path);
 }
 
 // A recent file may be a rig or a pose: its format field says which.
@@ -32,8 +38,11 @@ void openRecent(AppState& state, const std::filesystem::path& path) {
     setStatus(state, text.error().toString(), true);
     return;
   }
-  const bool isPose = io::sniffFormat(text.value()).format == "posekit-pose";
-  requestOpen(state, isPose ? PendingAction::OpenPose : PendingAction::OpenRig, path);
+  const std::string format = io::sniffFormat(text.value()).format;
+  requestOpen(state, format == "posekit-pose"   ? PendingAction::OpenPose
+                     : format == "posekit-anim" ? PendingAction::OpenAnimation
+                                                : PendingAction::OpenRig,
+              path);
 }
 
 void openRigDialog(AppState& state, FileDialog& dialog) {
@@ -59,6 +68,25 @@ void save(AppState& state, FileDialog& dialog) {
   else savePose(state, state.editor.document().posePath);
 }
 
+void openAnimationDialog(AppState& state, FileDialog& dialog) {
+  const auto& doc = state.editor.document();
+  dialog.open(FileDialog::Mode::Open, "Open animation",
+              doc.animPath.empty() ? cli::assetDirectory() / "anims" : folderOf(doc.animPath), {".json"},
+              [&state](const std::filesystem::path& p) { requestOpen(state, PendingAction::OpenAnimation, p); });
+}
+
+void saveAnimationAsDialog(AppState& state, FileDialog& dialog) {
+  const auto& doc = state.editor.document();
+  const std::string suggested = doc.animPath.empty() ? state.editor.skeleton().name() + "-anim.json" : doc.animPath.filename().string();
+  dialog.open(FileDialog::Mode::Save, "Save animation as", doc.animPath.empty() ? std::filesystem::current_path() : folderOf(doc.animPath),
+              {".json"}, [&state](const std::filesystem::path& p) { saveAnimation(state, p); }, suggested);
+}
+
+void saveAnimationOrAsk(AppState& state, FileDialog& dialog) {
+  if (state.editor.document().animPath.empty()) saveAnimationAsDialog(state, dialog);
+  else saveAnimation(state, state.editor.document().animPath);
+}
+
 void screenshotDialog(AppState& state, FileDialog& dialog) {
   dialog.open(FileDialog::Mode::Save, "Save screenshot", std::filesystem::current_path(), {".png"},
               [&state](const std::filesystem::path& p) { state.screenshotPath = p; }, "posekit.png");
@@ -74,6 +102,11 @@ void drawMainMenu(AppState& state, FileDialog& dialog) {
     if (ImGui::MenuItem("Open pose...", "Ctrl+O")) openPoseDialog(state, dialog);
     if (ImGui::MenuItem("Save pose", "Ctrl+S")) save(state, dialog);
     if (ImGui::MenuItem("Save pose as...", "Ctrl+Shift+S")) saveAsDialog(state, dialog);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Open animation...")) openAnimationDialog(state, dialog);
+    if (ImGui::MenuItem("Save animation", "Ctrl+Alt+S")) saveAnimationOrAsk(state, dialog);
+    if (ImGui::MenuItem("Save animation as...")) saveAnimationAsDialog(state, dialog);
+    ImGui::Separator();
     if (ImGui::BeginMenu("Recent files", !state.settings.recentFiles.empty())) {
       for (const std::string& path : state.settings.recentFiles) {
         if (ImGui::MenuItem(path.c_str())) openRecent(state, path);
@@ -139,7 +172,8 @@ void handleShortcuts(AppState& state, FileDialog& dialog) {
   const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   if (ctrl && pressed(GLFW_KEY_Z)) shift ? editor.redo() : editor.undo();
   if (ctrl && pressed(GLFW_KEY_Y)) editor.redo();
-  if (ctrl && pressed(GLFW_KEY_S)) shift ? saveAsDialog(state, dialog) : save(state, dialog);
+  if (ctrl && io.KeyAlt && pressed(GLFW_KEY_S)) saveAnimationOrAsk(state, dialog);
+  else if (ctrl && pressed(GLFW_KEY_S)) shift ? saveAsDialog(state, dialog) : save(state, dialog);
   if (ctrl && pressed(GLFW_KEY_O)) openPoseDialog(state, dialog);
   if (ctrl && pressed(GLFW_KEY_Q)) requestQuit(state);
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys

@@ -13,6 +13,7 @@ struct Layout {
   float statusHeight = 0;
   float leftWidth = 0;
   float rightWidth = 0;
+  float timelineHeight = 0;  // under the viewport
 };
 
 // The sidebars' widths and the viewport rectangle for a window of this size (window coordinates).
@@ -23,6 +24,10 @@ void drawHierarchyPanel(AppState& state, const Layout& layout);
 void drawJointPanel(AppState& state, const Layout& layout);  // also holds the pose panel below it
 void drawPosePanel(AppState& state);
 void drawStatusBar(AppState& state, const Layout& layout);
+void drawTimelinePanel(AppState& state, const Layout& layout);
+// Space plays and pauses, left/right step a frame (shift: first/last key), K or I keys the
+// selection, shift+K every DOF; skipped while typing.
+void handleTimelineShortcuts(AppState& state);
 void drawDialogs(AppState& state, FileDialog& dialog);  // unsaved changes, recovery, help, about
 
 // Keyboard shortcuts (undo, redo, save, open, camera keys); skipped while typing in a field.

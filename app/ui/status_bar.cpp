@@ -10,8 +10,10 @@ Layout computeLayout(float windowWidth, float /*windowHeight*/, float scale) {
   Layout layout;
   layout.menuHeight = ImGui::GetFrameHeight();
   layout.statusHeight = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
-  layout.leftWidth = std::min(240.0f * scale, 0.22f * windowWidth);
+  layout.leftWidth = std::min(270.0f * scale, 0.22f * windowWidth);
   layout.rightWidth = std::min(380.0f * scale, 0.34f * windowWidth);
+  layout.timelineHeight = 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * ImGui::GetStyle().WindowPadding.y +
+                          ImGui::GetFrameHeight();
   return layout;
 }
 

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """End-to-end: the real posekit window under Xvfb, driven by --script.
 
+Second part: keys set in the window (elbow at frames 0 and 24), saved as an animation, rendered
+headless at frame 12, agree with the window's own view of frame 12.
+
 It raises the left arm and bends the elbow in the app, takes screenshots from the window's own
 framebuffer and an ID pass of its viewport, saves the pose, and quits. Then `posekit render`
 draws the same pose headless through OSMesa with the same camera, and the two ID passes must
@@ -117,6 +120,48 @@ quit
 
     print(f"e2e: ok: {share:.2%} of ID pixels agree; upper_arm_l at ({ax:.1f}, {ay:.1f}) in both "
           f"({an} px); window {window_w}x{window_h}, viewport {width}x{height}")
+
+    # Keyframing in the window: key the elbow at 0 and 24, look at frame 12, save the animation;
+    # the offscreen render of that animation at frame 12 must show the same figure.
+    script = os.path.join(work, "key-elbow.txt")
+    with open(script, "w") as f:
+        f.write(f"""wait 2
+select elbow_l
+frame 0
+set elbow_l.angle 10
+key
+frame 24
+set elbow_l.angle 120
+key
+frame 12
+camera {CAMERA}
+wait 2
+id-pass {work}/app_anim_ids.png
+save-anim {work}/anim.json
+quit
+""")
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", posekit, "--script", script],
+                         env=env, capture_output=True, text=True, timeout=300)
+    if run.returncode != 0:
+        fail(f"posekit --script (keyframing) exited {run.returncode}\n{run.stdout}\n{run.stderr}")
+    with open(os.path.join(work, "anim.json")) as f:
+        anim = json.load(f)
+    keys = [(k["frame"], k["value"]) for c in anim["channels"] if c["joint"] == "elbow_l" for k in c["keys"]]
+    if keys != [(0, 10), (24, 120)]:
+        fail(f"the saved animation's elbow_l keys are {keys}, expected [(0, 10), (24, 120)]")
+    aw, ah, _ = read_png(os.path.join(work, "app_anim_ids.png"))
+    cli_anim_ids = os.path.join(work, "cli_anim_ids.png")
+    render = subprocess.run([posekit, "render", rig, "--anim", os.path.join(work, "anim.json"), "--frame", "12",
+                             "--camera", CAMERA, "--size", f"{aw}x{ah}", "--ids", "--out", cli_anim_ids],
+                            capture_output=True, text=True, timeout=120)
+    if render.returncode != 0:
+        fail(f"posekit render --anim exited {render.returncode}: {render.stderr}")
+    _, _, app_anim = pick_ids(os.path.join(work, "app_anim_ids.png"))
+    _, _, cli_anim = pick_ids(cli_anim_ids)
+    same = sum(a == c for ra, rc in zip(app_anim, cli_anim) for a, c in zip(ra, rc)) / (aw * ah)
+    if same < 0.995:
+        fail(f"frame 12 of the keyed animation: only {same:.2%} of ID pixels agree between window and offscreen")
+    print(f"e2e: ok: keyed in the window, frame 12 agrees with posekit render --anim on {same:.2%} of pixels")
     shutil.rmtree(work)
     return 0
 

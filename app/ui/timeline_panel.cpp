@@ -1,0 +1,132 @@
+#include <cmath>
+#include <cstdio>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "ui/app_commands.hpp"
+#include "ui/panels.hpp"
+
+namespace posekit::ui {
+namespace {
+
+// The frame ruler: a scrubber over the playback range with a tick per key of the selection
+// (or of every DOF when nothing is selected). Dragging it moves the playhead.
+void drawScrubber(AppState& state) {
+  editor::Editor& editor = state.editor;
+  const Animation& animation = editor.animation();
+  float frame = static_cast<float>(editor.frame());
+  const float start = static_cast<float>(animation.start());
+  const float end = static_cast<float>(std::max(animation.end(), animation.start() + 1.0));
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderFloat("##frame", &frame, start, end, "frame %.0f", ImGuiSliderFlags_AlwaysClamp)) {
+    stop(state);
+    editor.setFrame(std::round(frame));
+  }
+  // Key markers over the slider.
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const float grab = ImGui::GetStyle().GrabMinSize;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (double key : editor.keyFrames(editor.selected())) {
+    if (key < start || key > end) continue;
+    const float t = static_cast<float>((key - start) / (end - start));
+    const float x = lo.x + grab * 0.5f + t * (hi.x - lo.x - grab);
+    draw->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6), IM_COL32(255, 200, 60, 255));
+  }
+}
+
+}  // namespace
+
+void drawTimelinePanel(AppState& state, const Layout& layout) {
+  editor::Editor& editor = state.editor;
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + layout.leftWidth,
+                                 viewport->Pos.y + viewport->Size.y - layout.statusHeight - layout.timelineHeight));
+  ImGui::SetNextWindowSize(ImVec2(viewport->Size.x - layout.leftWidth - layout.rightWidth, layout.timelineHeight));
+  ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoScrollbar);
+  const Animation& animation = editor.animation();
+  const auto keys = editor.keyFrames(editor.selected());
+
+  if (ImGui::Button("|<")) {
+    stop(state);
+    editor.setFrame(keys.empty() ? animation.start() : keys.front());
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("First key (shift+left)");
+  ImGui::SameLine();
+  if (ImGui::Button("<")) {
+    stop(state);
+    editor.setFrame(std::round(editor.frame()) - 1);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(state.playing ? "Pause" : "Play")) state.playing ? stop(state) : play(state);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Space");
+  ImGui::SameLine();
+  if (ImGui::Button(">")) {
+    stop(state);
+    editor.setFrame(std::round(editor.frame()) + 1);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) {
+    stop(state);
+    editor.setFrame(keys.empty() ? animation.end() : keys.back());
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Last key (shift+right)");
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &state.loop);
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!editor.selected());
+  if (ImGui::Button("Key")) editor.keyJoint(*editor.selected());
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Key the selected joint (K or I)");
+  ImGui::SameLine();
+  if (ImGui::Button("Key all")) editor.keyAll();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Key every DOF (shift+K)");
+  ImGui::SameLine();
+  bool autoKey = editor.autoKey();
+  if (ImGui::Checkbox("Auto-key", &autoKey)) editor.setAutoKey(autoKey);
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+
+  // Range and rate: applied when the field is left, as one undo step each.
+  int range[2] = {static_cast<int>(animation.start()), static_cast<int>(animation.end())};
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+  ImGui::InputInt2("start/end", range);
+  if (ImGui::IsItemDeactivatedAfterEdit() && range[0] <= range[1]) editor.setRange(range[0], range[1]);
+  ImGui::SameLine();
+  double fps = animation.fps();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);
+  ImGui::InputDouble("fps", &fps, 0.0, 0.0, "%g");
+  if (ImGui::IsItemDeactivatedAfterEdit() && fps > 0) editor.setFps(fps);
+  ImGui::SameLine();
+  ImGui::Text("%d channels", static_cast<int>(animation.channels().size()));
+
+  drawScrubber(state);
+  ImGui::End();
+}
+
+void handleTimelineShortcuts(AppState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || io.WantCaptureKeyboard) return;
+  editor::Editor& editor = state.editor;
+  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  const auto keys = editor.keyFrames(editor.selected());
+  if (pressed(GLFW_KEY_SPACE)) state.playing ? stop(state) : play(state);
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) {
+    stop(state);
+    editor.setFrame(io.KeyShift ? (keys.empty() ? editor.animation().start() : keys.front()) : std::round(editor.frame()) - 1);
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) {
+    stop(state);
+    editor.setFrame(io.KeyShift ? (keys.empty() ? editor.animation().end() : keys.back()) : std::round(editor.frame()) + 1);
+  }
+  if (!io.KeyCtrl && (pressed(GLFW_KEY_K) || pressed(GLFW_KEY_I))) {
+    if (io.KeyShift) editor.keyAll();
+    else if (editor.selected()) editor.keyJoint(*editor.selected());
+  }
+}
+
+}  // namespace posekit::ui

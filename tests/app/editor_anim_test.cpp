@@ -1,0 +1,156 @@
+// The editor's animation commands: keys at the playhead, scrubbing, auto-key, deleting keys,
+// range and rate, and their undo steps.
+
+#include <cmath>
+#include <memory>
+
+#include <doctest/doctest.h>
+
+#include "editor/editor.hpp"
+#include "posekit/math/conventions.hpp"
+#include "support/fixtures.hpp"
+
+using namespace posekit;
+using posekit::editor::Document;
+using posekit::editor::Editor;
+using test::spec;
+
+namespace {
+
+// root (fixed); elbow (revolute about z, [0, 2.5]); ball (spherical, unlimited).
+Editor makeEditor() {
+  auto skeleton = std::make_shared<const Skeleton>(
+      test::build({spec("root", std::nullopt, JointType::Fixed),
+                   test::withLimit(spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}), 0, 0.0f, 2.5f, 0.0f),
+                   spec("ball", "root", JointType::Spherical, {0, 0.2f, 0})},
+                  "anim-rig"));
+  Pose pose = defaultPose(*skeleton);
+  return Editor(Document{skeleton, "rig.json", std::move(pose), {}, std::nullopt, {}});
+}
+
+constexpr int kElbow = 0;  // the elbow's only parameter comes first: root is fixed
+constexpr int kBallX = 1;
+
+}  // namespace
+
+TEST_CASE("editor anim: a new document has an empty 24 fps animation from 0 to 48, playhead at 0") {
+  const Editor editor = makeEditor();
+  CHECK(editor.animation().fps() == 24.0);
+  CHECK(editor.animation().start() == 0.0);
+  CHECK(editor.animation().end() == 48.0);
+  CHECK(editor.animation().channels().empty());
+  CHECK(editor.frame() == 0.0);
+  CHECK_FALSE(editor.animationDirty());
+}
+
+TEST_CASE("editor anim: keys at two frames make the playhead in between sample the cubic curve") {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.2f);
+  editor.keyJoint(1);  // elbow
+  editor.setFrame(24);
+  editor.setParam(kElbow, 1.0f);
+  editor.keyJoint(1);
+  CHECK(editor.undoLabel() == "Key elbow at 24");
+  REQUIRE(editor.animation().curve(kElbow) != nullptr);
+  CHECK(editor.animation().curve(kElbow)->keys().size() == 2);
+  // Two keys, flat tangents at both ends: the cubic passes through the midpoint halfway.
+  editor.setFrame(12);
+  CHECK(editor.pose().params[kElbow] == doctest::Approx(0.6f).epsilon(1e-6));
+  editor.setFrame(0);
+  CHECK(editor.pose().params[kElbow] == doctest::Approx(0.2f));
+  CHECK(editor.keyFrames() == std::vector<double>{0.0, 24.0});
+  CHECK(editor.keyFrames(1) == std::vector<double>{0.0, 24.0});
+  CHECK(editor.keyFrames(2).empty());  // ball has no keys
+  CHECK(editor.animationDirty());
+}
+
+TEST_CASE("editor anim: scrubbing moves only animated DOFs and is not an undo step") {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.5f);
+  editor.keyJoint(1);
+  editor.setParam(kBallX, 0.7f);  // not animated
+  const std::size_t depth = editor.undoDepth();
+  editor.setFrame(30);
+  CHECK(editor.pose().params[kElbow] == doctest::Approx(0.5f));  // one key: held
+  CHECK(editor.pose().params[kBallX] == doctest::Approx(0.7f));  // untouched
+  CHECK(editor.undoDepth() == depth);
+  CHECK(editor.frame() == 30.0);
+}
+
+TEST_CASE("editor anim: undo and redo of a key restore the animation and the pose") {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.4f);
+  editor.keyJoint(1);
+  const Animation keyed = editor.animation();
+  editor.undo();
+  CHECK(editor.animation().channels().empty());
+  editor.redo();
+  CHECK(editor.animation() == keyed);
+}
+
+TEST_CASE("editor anim: keying an existing key changes its value and keeps its interpolation") {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.4f);
+  editor.keyJoint(1);
+  editor.setParam(kElbow, 0.9f);
+  editor.keyJoint(1);
+  const Curve* curve = editor.animation().curve(kElbow);
+  REQUIRE(curve != nullptr);
+  REQUIRE(curve->keys().size() == 1);
+  CHECK(curve->keys()[0].value == 0.9f);
+  CHECK((curve->keys()[0].interp == Interpolation::Cubic));
+}
+
+TEST_CASE("editor anim: with auto-key an edit keys its DOF at the playhead in the same undo step") {
+  Editor editor = makeEditor();
+  editor.setAutoKey(true);
+  editor.setFrame(10);
+  editor.setParam(kElbow, 1.2f);
+  REQUIRE(editor.animation().curve(kElbow) != nullptr);
+  CHECK(editor.animation().curve(kElbow)->keys()[0].frame == 10.0);
+  CHECK(editor.animation().curve(kBallX) == nullptr);  // only the edited DOF
+  editor.undo();  // one step takes back value and key
+  CHECK(editor.pose().params[kElbow] == 0.0f);
+  CHECK(editor.animation().channels().empty());
+
+  // A drag keys its end value once, when it ends.
+  editor.beginDrag("Set elbow.angle");
+  editor.dragParam(kElbow, 0.3f);
+  editor.dragParam(kElbow, 0.6f);
+  CHECK(editor.animation().channels().empty());
+  editor.endDrag();
+  REQUIRE(editor.animation().curve(kElbow) != nullptr);
+  CHECK(editor.animation().curve(kElbow)->keys()[0].value == 0.6f);
+}
+
+TEST_CASE("editor anim: key all keys every DOF; delete removes one key and then the curve") {
+  Editor editor = makeEditor();
+  editor.setFrame(5);
+  editor.keyAll();
+  CHECK(editor.animation().channels().size() == 4);  // elbow + ball's three angles
+  CHECK(editor.deleteKey(kElbow, 5.0));
+  CHECK(editor.animation().curve(kElbow) == nullptr);
+  CHECK(editor.undoLabel() == "Delete key elbow.angle at 5");
+  CHECK_FALSE(editor.deleteKey(kElbow, 5.0));
+  CHECK_FALSE(editor.deleteKey(kBallX, 6.0));
+}
+
+TEST_CASE("editor anim: frame rate and range are undo steps; saving clears the dirty flag") {
+  Editor editor = makeEditor();
+  editor.setFps(30);
+  editor.setRange(10, 90);
+  CHECK(editor.animation().fps() == 30.0);
+  CHECK(editor.animation().start() == 10.0);
+  CHECK(editor.animation().end() == 90.0);
+  CHECK(editor.animationDirty());
+  editor.setFps(-1);        // refused
+  editor.setRange(50, 40);  // refused
+  CHECK(editor.animation().fps() == 30.0);
+  CHECK(editor.animation().end() == 90.0);
+  editor.markAnimationSaved("walk.json");
+  CHECK_FALSE(editor.animationDirty());
+  CHECK(editor.document().animPath == "walk.json");
+  editor.undo();
+  CHECK(editor.animation().start() == 0.0);
+  CHECK(editor.animationDirty());
+}
