@@ -7,10 +7,13 @@
 #include <sstream>
 
 #include "posekit/io/file.hpp"
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
 
 namespace posekit::editor {
 namespace {
+
+constexpr std::string_view kAnimationSeparator = "--- animation ---";
 
 // A value read from the file, or the default when it does not parse completely.
 void readBool(const std::string& text, bool& out) {
@@ -85,6 +88,15 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
                                                          : std::filesystem::absolute(editor.document().posePath, ec).string())
       << "\n"
       << io::writePose(editor.skeleton(), editor.pose());
+  // An animation with unsaved changes follows the pose, after a separator line.
+  if (editor.animationDirty()) {
+    out << kAnimationSeparator << "\n"
+        << "anim="
+        << (editor.document().animPath.empty() ? std::string()
+                                               : std::filesystem::absolute(editor.document().animPath, ec).string())
+        << "\n"
+        << io::writeAnimation(editor.skeleton(), editor.animation());
+  }
   return io::writeTextFileAtomic(file, out.str());
 }
 
@@ -95,10 +107,19 @@ std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
   std::string rigLine, poseLine;
   if (!std::getline(in, rigLine) || !std::getline(in, poseLine)) return std::nullopt;
   if (!rigLine.starts_with("rig=") || !poseLine.starts_with("pose=")) return std::nullopt;
-  Recovery recovery{rigLine.substr(4), poseLine.substr(5), {}};
+  Recovery recovery{rigLine.substr(4), poseLine.substr(5), {}, {}, {}};
   std::ostringstream rest;
   rest << in.rdbuf();
   recovery.poseJson = rest.str();
+  if (const std::size_t separator = recovery.poseJson.find(std::string(kAnimationSeparator) + "\n");
+      separator != std::string::npos) {
+    std::string anim = recovery.poseJson.substr(separator + kAnimationSeparator.size() + 1);
+    recovery.poseJson.resize(separator);
+    const std::size_t lineEnd = anim.find('\n');
+    if (!anim.starts_with("anim=") || lineEnd == std::string::npos) return std::nullopt;
+    recovery.animPath = anim.substr(5, lineEnd - 5);
+    recovery.animJson = anim.substr(lineEnd + 1);
+  }
   if (recovery.rigPath.empty() || recovery.poseJson.find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
   return recovery;
 }

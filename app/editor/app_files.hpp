@@ -32,11 +32,13 @@ struct Settings {
 Settings loadSettings(const std::filesystem::path& file);
 std::optional<std::string> saveSettings(const std::filesystem::path& file, const Settings& settings);
 
-// What a recovery file holds: enough to reopen the rig and restore the pose.
+// What a recovery file holds: enough to reopen the rig and restore the pose and the animation.
 struct Recovery {
   std::filesystem::path rigPath;
   std::filesystem::path posePath;  // may be empty
   std::string poseJson;            // a posekit-pose document
+  std::filesystem::path animPath;  // may be empty
+  std::string animJson;            // a posekit-anim document; empty when the animation was saved
 };
 
 std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor);

@@ -131,9 +131,10 @@ void Editor::setFrame(double frame) {
   if (animation.channels().empty()) return;
   Pose sampled = document_.pose;
   sampleAnimation(skeleton(), animation, frame, sampled.params);
-  // Unanimated DOFs keep their values: sampling gave them defaults.
+  // Unanimated DOFs keep their values: sampling gave them defaults. (The angles of a slerped
+  // joint all come from the slerp.)
   for (int p = 0; p < skeleton().paramCount(); ++p) {
-    if (animation.channelOf(p) < 0) sampled.params[p] = document_.pose.params[p];
+    if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) sampled.params[p] = document_.pose.params[p];
   }
   clampToLimits(skeleton(), sampled);
   if (sampled != document_.pose) {
@@ -181,13 +182,13 @@ std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint) const {
   return frames;
 }
 
-void Editor::replaceAnimation(Animation animation, std::filesystem::path path, std::string label) {
+void Editor::replaceAnimation(Animation animation, std::filesystem::path path, std::string label, bool saved) {
   if (animation.paramCount() != skeleton().paramCount()) throw std::invalid_argument("Editor::replaceAnimation: wrong rig");
   const bool same = animation == *document_.animation;
   commitAnimation(std::move(animation), std::move(label));
   if (same) setFrame(frame_);
   document_.animPath = std::move(path);
-  savedAnimation_ = document_.animation;
+  if (saved) savedAnimation_ = document_.animation;
 }
 
 void Editor::markAnimationSaved(const std::filesystem::path& path) {

@@ -75,8 +75,9 @@ class Editor {
   bool deleteKey(int param, double frame);
   // The frames holding a key of any of `joint`'s DOFs, or of any DOF, ascending and unique.
   std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt) const;
-  // Replaces the animation (File > Open animation, or a new one) as one undo step.
-  void replaceAnimation(Animation animation, std::filesystem::path path, std::string label);
+  // Replaces the animation (File > Open animation, or a new one) as one undo step. `saved` says
+  // the animation is what `path` holds (false for one restored from a recovery file).
+  void replaceAnimation(Animation animation, std::filesystem::path path, std::string label, bool saved = true);
   // Frame rate and playback range, each one undo step.
   void setFps(double fps);
   void setRange(double start, double end);

@@ -75,7 +75,7 @@ int runApp(const AppOptions& options) {
   }
 
   auto skeleton = std::make_shared<const Skeleton>(std::move(rig).value());
-  AppState state(editor::Document{skeleton, options.rigPath, defaultPose(*skeleton), {}});
+  AppState state(editor::Document{skeleton, options.rigPath, defaultPose(*skeleton), {}, std::nullopt, {}});
   const std::filesystem::path configDir = editor::configDirectory();
   state.settingsPath = configDir / "settings.ini";
   state.recoveryPath = configDir / "recovery.posekit";

@@ -26,7 +26,7 @@ bool openRig(AppState& state, const std::filesystem::path& path) {
     return false;
   }
   auto skeleton = std::make_shared<const Skeleton>(std::move(rig).value());
-  editor::Document document{skeleton, path, defaultPose(*skeleton), {}};
+  editor::Document document{skeleton, path, defaultPose(*skeleton), {}, std::nullopt, {}};
   state.editor.replaceDocument(std::move(document));
   state.fk = FkBuffers(*skeleton);
   state.hovered.reset();
@@ -177,7 +177,7 @@ void setTheme(AppState& state, bool light) {
 void refresh(AppState& state) {
   if (state.editor.consumeChanged()) {
     computeForwardKinematics(state.editor.skeleton(), state.editor.pose(), state.fk);
-    state.recoveryStale = state.editor.dirty();
+    state.recoveryStale = state.editor.dirty() || state.editor.animationDirty();
   }
   state.scene.selected = state.editor.selected();
   state.scene.hovered = state.hovered;

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "render/gl_loader.hpp"
 #include "ui/app_commands.hpp"
@@ -107,6 +108,16 @@ void drawRecoveryOffer(AppState& state) {
         setStatus(state, "Restored the unsaved pose; save it to keep it");
       } else {
         setStatus(state, pose.error().toString(), true);
+      }
+      if (!recovery.animJson.empty()) {
+        auto animation = io::readAnimation(recovery.animJson, "recovered animation", state.editor.skeleton());
+        if (animation) {
+          state.editor.replaceAnimation(std::move(animation).value(), recovery.animPath, "Recover animation", false);
+          state.editor.setFrame(state.editor.animation().start());
+          setStatus(state, "Restored the unsaved pose and animation; save them to keep them");
+        } else {
+          setStatus(state, animation.error().toString(), true);
+        }
       }
     }
     state.offeredRecovery.reset();

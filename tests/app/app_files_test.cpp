@@ -14,9 +14,11 @@
 
 #include "editor/app_files.hpp"
 #include "editor/editor.hpp"
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/pose/pose.hpp"
+#include "support/fixtures.hpp"
 
 using namespace posekit;
 using posekit::editor::Settings;
@@ -86,7 +88,7 @@ editor::Document humanDocument(fs::path rigPath) {
   REQUIRE(result.ok());
   auto skeleton = std::make_shared<const Skeleton>(std::move(result).value());
   Pose pose = defaultPose(*skeleton);
-  return editor::Document{std::move(skeleton), std::move(rigPath), std::move(pose), {}};
+  return editor::Document{std::move(skeleton), std::move(rigPath), std::move(pose), {}, std::nullopt, {}};
 }
 
 }  // namespace
@@ -276,4 +278,30 @@ TEST_CASE("app files: configDirectory honours POSEKIT_CONFIG_DIR, then XDG_CONFI
     EnvGuard home("HOME", "/home/someone");
     CHECK(editor::configDirectory() == fs::path("/home/someone/.config/posekit"));
   }
+}
+
+TEST_CASE("app files: the recovery file carries an unsaved animation after the pose") {
+  auto skeleton = std::make_shared<const Skeleton>(test::build(
+      {test::spec("root", std::nullopt, JointType::Fixed), test::spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0})},
+      "recovery-rig"));
+  editor::Editor editor(editor::Document{skeleton, "rig.json", defaultPose(*skeleton), {}, std::nullopt, {}});
+  const fs::path file = fs::temp_directory_path() / "posekit_recovery_anim_test.posekit";
+  // Saved animation: nothing after the pose.
+  REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());
+  REQUIRE(editor::readRecovery(file).has_value());
+  CHECK(editor::readRecovery(file)->animJson.empty());
+  // A key makes it unsaved: it is written and reads back into the same animation.
+  editor.setParam(0, 0.5f);
+  editor.keyJoint(1);
+  REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());
+  const auto recovery = editor::readRecovery(file);
+  REQUIRE(recovery.has_value());
+  REQUIRE_FALSE(recovery->animJson.empty());
+  const auto animation = io::readAnimation(recovery->animJson, "recovered", *skeleton);
+  REQUIRE(animation.ok());
+  CHECK(animation.value() == editor.animation());
+  const auto pose = io::readPose(recovery->poseJson, "recovered", *skeleton);
+  REQUIRE(pose.ok());
+  CHECK(pose.value() == editor.pose());
+  fs::remove(file);
 }

@@ -154,3 +154,17 @@ TEST_CASE("editor anim: frame rate and range are undo steps; saving clears the d
   CHECK(editor.animation().start() == 0.0);
   CHECK(editor.animationDirty());
 }
+
+TEST_CASE("editor anim: an animation restored from recovery keeps its file name but stays unsaved") {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.4f);
+  editor.keyJoint(1);
+  const Animation keyed = editor.animation();
+  Editor fresh = makeEditor();
+  fresh.replaceAnimation(keyed, "wave.json", "Recover animation", false);
+  CHECK(fresh.animation() == keyed);
+  CHECK(fresh.document().animPath == "wave.json");
+  CHECK(fresh.animationDirty());
+  fresh.replaceAnimation(keyed, "wave.json", "Open wave.json");
+  CHECK_FALSE(fresh.animationDirty());
+}

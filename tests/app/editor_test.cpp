@@ -42,7 +42,7 @@ Skeleton makeRig(std::string name = "small") {
 Document makeDocument(Skeleton skeleton, std::filesystem::path rigPath = "rig.json") {
   auto shared = std::make_shared<const Skeleton>(std::move(skeleton));
   Pose pose = defaultPose(*shared);
-  return Document{std::move(shared), std::move(rigPath), std::move(pose), {}};
+  return Document{std::move(shared), std::move(rigPath), std::move(pose), {}, std::nullopt, {}};
 }
 
 Skeleton loadHuman() {
@@ -615,7 +615,7 @@ TEST_CASE("editor: mirror is one undo step named after its mode") {
 }
 
 TEST_CASE("editor: a document without a skeleton or with a pose of the wrong size is refused") {
-  Document noSkeleton{nullptr, "rig.json", Pose{}, {}};
+  Document noSkeleton{nullptr, "rig.json", Pose{}, {}, std::nullopt, {}};
   CHECK_THROWS_AS(Editor(std::move(noSkeleton)), std::invalid_argument);
   Document wrongSize = makeDocument(makeRig());
   wrongSize.pose.params.pop_back();
