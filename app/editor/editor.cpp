@@ -171,6 +171,91 @@ bool Editor::deleteKey(int param, double frame) {
   return true;
 }
 
+namespace {
+
+bool sameFrame(double a, double b) { return std::abs(a - b) < 1e-6; }
+
+}  // namespace
+
+template <typename Edit>
+bool Editor::editKeysAt(std::optional<JointIndex> joint, double frame, const std::string& label, Edit edit) {
+  Animation next = *document_.animation;
+  bool any = false;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    std::vector<Key> keys(channel.curve.keys().begin(), channel.curve.keys().end());
+    const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame); });
+    if (at == keys.end()) continue;
+    if (!edit(keys, at - keys.begin())) return false;
+    any = true;
+    if (keys.empty()) next.removeCurve(channel.param);
+    else next.setCurve(channel.param, Curve(std::move(keys), channel.curve.extrapolation()));
+  }
+  if (!any) return false;
+  commitAnimation(std::move(next), label);
+  return true;
+}
+
+bool Editor::moveKeys(std::optional<JointIndex> joint, double from, double to) {
+  if (!std::isfinite(to) || sameFrame(from, to)) return false;
+  return editKeysAt(joint, from, "Move keys to " + formatFrame(to), [&](std::vector<Key>& keys, std::ptrdiff_t i) {
+    for (const Key& k : keys) {
+      if (sameFrame(k.frame, to)) return false;  // would land on another key
+    }
+    Key moved = keys[i];
+    moved.frame = to;
+    keys.erase(keys.begin() + i);
+    keys.insert(std::upper_bound(keys.begin(), keys.end(), to, [](double f, const Key& k) { return f < k.frame; }), moved);
+    return true;
+  });
+}
+
+bool Editor::deleteKeys(std::optional<JointIndex> joint, double frame) {
+  return editKeysAt(joint, frame, "Delete keys at " + formatFrame(frame), [](std::vector<Key>& keys, std::ptrdiff_t i) {
+    keys.erase(keys.begin() + i);
+    return true;
+  });
+}
+
+bool Editor::setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp) {
+  return editKeysAt(joint, frame, "Set interpolation " + std::string(toString(interp)),
+                    [&](std::vector<Key>& keys, std::ptrdiff_t i) {
+                      keys[i].interp = interp;
+                      return true;
+                    });
+}
+
+bool Editor::copyKeys(std::optional<JointIndex> joint, double frame) {
+  std::vector<std::pair<int, Key>> copied;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    for (const Key& key : channel.curve.keys()) {
+      if (sameFrame(key.frame, frame)) copied.emplace_back(channel.param, key);
+    }
+  }
+  if (copied.empty()) return false;
+  clipboard_.keys = std::move(copied);
+  return true;
+}
+
+bool Editor::pasteKeys(double frame) {
+  if (clipboard_.keys.empty() || !std::isfinite(frame)) return false;
+  Animation next = *document_.animation;
+  for (const auto& [param, copied] : clipboard_.keys) {
+    if (param >= skeleton().paramCount()) return false;  // copied from another rig
+    std::vector<Key> keys;
+    if (const Curve* curve = next.curve(param)) keys.assign(curve->keys().begin(), curve->keys().end());
+    std::erase_if(keys, [&](const Key& k) { return sameFrame(k.frame, frame); });
+    Key key = copied;
+    key.frame = frame;
+    keys.insert(std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const Key& k) { return f < k.frame; }), key);
+    const Extrapolation extrapolation = next.curve(param) ? next.curve(param)->extrapolation() : Extrapolation::Hold;
+    next.setCurve(param, Curve(std::move(keys), extrapolation));
+  }
+  commitAnimation(std::move(next), "Paste keys at " + formatFrame(frame));
+  return true;
+}
+
 std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint) const {
   std::vector<double> frames;
   for (const Channel& channel : document_.animation->channels()) {

@@ -73,6 +73,16 @@ class Editor {
   void keyAll();
   // Removes the key of `param` at `frame` (within 1e-6); false when there is none.
   bool deleteKey(int param, double frame);
+  // Key edits on a column of the dope sheet: the keys at `frame` of `joint`'s DOFs, or of every
+  // DOF when `joint` is nullopt. Each is one undo step and returns false when it changes nothing.
+  // Moving refuses when a moved key would land on another key of its curve.
+  bool moveKeys(std::optional<JointIndex> joint, double from, double to);
+  bool deleteKeys(std::optional<JointIndex> joint, double frame);
+  bool setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp);
+  // Copies those keys; pasting puts them at `frame` on the same DOFs (keys there are replaced).
+  bool copyKeys(std::optional<JointIndex> joint, double frame);
+  bool pasteKeys(double frame);
+
   // The frames holding a key of any of `joint`'s DOFs, or of any DOF, ascending and unique.
   std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt) const;
   // Replaces the animation (File > Open animation, or a new one) as one undo step. `saved` says
@@ -136,6 +146,10 @@ class Editor {
   void pushStep(UndoStep step);
   // `animation` with `params` keyed at the current frame to their values in `pose`.
   Animation withKeys(const Animation& animation, const Pose& pose, const std::vector<int>& params) const;
+  // `edit(keys)` applied to the key list of every curve of `joint` (or all) that has a key at
+  // `frame`, as one step; `edit` returns false to refuse. False when no curve matched or one refused.
+  template <typename Edit>
+  bool editKeysAt(std::optional<JointIndex> joint, double frame, const std::string& label, Edit edit);
   std::vector<int> changedParams(const Pose& before, const Pose& after) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
 
@@ -155,6 +169,7 @@ class Editor {
     std::vector<float> jointValues;  // one joint's parameters
     std::string rigName;
     std::vector<float> poseValues;   // a whole pose
+    std::vector<std::pair<int, Key>> keys;  // copied keys: parameter and key
   } clipboard_;
   bool changed_ = true;
 };

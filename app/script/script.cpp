@@ -22,6 +22,7 @@ constexpr CommandShape kCommands[] = {
     {"id-pass", 1},    {"wait", 1},       {"quit", 0},
     {"frame", 1},      {"key", 0},        {"key-all", 0},             {"play", 0},       {"stop", 0},
     {"auto-key", 1},   {"open-anim", 1},  {"save-anim", 1},           {"delete-key", 1},
+    {"dope-sheet", 1},
 };
 
 // A finite number; a leading '+' is allowed.
@@ -66,8 +67,8 @@ std::variant<Script, std::string> parseScript(std::string_view text, std::string
     if ((line.command == "frame" || line.command == "delete-key") && !line.args.empty() && !parseNumber(line.args[0])) {
       return where + line.command + ": \"" + line.args[0] + "\" is not a number";
     }
-    if (line.command == "auto-key" && line.args[0] != "on" && line.args[0] != "off") {
-      return where + "auto-key: expected on or off, found \"" + line.args[0] + "\"";
+    if ((line.command == "auto-key" || line.command == "dope-sheet") && line.args[0] != "on" && line.args[0] != "off") {
+      return where + line.command + ": expected on or off, found \"" + line.args[0] + "\"";
     }
     if (line.command == "set" && !parseNumber(line.args[1])) {
       return where + "set: \"" + line.args[1] + "\" is not a number";
@@ -166,6 +167,7 @@ std::optional<std::string> Runner::step(ui::AppState& state, const Host& host) {
   if (cmd == "play") ui::play(state);
   if (cmd == "stop") ui::stop(state);
   if (cmd == "auto-key") editor.setAutoKey(arg(0) == "on");
+  if (cmd == "dope-sheet") state.dopeSheet = arg(0) == "on";
   if (cmd == "open-anim") return check(ui::openAnimation(state, arg(0)));
   if (cmd == "save-anim") return check(ui::saveAnimation(state, arg(0)));
   if (cmd == "screenshot") return hostResult(host.screenshot(arg(0)));

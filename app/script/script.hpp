@@ -6,7 +6,7 @@
 //   mirror left-to-right|right-to-left|flip | camera PRESET|YAW,PITCH,DIST | frame
 //   screenshot PNG | screenshot-viewport PNG | id-pass PNG | wait FRAMES | quit
 //   frame N (the playhead; "frame" alone frames the camera) | key | key-all | delete-key FRAME
-//   auto-key on|off | play | stop | open-anim ANIM | save-anim ANIM
+//   auto-key on|off | dope-sheet on|off | play | stop | open-anim ANIM | save-anim ANIM
 // Blank lines and lines starting with # are skipped. Relative paths are relative to the
 // working directory.
 

@@ -171,7 +171,7 @@ int runApp(const AppOptions& options) {
     const float scale = window.contentScale();
     const float ratio = window.pixelRatio();
     const ImGuiIO& io = ImGui::GetIO();
-    const Layout layout = computeLayout(io.DisplaySize.x, io.DisplaySize.y, scale);
+    const Layout layout = computeLayout(io.DisplaySize.x, io.DisplaySize.y, scale, state.dopeSheet);
     state.viewport = {static_cast<int>(layout.leftWidth * ratio), static_cast<int>(layout.menuHeight * ratio),
                       std::max(1, static_cast<int>((io.DisplaySize.x - layout.leftWidth - layout.rightWidth) * ratio)),
                       std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight -

@@ -63,6 +63,16 @@ struct AppState {
   std::chrono::steady_clock::time_point playStartTime;
   double playStartFrame = 0.0;
 
+  // The dope sheet under the timeline: shown or not, the selected key column (a joint's row, or
+  // the summary row when joint is nullopt) and a drag of it in progress.
+  bool dopeSheet = false;
+  struct DopeKey {
+    std::optional<JointIndex> joint;
+    double frame = 0.0;
+  };
+  std::optional<DopeKey> dopeSelection;
+  bool dopeDragging = false;
+
   PendingAction pending = PendingAction::None;
   std::filesystem::path pendingPath;
   bool quit = false;             // leave the frame loop

@@ -17,7 +17,7 @@ struct Layout {
 };
 
 // The sidebars' widths and the viewport rectangle for a window of this size (window coordinates).
-Layout computeLayout(float windowWidth, float windowHeight, float scale);
+Layout computeLayout(float windowWidth, float windowHeight, float scale, bool dopeSheet);
 
 void drawMainMenu(AppState& state, FileDialog& dialog);
 void drawHierarchyPanel(AppState& state, const Layout& layout);

@@ -6,7 +6,7 @@
 
 namespace posekit::ui {
 
-Layout computeLayout(float windowWidth, float /*windowHeight*/, float scale) {
+Layout computeLayout(float windowWidth, float windowHeight, float scale, bool dopeSheet) {
   Layout layout;
   layout.menuHeight = ImGui::GetFrameHeight();
   layout.statusHeight = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
@@ -14,6 +14,7 @@ Layout computeLayout(float windowWidth, float /*windowHeight*/, float scale) {
   layout.rightWidth = std::min(380.0f * scale, 0.34f * windowWidth);
   layout.timelineHeight = 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * ImGui::GetStyle().WindowPadding.y +
                           ImGui::GetFrameHeight();
+  if (dopeSheet) layout.timelineHeight += std::min(0.3f * windowHeight, 220.0f * scale);
   return layout;
 }
 

@@ -1,5 +1,7 @@
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -33,6 +35,103 @@ void drawScrubber(AppState& state) {
     const float x = lo.x + grab * 0.5f + t * (hi.x - lo.x - grab);
     draw->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6), IM_COL32(255, 200, 60, 255));
   }
+}
+
+// The dope sheet: a summary row and one row per animated joint, a diamond per key column. Click
+// selects a column, dragging moves it (whole frames), right-click edits it, Delete removes it.
+void drawDopeSheet(AppState& state) {
+  editor::Editor& editor = state.editor;
+  const Animation& animation = editor.animation();
+  const Skeleton& skeleton = editor.skeleton();
+  const double start = animation.start();
+  const double end = std::max(animation.end(), animation.start() + 1.0);
+
+  std::vector<std::optional<JointIndex>> rows{std::nullopt};  // the summary row first
+  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+    if (!editor.keyFrames(j).empty()) rows.emplace_back(j);
+  }
+  const float nameWidth = ImGui::GetFontSize() * 9.0f;
+  const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
+  ImGui::BeginChild("dopesheet", ImVec2(0, 0), true);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float trackLeft = ImGui::GetCursorScreenPos().x + nameWidth;
+  const float trackWidth = std::max(10.0f, ImGui::GetContentRegionAvail().x - nameWidth - 8.0f);
+  const auto xOf = [&](double frame) { return trackLeft + static_cast<float>((frame - start) / (end - start)) * trackWidth; };
+  const auto frameOf = [&](float x) { return std::round(start + (x - trackLeft) / trackWidth * (end - start)); };
+  const ImGuiIO& io = ImGui::GetIO();
+
+  // The playhead across every row.
+  const float top = ImGui::GetCursorScreenPos().y;
+  const float bottom = top + rowHeight * static_cast<float>(rows.size());
+  draw->AddLine(ImVec2(xOf(editor.frame()), top), ImVec2(xOf(editor.frame()), bottom), IM_COL32(90, 160, 255, 200), 2.0f);
+
+  for (const auto& row : rows) {
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const bool rowSelected = editor.selected() == row && row.has_value();
+    ImGui::TextColored(rowSelected ? ImVec4(1.0f, 0.7f, 0.3f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s",
+                       row ? skeleton.joint(*row).name.c_str() : "all keys");
+    const float y = origin.y + 0.5f * rowHeight;
+    draw->AddLine(ImVec2(trackLeft, y), ImVec2(trackLeft + trackWidth, y), IM_COL32(128, 128, 128, 60));
+    for (double frame : editor.keyFrames(row)) {
+      if (frame < start || frame > end) continue;
+      const bool selected = state.dopeSelection && state.dopeSelection->joint == row && state.dopeSelection->frame == frame;
+      const float x = selected && state.dopeDragging ? xOf(frameOf(io.MousePos.x)) : xOf(frame);
+      const float r = 0.3f * rowHeight;
+      const ImU32 color = selected ? IM_COL32(255, 170, 40, 255) : IM_COL32(220, 220, 220, 255);
+      draw->AddQuadFilled(ImVec2(x, y - r), ImVec2(x + r, y), ImVec2(x, y + r), ImVec2(x - r, y), color);
+      // Hit test: the diamond's square, for clicks that start on it.
+      const bool over = std::abs(io.MousePos.x - x) <= r + 2 && std::abs(io.MousePos.y - y) <= r + 2 && ImGui::IsWindowHovered();
+      if (over && ImGui::IsMouseClicked(0)) {
+        state.dopeSelection = AppState::DopeKey{row, frame};
+        state.dopeDragging = true;
+        if (row) editor.select(*row);
+      }
+      if (over && ImGui::IsMouseClicked(1)) {
+        state.dopeSelection = AppState::DopeKey{row, frame};
+        ImGui::OpenPopup("key");
+      }
+    }
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + rowHeight));
+  }
+  ImGui::Dummy(ImVec2(1, 1));
+
+  if (state.dopeDragging && ImGui::IsMouseReleased(0)) {
+    state.dopeDragging = false;
+    const double to = frameOf(io.MousePos.x);
+    if (state.dopeSelection && to != state.dopeSelection->frame) {
+      if (editor.moveKeys(state.dopeSelection->joint, state.dopeSelection->frame, to)) {
+        state.dopeSelection->frame = to;
+      } else {
+        setStatus(state, "Cannot move the keys onto frame " + std::to_string(static_cast<int>(to)) + ": keys are there", true);
+      }
+    }
+  }
+  if (state.dopeSelection && ImGui::IsWindowFocused() &&
+      (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false))) {
+    editor.deleteKeys(state.dopeSelection->joint, state.dopeSelection->frame);
+    state.dopeSelection.reset();
+  }
+  if (ImGui::BeginPopup("key")) {
+    if (state.dopeSelection) {
+      const auto& [joint, frame] = *state.dopeSelection;
+      ImGui::TextDisabled("%s at frame %g", joint ? skeleton.joint(*joint).name.c_str() : "all keys", frame);
+      for (Interpolation interp : kAllInterpolations) {
+        if (ImGui::MenuItem(std::string(toString(interp)).c_str())) editor.setKeyInterpolation(joint, frame, interp);
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Copy")) editor.copyKeys(joint, frame);
+      if (ImGui::MenuItem("Go to frame")) {
+        stop(state);
+        editor.setFrame(frame);
+      }
+      if (ImGui::MenuItem("Delete")) {
+        editor.deleteKeys(joint, frame);
+        state.dopeSelection.reset();
+      }
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::EndChild();
 }
 
 }  // namespace
@@ -103,8 +202,17 @@ void drawTimelinePanel(AppState& state, const Layout& layout) {
   if (ImGui::IsItemDeactivatedAfterEdit() && fps > 0) editor.setFps(fps);
   ImGui::SameLine();
   ImGui::Text("%d channels", static_cast<int>(animation.channels().size()));
+  ImGui::SameLine();
+  ImGui::Checkbox("Dope sheet", &state.dopeSheet);
+  if (state.dopeSheet) {
+    ImGui::SameLine();
+    if (ImGui::Button("Paste keys here") && !editor.pasteKeys(std::round(editor.frame()))) {
+      setStatus(state, "No keys copied: right-click a key in the dope sheet and choose Copy", true);
+    }
+  }
 
   drawScrubber(state);
+  if (state.dopeSheet) drawDopeSheet(state);
   ImGui::End();
 }
 

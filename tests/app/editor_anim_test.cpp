@@ -168,3 +168,60 @@ TEST_CASE("editor anim: an animation restored from recovery keeps its file name 
   fresh.replaceAnimation(keyed, "wave.json", "Open wave.json");
   CHECK_FALSE(fresh.animationDirty());
 }
+
+namespace {
+
+// Keys elbow and ball at frames 0 and 10 (elbow 0.2 then 0.8).
+Editor keyedEditor() {
+  Editor editor = makeEditor();
+  editor.setParam(kElbow, 0.2f);
+  editor.keyAll();
+  editor.setFrame(10);
+  editor.setParam(kElbow, 0.8f);
+  editor.keyAll();
+  return editor;
+}
+
+std::vector<double> framesOf(const Editor& editor, int param) {
+  std::vector<double> frames;
+  for (const Key& key : editor.animation().curve(param)->keys()) frames.push_back(key.frame);
+  return frames;
+}
+
+}  // namespace
+
+TEST_CASE("editor anim: moving a joint's key column moves only that joint's keys, as one step") {
+  Editor editor = keyedEditor();
+  CHECK(editor.moveKeys(1, 10, 20));  // elbow only
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 20});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 10});
+  CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);  // the key keeps its value
+  editor.undo();
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
+  CHECK_FALSE(editor.moveKeys(1, 10, 0));  // frame 0 holds a key already
+  CHECK_FALSE(editor.moveKeys(1, 5, 6));   // no key at 5
+  CHECK(editor.moveKeys(std::nullopt, 0, 3));  // every DOF's column
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{3, 10});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{3, 10});
+}
+
+TEST_CASE("editor anim: a key column's interpolation and deletion, and copy then paste at another frame") {
+  Editor editor = keyedEditor();
+  CHECK(editor.setKeyInterpolation(1, 0, Interpolation::Step));
+  CHECK((editor.animation().curve(kElbow)->keys()[0].interp == Interpolation::Step));
+  CHECK((editor.animation().curve(kBallX)->keys()[0].interp == Interpolation::Cubic));
+  editor.setFrame(5);
+  CHECK(editor.pose().params[kElbow] == 0.2f);  // a step holds the first key's value
+
+  CHECK(editor.copyKeys(1, 10));
+  CHECK(editor.pasteKeys(30));
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10, 30});
+  CHECK(editor.animation().curve(kElbow)->keys()[2].value == 0.8f);
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 10});  // only the copied joint
+
+  CHECK(editor.deleteKeys(std::nullopt, 10));
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 30});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0});
+  CHECK_FALSE(editor.deleteKeys(std::nullopt, 10));
+  CHECK_FALSE(editor.copyKeys(1, 17));  // nothing there
+}
