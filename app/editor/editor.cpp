@@ -225,6 +225,22 @@ bool Editor::setKeyInterpolation(std::optional<JointIndex> joint, double frame, 
                     });
 }
 
+bool Editor::setKey(int param, std::size_t index, const Key& key) {
+  const Curve* curve = document_.animation->curve(param);
+  if (!curve || index >= curve->keys().size() || !std::isfinite(key.frame) || !std::isfinite(key.value)) return false;
+  std::vector<Key> keys(curve->keys().begin(), curve->keys().end());
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (k != index && sameFrame(keys[k].frame, key.frame)) return false;
+  }
+  if (keys[index] == key) return false;
+  keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(index));
+  keys.insert(std::upper_bound(keys.begin(), keys.end(), key.frame, [](double f, const Key& k) { return f < k.frame; }), key);
+  Animation next = *document_.animation;
+  next.setCurve(param, Curve(std::move(keys), curve->extrapolation()));
+  commitAnimation(std::move(next), "Edit key " + paramLabel(skeleton(), param) + " at " + formatFrame(key.frame));
+  return true;
+}
+
 bool Editor::copyKeys(std::optional<JointIndex> joint, double frame) {
   std::vector<std::pair<int, Key>> copied;
   for (const Channel& channel : document_.animation->channels()) {

@@ -79,6 +79,9 @@ class Editor {
   bool moveKeys(std::optional<JointIndex> joint, double from, double to);
   bool deleteKeys(std::optional<JointIndex> joint, double frame);
   bool setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp);
+  // Replaces key `index` of `param`'s curve (the curve view's edits: value, frame, interpolation,
+  // handles) as one undo step. Refuses a frame that another key of the curve holds.
+  bool setKey(int param, std::size_t index, const Key& key);
   // Copies those keys; pasting puts them at `frame` on the same DOFs (keys there are replaced).
   bool copyKeys(std::optional<JointIndex> joint, double frame);
   bool pasteKeys(double frame);

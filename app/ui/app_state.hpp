@@ -72,6 +72,11 @@ struct AppState {
   };
   std::optional<DopeKey> dopeSelection;
   bool dopeDragging = false;
+  // The curve view: the DOF shown, its selected key, and what is being dragged (0 nothing,
+  // 1 the key, 2 its in-handle, 3 its out-handle).
+  std::optional<int> curveParam;
+  std::optional<std::size_t> curveKey;
+  int curveDrag = 0;
 
   PendingAction pending = PendingAction::None;
   std::filesystem::path pendingPath;

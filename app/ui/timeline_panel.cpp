@@ -1,4 +1,5 @@
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -6,6 +7,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "posekit/math/conventions.hpp"
 #include "ui/app_commands.hpp"
 #include "ui/panels.hpp"
 
@@ -134,6 +136,166 @@ void drawDopeSheet(AppState& state) {
   ImGui::EndChild();
 }
 
+// The curve view for one DOF of the selected joint: the curve over the playback range (angles in
+// degrees), its keys and, for Bezier segments, their handles. Drag a key to move it in frame and
+// value, drag a handle to shape the segment, pick a key's interpolation; each drag is one undo
+// step, applied when the mouse is released.
+void drawCurveView(AppState& state) {
+  editor::Editor& editor = state.editor;
+  const Skeleton& skeleton = editor.skeleton();
+  if (!editor.selected()) {
+    ImGui::TextDisabled("Select a joint to see its curves.");
+    return;
+  }
+  const JointDesc& joint = skeleton.joint(*editor.selected());
+  if (joint.paramCount() == 0) {
+    ImGui::TextDisabled("%s is fixed: it has no curves.", joint.name.c_str());
+    return;
+  }
+  if (!state.curveParam || skeleton.jointOfParam(*state.curveParam) != *editor.selected()) {
+    state.curveParam = joint.firstParam;
+    state.curveKey.reset();
+  }
+  const int param = *state.curveParam;
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+  if (ImGui::BeginCombo("DOF", std::string(joint.paramName(param - joint.firstParam)).c_str())) {
+    for (int p = 0; p < joint.paramCount(); ++p) {
+      const bool animated = editor.animation().curve(joint.firstParam + p) != nullptr;
+      const std::string label = std::string(joint.paramName(p)) + (animated ? "" : " (no keys)");
+      if (ImGui::Selectable(label.c_str(), joint.firstParam + p == param)) {
+        state.curveParam = joint.firstParam + p;
+        state.curveKey.reset();
+      }
+    }
+    ImGui::EndCombo();
+  }
+  const Curve* curve = editor.animation().curve(param);
+  if (!curve) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("no keys: press K to key %s", joint.name.c_str());
+    return;
+  }
+  const bool angle = joint.paramKind(param - joint.firstParam) == ParamKind::Angle;
+  const float unit = angle ? static_cast<float>(180.0 / kPi) : 1.0f;  // shown in degrees or metres
+  if (state.curveKey && *state.curveKey >= curve->keys().size()) state.curveKey.reset();
+  if (state.curveKey) {
+    Key key = curve->keys()[*state.curveKey];
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+    int interp = static_cast<int>(key.interp);
+    const char* names[] = {"step", "linear", "cubic", "bezier"};
+    if (ImGui::Combo("interpolation", &interp, names, 4)) {
+      key.interp = static_cast<Interpolation>(interp);
+      editor.setKey(param, *state.curveKey, key);
+    }
+    ImGui::SameLine();
+    ImGui::Text("key at %g: %.3f %s", key.frame, key.value * unit, angle ? "deg" : "m");
+  }
+
+  const Animation& animation = editor.animation();
+  const double f0 = std::min(animation.start(), curve->firstFrame());
+  const double f1 = std::max({animation.end(), curve->lastFrame(), f0 + 1.0});
+  ImGui::BeginChild("curve", ImVec2(0, 0), true);
+  const ImVec2 lo = ImGui::GetCursorScreenPos();
+  const ImVec2 size(std::max(20.0f, ImGui::GetContentRegionAvail().x), std::max(20.0f, ImGui::GetContentRegionAvail().y));
+  ImGui::InvisibleButton("canvas", size);
+  const bool hovered = ImGui::IsItemHovered();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+
+  // Value range: the curve's samples and its handles, padded.
+  float v0 = curve->keys()[0].value, v1 = v0;
+  const int samples = static_cast<int>(size.x / 2);
+  for (int i = 0; i <= samples; ++i) {
+    const float v = curve->evaluate(f0 + (f1 - f0) * i / samples);
+    v0 = std::min(v0, v);
+    v1 = std::max(v1, v);
+  }
+  for (const Key& key : curve->keys()) {
+    v0 = std::min({v0, key.value + key.in.value, key.value + key.out.value});
+    v1 = std::max({v1, key.value + key.in.value, key.value + key.out.value});
+  }
+  const float pad = std::max(0.05f * (v1 - v0), 1e-3f);
+  v0 -= pad;
+  v1 += pad;
+  const auto toScreen = [&](double frame, float value) {
+    return ImVec2(lo.x + static_cast<float>((frame - f0) / (f1 - f0)) * size.x, lo.y + (v1 - value) / (v1 - v0) * size.y);
+  };
+  const auto fromScreen = [&](ImVec2 p) {
+    return std::pair(f0 + (p.x - lo.x) / size.x * (f1 - f0), v1 - (p.y - lo.y) / size.y * (v1 - v0));
+  };
+
+  // Zero line, playhead, the curve.
+  if (v0 < 0 && v1 > 0) draw->AddLine(toScreen(f0, 0), toScreen(f1, 0), IM_COL32(128, 128, 128, 80));
+  draw->AddLine(toScreen(editor.frame(), v0), toScreen(editor.frame(), v1), IM_COL32(90, 160, 255, 200), 2.0f);
+  ImVec2 previous = toScreen(f0, curve->evaluate(f0));
+  for (int i = 1; i <= samples; ++i) {
+    const double f = f0 + (f1 - f0) * i / samples;
+    const ImVec2 point = toScreen(f, curve->evaluate(f));
+    draw->AddLine(previous, point, IM_COL32(240, 200, 80, 255), 1.5f);
+    previous = point;
+  }
+
+  // Keys and handles; what the mouse grabs.
+  const ImGuiIO& io = ImGui::GetIO();
+  const auto near = [&](ImVec2 p) { return std::abs(io.MousePos.x - p.x) <= 6 && std::abs(io.MousePos.y - p.y) <= 6; };
+  const auto keys = curve->keys();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const Key& key = keys[k];
+    const bool selected = state.curveKey == k;
+    const ImVec2 at = toScreen(key.frame, key.value);
+    const bool bezierOut = key.interp == Interpolation::Bezier && k + 1 < keys.size();
+    const bool bezierIn = k > 0 && keys[k - 1].interp == Interpolation::Bezier;
+    if (selected && bezierIn) {
+      const ImVec2 h = toScreen(key.frame + key.in.frame, key.value + key.in.value);
+      draw->AddLine(at, h, IM_COL32(200, 200, 200, 160));
+      draw->AddCircleFilled(h, 4, IM_COL32(200, 200, 255, 255));
+      if (hovered && near(h) && ImGui::IsMouseClicked(0)) state.curveDrag = 2;
+    }
+    if (selected && bezierOut) {
+      const ImVec2 h = toScreen(key.frame + key.out.frame, key.value + key.out.value);
+      draw->AddLine(at, h, IM_COL32(200, 200, 200, 160));
+      draw->AddCircleFilled(h, 4, IM_COL32(200, 200, 255, 255));
+      if (hovered && near(h) && ImGui::IsMouseClicked(0)) state.curveDrag = 3;
+    }
+    draw->AddCircleFilled(at, selected ? 5.0f : 4.0f, selected ? IM_COL32(255, 170, 40, 255) : IM_COL32(230, 230, 230, 255));
+    if (hovered && near(at) && ImGui::IsMouseClicked(0) && state.curveDrag == 0) {
+      state.curveKey = k;
+      state.curveDrag = 1;
+    }
+  }
+  if (hovered && ImGui::IsMouseClicked(0) && state.curveDrag == 0) state.curveKey.reset();
+
+  // While dragging, show where it goes; on release, one edit.
+  if (state.curveDrag != 0 && state.curveKey) {
+    const auto [frame, value] = fromScreen(io.MousePos);
+    Key key = keys[*state.curveKey];
+    if (state.curveDrag == 1) {
+      key.frame = std::round(frame);
+      key.value = static_cast<float>(value);
+    } else if (state.curveDrag == 2) {
+      key.in = Handle{std::min(0.0, frame - key.frame), static_cast<float>(value) - key.value};
+    } else {
+      key.out = Handle{std::max(0.0, frame - key.frame), static_cast<float>(value) - key.value};
+    }
+    draw->AddCircle(toScreen(state.curveDrag == 1 ? key.frame : frame, static_cast<float>(state.curveDrag == 1 ? key.value : value)),
+                    7.0f, IM_COL32(255, 255, 255, 255));
+    if (ImGui::IsMouseReleased(0)) {
+      if (!editor.setKey(param, *state.curveKey, key) && state.curveDrag == 1 && key.frame != keys[*state.curveKey].frame) {
+        setStatus(state, "Another key is on frame " + std::to_string(static_cast<int>(key.frame)), true);
+      }
+      // The key may have moved in the list: find it again by its frame.
+      const Curve* now = editor.animation().curve(param);
+      for (std::size_t k = 0; now && k < now->keys().size(); ++k) {
+        if (now->keys()[k].frame == key.frame) state.curveKey = k;
+      }
+      state.curveDrag = 0;
+    }
+  } else if (ImGui::IsMouseReleased(0)) {
+    state.curveDrag = 0;
+  }
+  ImGui::EndChild();
+}
+
 }  // namespace
 
 void drawTimelinePanel(AppState& state, const Layout& layout) {
@@ -203,7 +365,8 @@ void drawTimelinePanel(AppState& state, const Layout& layout) {
   ImGui::SameLine();
   ImGui::Text("%d channels", static_cast<int>(animation.channels().size()));
   ImGui::SameLine();
-  ImGui::Checkbox("Dope sheet", &state.dopeSheet);
+  ImGui::Checkbox("Keys", &state.dopeSheet);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the dope sheet and the curve view");
   if (state.dopeSheet) {
     ImGui::SameLine();
     if (ImGui::Button("Paste keys here") && !editor.pasteKeys(std::round(editor.frame()))) {
@@ -212,7 +375,17 @@ void drawTimelinePanel(AppState& state, const Layout& layout) {
   }
 
   drawScrubber(state);
-  if (state.dopeSheet) drawDopeSheet(state);
+  if (state.dopeSheet && ImGui::BeginTabBar("keys")) {
+    if (ImGui::BeginTabItem("Dope sheet")) {
+      drawDopeSheet(state);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Curves")) {
+      drawCurveView(state);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
   ImGui::End();
 }
 

@@ -225,3 +225,22 @@ TEST_CASE("editor anim: a key column's interpolation and deletion, and copy then
   CHECK_FALSE(editor.deleteKeys(std::nullopt, 10));
   CHECK_FALSE(editor.copyKeys(1, 17));  // nothing there
 }
+
+TEST_CASE("editor anim: setKey edits one key's value, frame, interpolation and handles as one step") {
+  Editor editor = keyedEditor();
+  Key key = editor.animation().curve(kElbow)->keys()[1];  // frame 10, 0.8
+  key.value = 0.5f;
+  key.frame = 14;
+  key.interp = Interpolation::Bezier;
+  key.out = Handle{2.0, 0.1f};
+  CHECK(editor.setKey(kElbow, 1, key));
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 14});
+  CHECK(editor.animation().curve(kElbow)->keys()[1] == key);
+  CHECK(editor.undoLabel() == "Edit key elbow.angle at 14");
+  key.frame = 0;  // onto the other key
+  CHECK_FALSE(editor.setKey(kElbow, 1, key));
+  CHECK_FALSE(editor.setKey(kElbow, 5, key));  // no such key
+  editor.undo();
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
+  CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);
+}
