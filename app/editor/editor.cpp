@@ -177,12 +177,18 @@ bool sameFrame(double a, double b) { return std::abs(a - b) < 1e-6; }
 
 }  // namespace
 
+bool Editor::inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const {
+  if (onlyParam) return param == *onlyParam;
+  return !joint || skeleton().jointOfParam(param) == *joint;
+}
+
 template <typename Edit>
-bool Editor::editKeysAt(std::optional<JointIndex> joint, double frame, const std::string& label, Edit edit) {
+bool Editor::editKeysAt(std::optional<JointIndex> joint, std::optional<int> onlyParam, double frame, const std::string& label,
+                        Edit edit) {
   Animation next = *document_.animation;
   bool any = false;
   for (const Channel& channel : document_.animation->channels()) {
-    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    if (!inScope(channel.param, joint, onlyParam)) continue;
     std::vector<Key> keys(channel.curve.keys().begin(), channel.curve.keys().end());
     const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame); });
     if (at == keys.end()) continue;
@@ -196,9 +202,9 @@ bool Editor::editKeysAt(std::optional<JointIndex> joint, double frame, const std
   return true;
 }
 
-bool Editor::moveKeys(std::optional<JointIndex> joint, double from, double to) {
+bool Editor::moveKeys(std::optional<JointIndex> joint, double from, double to, std::optional<int> onlyParam) {
   if (!std::isfinite(to) || sameFrame(from, to)) return false;
-  return editKeysAt(joint, from, "Move keys to " + formatFrame(to), [&](std::vector<Key>& keys, std::ptrdiff_t i) {
+  return editKeysAt(joint, onlyParam, from, "Move keys to " + formatFrame(to), [&](std::vector<Key>& keys, std::ptrdiff_t i) {
     for (const Key& k : keys) {
       if (sameFrame(k.frame, to)) return false;  // would land on another key
     }
@@ -210,15 +216,16 @@ bool Editor::moveKeys(std::optional<JointIndex> joint, double from, double to) {
   });
 }
 
-bool Editor::deleteKeys(std::optional<JointIndex> joint, double frame) {
-  return editKeysAt(joint, frame, "Delete keys at " + formatFrame(frame), [](std::vector<Key>& keys, std::ptrdiff_t i) {
+bool Editor::deleteKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam) {
+  return editKeysAt(joint, onlyParam, frame, "Delete keys at " + formatFrame(frame), [](std::vector<Key>& keys, std::ptrdiff_t i) {
     keys.erase(keys.begin() + i);
     return true;
   });
 }
 
-bool Editor::setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp) {
-  return editKeysAt(joint, frame, "Set interpolation " + std::string(toString(interp)),
+bool Editor::setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp,
+                                 std::optional<int> onlyParam) {
+  return editKeysAt(joint, onlyParam, frame, "Set interpolation " + std::string(toString(interp)),
                     [&](std::vector<Key>& keys, std::ptrdiff_t i) {
                       keys[i].interp = interp;
                       return true;
@@ -241,10 +248,10 @@ bool Editor::setKey(int param, std::size_t index, const Key& key) {
   return true;
 }
 
-bool Editor::copyKeys(std::optional<JointIndex> joint, double frame) {
+bool Editor::copyKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam) {
   std::vector<std::pair<int, Key>> copied;
   for (const Channel& channel : document_.animation->channels()) {
-    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    if (!inScope(channel.param, joint, onlyParam)) continue;
     for (const Key& key : channel.curve.keys()) {
       if (sameFrame(key.frame, frame)) copied.emplace_back(channel.param, key);
     }
@@ -272,10 +279,10 @@ bool Editor::pasteKeys(double frame) {
   return true;
 }
 
-std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint) const {
+std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint, std::optional<int> onlyParam) const {
   std::vector<double> frames;
   for (const Channel& channel : document_.animation->channels()) {
-    if (joint && skeleton().jointOfParam(channel.param) != *joint) continue;
+    if (!inScope(channel.param, joint, onlyParam)) continue;
     for (const Key& key : channel.curve.keys()) frames.push_back(key.frame);
   }
   std::sort(frames.begin(), frames.end());

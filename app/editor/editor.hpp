@@ -73,21 +73,25 @@ class Editor {
   void keyAll();
   // Removes the key of `param` at `frame` (within 1e-6); false when there is none.
   bool deleteKey(int param, double frame);
-  // Key edits on a column of the dope sheet: the keys at `frame` of `joint`'s DOFs, or of every
-  // DOF when `joint` is nullopt. Each is one undo step and returns false when it changes nothing.
-  // Moving refuses when a moved key would land on another key of its curve.
-  bool moveKeys(std::optional<JointIndex> joint, double from, double to);
-  bool deleteKeys(std::optional<JointIndex> joint, double frame);
-  bool setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp);
+  // Key edits on a column of the dope sheet: the keys at `frame` of `joint`'s DOFs (only DOF
+  // `onlyParam` when given: a DOF row), or of every DOF when `joint` is nullopt. Each is one undo
+  // step and returns false when it changes nothing. Moving refuses when a moved key would land
+  // on another key of its curve.
+  bool moveKeys(std::optional<JointIndex> joint, double from, double to, std::optional<int> onlyParam = std::nullopt);
+  bool deleteKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam = std::nullopt);
+  bool setKeyInterpolation(std::optional<JointIndex> joint, double frame, Interpolation interp,
+                           std::optional<int> onlyParam = std::nullopt);
   // Replaces key `index` of `param`'s curve (the curve view's edits: value, frame, interpolation,
   // handles) as one undo step. Refuses a frame that another key of the curve holds.
   bool setKey(int param, std::size_t index, const Key& key);
   // Copies those keys; pasting puts them at `frame` on the same DOFs (keys there are replaced).
-  bool copyKeys(std::optional<JointIndex> joint, double frame);
+  bool copyKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam = std::nullopt);
   bool pasteKeys(double frame);
 
-  // The frames holding a key of any of `joint`'s DOFs, or of any DOF, ascending and unique.
-  std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt) const;
+  // The frames holding a key of any of `joint`'s DOFs (or only of `onlyParam`), or of any DOF,
+  // ascending and unique.
+  std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt,
+                                std::optional<int> onlyParam = std::nullopt) const;
   // Replaces the animation (File > Open animation, or a new one) as one undo step. `saved` says
   // the animation is what `path` holds (false for one restored from a recovery file).
   void replaceAnimation(Animation animation, std::filesystem::path path, std::string label, bool saved = true);
@@ -152,7 +156,10 @@ class Editor {
   // `edit(keys)` applied to the key list of every curve of `joint` (or all) that has a key at
   // `frame`, as one step; `edit` returns false to refuse. False when no curve matched or one refused.
   template <typename Edit>
-  bool editKeysAt(std::optional<JointIndex> joint, double frame, const std::string& label, Edit edit);
+  bool editKeysAt(std::optional<JointIndex> joint, std::optional<int> onlyParam, double frame, const std::string& label,
+                  Edit edit);
+  // True when `param` is in the column scope of `joint` / `onlyParam` (see moveKeys).
+  bool inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const;
   std::vector<int> changedParams(const Pose& before, const Pose& after) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
 

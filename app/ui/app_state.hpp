@@ -68,10 +68,12 @@ struct AppState {
   bool dopeSheet = false;
   struct DopeKey {
     std::optional<JointIndex> joint;
+    std::optional<int> param;  // set on a DOF row
     double frame = 0.0;
   };
   std::optional<DopeKey> dopeSelection;
   bool dopeDragging = false;
+  std::vector<JointIndex> dopeExpanded;  // joints whose rows are opened into one row per DOF
   // The curve view: the DOF shown, its selected key, and what is being dragged (0 nothing,
   // 1 the key, 2 its in-handle, 3 its out-handle).
   std::optional<int> curveParam;

@@ -48,9 +48,20 @@ void drawDopeSheet(AppState& state) {
   const double start = animation.start();
   const double end = std::max(animation.end(), animation.start() + 1.0);
 
-  std::vector<std::optional<JointIndex>> rows{std::nullopt};  // the summary row first
+  // The summary row, then each animated joint, opened into its animated DOFs when expanded.
+  struct Row {
+    std::optional<JointIndex> joint;
+    std::optional<int> param;
+  };
+  std::vector<Row> rows{{std::nullopt, std::nullopt}};
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
-    if (!editor.keyFrames(j).empty()) rows.emplace_back(j);
+    if (editor.keyFrames(j).empty()) continue;
+    rows.push_back({j, std::nullopt});
+    if (std::find(state.dopeExpanded.begin(), state.dopeExpanded.end(), j) == state.dopeExpanded.end()) continue;
+    const JointDesc& desc = skeleton.joint(j);
+    for (int p = 0; p < desc.paramCount(); ++p) {
+      if (animation.curve(desc.firstParam + p)) rows.push_back({j, desc.firstParam + p});
+    }
   }
   const float nameWidth = ImGui::GetFontSize() * 9.0f;
   const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
@@ -67,29 +78,44 @@ void drawDopeSheet(AppState& state) {
   const float bottom = top + rowHeight * static_cast<float>(rows.size());
   draw->AddLine(ImVec2(xOf(editor.frame()), top), ImVec2(xOf(editor.frame()), bottom), IM_COL32(90, 160, 255, 200), 2.0f);
 
-  for (const auto& row : rows) {
+  for (const Row& row : rows) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    const bool rowSelected = editor.selected() == row && row.has_value();
-    ImGui::TextColored(rowSelected ? ImVec4(1.0f, 0.7f, 0.3f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s",
-                       row ? skeleton.joint(*row).name.c_str() : "all keys");
+    const bool rowSelected = row.joint && !row.param && editor.selected() == row.joint;
+    if (row.joint && !row.param) {
+      // A joint row: a button opens or closes its DOF rows.
+      auto& open = state.dopeExpanded;
+      const auto at = std::find(open.begin(), open.end(), *row.joint);
+      ImGui::PushID(*row.joint);
+      if (ImGui::SmallButton(at == open.end() ? "+" : "-")) {
+        if (at == open.end()) open.push_back(*row.joint);
+        else open.erase(at);
+      }
+      ImGui::PopID();
+      ImGui::SameLine();
+    }
+    const std::string name = row.param ? "    " + std::string(skeleton.joint(*row.joint).paramName(*row.param - skeleton.joint(*row.joint).firstParam))
+                             : row.joint ? skeleton.joint(*row.joint).name
+                                         : "all keys";
+    ImGui::TextColored(rowSelected ? ImVec4(1.0f, 0.7f, 0.3f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s", name.c_str());
     const float y = origin.y + 0.5f * rowHeight;
     draw->AddLine(ImVec2(trackLeft, y), ImVec2(trackLeft + trackWidth, y), IM_COL32(128, 128, 128, 60));
-    for (double frame : editor.keyFrames(row)) {
+    for (double frame : editor.keyFrames(row.joint, row.param)) {
       if (frame < start || frame > end) continue;
-      const bool selected = state.dopeSelection && state.dopeSelection->joint == row && state.dopeSelection->frame == frame;
+      const bool selected = state.dopeSelection && state.dopeSelection->joint == row.joint &&
+                            state.dopeSelection->param == row.param && state.dopeSelection->frame == frame;
       const float x = selected && state.dopeDragging ? xOf(frameOf(io.MousePos.x)) : xOf(frame);
-      const float r = 0.3f * rowHeight;
+      const float r = (row.param ? 0.22f : 0.3f) * rowHeight;
       const ImU32 color = selected ? IM_COL32(255, 170, 40, 255) : IM_COL32(220, 220, 220, 255);
       draw->AddQuadFilled(ImVec2(x, y - r), ImVec2(x + r, y), ImVec2(x, y + r), ImVec2(x - r, y), color);
       // Hit test: the diamond's square, for clicks that start on it.
       const bool over = std::abs(io.MousePos.x - x) <= r + 2 && std::abs(io.MousePos.y - y) <= r + 2 && ImGui::IsWindowHovered();
       if (over && ImGui::IsMouseClicked(0)) {
-        state.dopeSelection = AppState::DopeKey{row, frame};
+        state.dopeSelection = AppState::DopeKey{row.joint, row.param, frame};
         state.dopeDragging = true;
-        if (row) editor.select(*row);
+        if (row.joint) editor.select(*row.joint);
       }
       if (over && ImGui::IsMouseClicked(1)) {
-        state.dopeSelection = AppState::DopeKey{row, frame};
+        state.dopeSelection = AppState::DopeKey{row.joint, row.param, frame};
         ImGui::OpenPopup("key");
       }
     }
@@ -101,7 +127,7 @@ void drawDopeSheet(AppState& state) {
     state.dopeDragging = false;
     const double to = frameOf(io.MousePos.x);
     if (state.dopeSelection && to != state.dopeSelection->frame) {
-      if (editor.moveKeys(state.dopeSelection->joint, state.dopeSelection->frame, to)) {
+      if (editor.moveKeys(state.dopeSelection->joint, state.dopeSelection->frame, to, state.dopeSelection->param)) {
         state.dopeSelection->frame = to;
       } else {
         setStatus(state, "Cannot move the keys onto frame " + std::to_string(static_cast<int>(to)) + ": keys are there", true);
@@ -110,24 +136,25 @@ void drawDopeSheet(AppState& state) {
   }
   if (state.dopeSelection && ImGui::IsWindowFocused() &&
       (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false))) {
-    editor.deleteKeys(state.dopeSelection->joint, state.dopeSelection->frame);
+    editor.deleteKeys(state.dopeSelection->joint, state.dopeSelection->frame, state.dopeSelection->param);
     state.dopeSelection.reset();
   }
   if (ImGui::BeginPopup("key")) {
     if (state.dopeSelection) {
-      const auto& [joint, frame] = *state.dopeSelection;
-      ImGui::TextDisabled("%s at frame %g", joint ? skeleton.joint(*joint).name.c_str() : "all keys", frame);
+      const auto [joint, param, frame] = *state.dopeSelection;
+      const std::string what = param ? editor::paramLabel(skeleton, *param) : joint ? skeleton.joint(*joint).name : "all keys";
+      ImGui::TextDisabled("%s at frame %g", what.c_str(), frame);
       for (Interpolation interp : kAllInterpolations) {
-        if (ImGui::MenuItem(std::string(toString(interp)).c_str())) editor.setKeyInterpolation(joint, frame, interp);
+        if (ImGui::MenuItem(std::string(toString(interp)).c_str())) editor.setKeyInterpolation(joint, frame, interp, param);
       }
       ImGui::Separator();
-      if (ImGui::MenuItem("Copy")) editor.copyKeys(joint, frame);
+      if (ImGui::MenuItem("Copy")) editor.copyKeys(joint, frame, param);
       if (ImGui::MenuItem("Go to frame")) {
         stop(state);
         editor.setFrame(frame);
       }
       if (ImGui::MenuItem("Delete")) {
-        editor.deleteKeys(joint, frame);
+        editor.deleteKeys(joint, frame, param);
         state.dopeSelection.reset();
       }
     }

@@ -244,3 +244,18 @@ TEST_CASE("editor anim: setKey edits one key's value, frame, interpolation and h
   CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
   CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);
 }
+
+TEST_CASE("editor anim: a DOF row's column edits touch only that DOF") {
+  Editor editor = keyedEditor();  // ball's rx, ry, rz keyed at 0 and 10
+  constexpr int kBallY = kBallX + 1;
+  CHECK(editor.keyFrames(2, kBallY) == std::vector<double>{0, 10});
+  CHECK(editor.moveKeys(2, 10, 15, kBallY));
+  CHECK(framesOf(editor, kBallY) == std::vector<double>{0, 15});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 10});  // its sibling DOF stays
+  CHECK(editor.setKeyInterpolation(2, 0, Interpolation::Linear, kBallY));
+  CHECK((editor.animation().curve(kBallY)->keys()[0].interp == Interpolation::Linear));
+  CHECK((editor.animation().curve(kBallX)->keys()[0].interp == Interpolation::Cubic));
+  CHECK(editor.deleteKeys(2, 15, kBallY));
+  CHECK(framesOf(editor, kBallY) == std::vector<double>{0});
+  CHECK(editor.keyFrames(2) == std::vector<double>{0, 10});
+}
