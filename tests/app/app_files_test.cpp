@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/temp_dir.hpp"
+
 #include "editor/app_files.hpp"
 #include "editor/editor.hpp"
 #include "posekit/io/anim_json.hpp"
@@ -27,20 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // A fresh directory under the system temp dir, removed with everything in it at scope exit.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device device;
-    path = fs::temp_directory_path() / ("posekit-app-files-test-" + std::to_string(device()) + std::to_string(device()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using test::TempDir;
 
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -95,7 +84,7 @@ editor::Document humanDocument(fs::path rigPath) {
 
 TEST_CASE("app files: settings survive a save and a load") {
   TempDir dir;
-  const fs::path file = dir.path / "nested" / "config" / "settings.ini";  // directories are created
+  const fs::path file = dir.path() / "nested" / "config" / "settings.ini";  // directories are created
   Settings settings;
   settings.windowWidth = 1280;
   settings.windowHeight = 720;
@@ -103,11 +92,11 @@ TEST_CASE("app files: settings survive a save and a load") {
   settings.grid = false;
   settings.bones = true;
   settings.localAxes = false;
-  settings.addRecent(dir.path / "a.json");
-  settings.addRecent(dir.path / "b.json");
-  settings.addRecent(dir.path / "c.json");
-  const std::vector<std::string> expectedRecent = {(dir.path / "c.json").string(), (dir.path / "b.json").string(),
-                                                   (dir.path / "a.json").string()};
+  settings.addRecent(dir.path() / "a.json");
+  settings.addRecent(dir.path() / "b.json");
+  settings.addRecent(dir.path() / "c.json");
+  const std::vector<std::string> expectedRecent = {(dir.path() / "c.json").string(), (dir.path() / "b.json").string(),
+                                                   (dir.path() / "a.json").string()};
   CHECK(settings.recentFiles == expectedRecent);
 
   REQUIRE_FALSE(editor::saveSettings(file, settings).has_value());
@@ -140,28 +129,28 @@ TEST_CASE("app files: settings survive a save and a load") {
 TEST_CASE("app files: recent files are newest first, at most 10, and a reopened file moves to the front") {
   TempDir dir;
   Settings settings;
-  for (int i = 0; i < 12; ++i) settings.addRecent(dir.path / ("pose" + std::to_string(i) + ".json"));
+  for (int i = 0; i < 12; ++i) settings.addRecent(dir.path() / ("pose" + std::to_string(i) + ".json"));
   REQUIRE(settings.recentFiles.size() == 10);
   CHECK(Settings::kMaxRecent == 10);
   // Newest first: pose11 .. pose2; pose0 and pose1 fell off the end.
-  for (int k = 0; k < 10; ++k) CHECK(settings.recentFiles[k] == (dir.path / ("pose" + std::to_string(11 - k) + ".json")).string());
+  for (int k = 0; k < 10; ++k) CHECK(settings.recentFiles[k] == (dir.path() / ("pose" + std::to_string(11 - k) + ".json")).string());
 
   // Reopening pose5 moves it to the front without duplicating it; the order of the rest is kept.
-  settings.addRecent(dir.path / "pose5.json");
-  std::vector<std::string> expected = {(dir.path / "pose5.json").string()};
-  for (const int i : {11, 10, 9, 8, 7, 6, 4, 3, 2}) expected.push_back((dir.path / ("pose" + std::to_string(i) + ".json")).string());
+  settings.addRecent(dir.path() / "pose5.json");
+  std::vector<std::string> expected = {(dir.path() / "pose5.json").string()};
+  for (const int i : {11, 10, 9, 8, 7, 6, 4, 3, 2}) expected.push_back((dir.path() / ("pose" + std::to_string(i) + ".json")).string());
   CHECK(settings.recentFiles == expected);
   // The same file spelled another way is the same entry.
-  settings.addRecent(dir.path / "sub" / ".." / "pose3.json");
+  settings.addRecent(dir.path() / "sub" / ".." / "pose3.json");
   CHECK(settings.recentFiles.size() == 10);
-  CHECK(settings.recentFiles[0] == (dir.path / "pose3.json").string());
-  CHECK(std::count(settings.recentFiles.begin(), settings.recentFiles.end(), (dir.path / "pose3.json").string()) == 1);
+  CHECK(settings.recentFiles[0] == (dir.path() / "pose3.json").string());
+  CHECK(std::count(settings.recentFiles.begin(), settings.recentFiles.end(), (dir.path() / "pose3.json").string()) == 1);
   // A relative path is stored absolute.
   settings.addRecent("relative/pose.json");
   CHECK(settings.recentFiles[0] == (fs::current_path() / "relative" / "pose.json").string());
 
   // The file keeps the order; a file listing more than 10 loads only the first 10.
-  const fs::path file = dir.path / "settings.ini";
+  const fs::path file = dir.path() / "settings.ini";
   REQUIRE_FALSE(editor::saveSettings(file, settings).has_value());
   CHECK(editor::loadSettings(file).recentFiles == settings.recentFiles);
   std::string many = "[recent]\n";
@@ -175,13 +164,13 @@ TEST_CASE("app files: recent files are newest first, at most 10, and a reopened 
 
 TEST_CASE("app files: a missing settings file gives the defaults") {
   TempDir dir;
-  checkDefaults(editor::loadSettings(dir.path / "no-such-settings.ini"));
-  checkDefaults(editor::loadSettings(dir.path));  // a directory is not a readable file either
+  checkDefaults(editor::loadSettings(dir.path() / "no-such-settings.ini"));
+  checkDefaults(editor::loadSettings(dir.path()));  // a directory is not a readable file either
 }
 
 TEST_CASE("app files: junk lines and bad numbers keep the defaults") {
   TempDir dir;
-  const fs::path file = dir.path / "settings.ini";
+  const fs::path file = dir.path() / "settings.ini";
   writeFile(file,
             "just some words\n"
             "\n"
@@ -217,7 +206,7 @@ TEST_CASE("app files: the recovery file holds the absolute rig path and a readab
   editor.setParam(hipsTy, -0.125f);
   editor.setParam(thighRx, -0.7f);
 
-  const fs::path file = dir.path / "state" / "recovery.txt";
+  const fs::path file = dir.path() / "state" / "recovery.txt";
   REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());
   const auto recovery = editor::readRecovery(file);
   REQUIRE(recovery.has_value());
@@ -241,7 +230,7 @@ TEST_CASE("app files: the recovery file holds the absolute rig path and a readab
 
 TEST_CASE("app files: a missing or malformed recovery file reads as nothing") {
   TempDir dir;
-  CHECK_FALSE(editor::readRecovery(dir.path / "missing.txt").has_value());
+  CHECK_FALSE(editor::readRecovery(dir.path() / "missing.txt").has_value());
   const struct {
     const char* name;
     const char* text;
@@ -255,7 +244,7 @@ TEST_CASE("app files: a missing or malformed recovery file reads as nothing") {
   };
   for (const auto& row : kBad) {
     CAPTURE(row.name);
-    const fs::path file = dir.path / "recovery.txt";
+    const fs::path file = dir.path() / "recovery.txt";
     writeFile(file, row.text);
     CHECK_FALSE(editor::readRecovery(file).has_value());
   }

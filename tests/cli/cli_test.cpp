@@ -15,6 +15,7 @@
 #include <doctest/doctest.h>
 
 #include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -101,33 +102,7 @@ void checkNear(const glm::vec3& actual, const glm::vec3& expected) {
   CHECK(glm::length(actual - expected) < 1e-5f);
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device random;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      path_ = fs::temp_directory_path() / ("posekit-cli-test-" + std::to_string(random()));
-      if (fs::create_directory(path_)) return;
-    }
-    FAIL("cannot make a temporary directory");
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string path(const char* name) const { return (path_ / name).string(); }
-  std::string write(const char* name, const std::string& text) const {
-    const fs::path path = path_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 }  // namespace
 
@@ -497,7 +472,7 @@ TEST_CASE("cli: validate of a pose without a usable rig asks for --rig") {
 
 TEST_CASE("cli: missing files and directories exit 1 naming the path") {
   TempDir dir;
-  const std::string missing = dir.path("missing.json");
+  const std::string missing = (dir / "missing.json").string();
   const std::string message = missing + ": cannot open: No such file or directory\n";
   for (const std::vector<std::string>& args : {std::vector<std::string>{"validate", missing},
                                                std::vector<std::string>{"fk", missing},
