@@ -1,0 +1,480 @@
+// The BVH reader: a hand-written scanner over the text (no copies of it), the HIERARCHY parsed with
+// an explicit stack (deep nesting cannot overflow the call stack), MOTION rows read line by line.
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/trigonometric.hpp>
+
+#include "posekit/io/bvh.hpp"
+#include "posekit/io/file.hpp"
+#include "posekit/skeleton/skeleton_builder.hpp"
+
+namespace posekit::io {
+namespace {
+
+// Thrown inside the reader only; readBvh turns it into a LoadError.
+struct ParseError {
+  int line;
+  std::string message;
+};
+
+std::string inQuotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
+
+// Whitespace-separated tokens with their line numbers. CRLF and tabs are whitespace like any other.
+class Scanner {
+ public:
+  explicit Scanner(std::string_view text) : text_(text) {}
+
+  int line() const { return line_; }
+  bool atEnd() {
+    skipSpace();
+    return pos_ >= text_.size();
+  }
+
+  // The next token, or an empty view at the end of the text.
+  std::string_view next() {
+    skipSpace();
+    tokenLine_ = line_;
+    const std::size_t begin = pos_;
+    while (pos_ < text_.size() && !isSpace(text_[pos_])) ++pos_;
+    return text_.substr(begin, pos_ - begin);
+  }
+  int tokenLine() const { return tokenLine_; }
+
+  void expect(std::string_view keyword) {
+    const std::string_view token = next();
+    if (token != keyword) fail("expected " + inQuotes(keyword) + ", found " + describe(token));
+  }
+
+  double number(std::string_view what) {
+    const std::string_view token = next();
+    if (token.empty()) fail("expected " + std::string(what) + ", found the end of the file");
+    double value = 0.0;
+    if (!parseNumber(token, value)) fail("expected " + std::string(what) + ", found " + inQuotes(token));
+    return value;
+  }
+
+  // The rest of the current line, for MOTION rows; false at the end of the text.
+  bool nextLine(std::string_view& lineText) {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+    lineText = text_.substr(pos_, end - pos_);
+    tokenLine_ = line_;
+    pos_ = end < text_.size() ? end + 1 : end;
+    ++line_;
+    return true;
+  }
+  // Skips to the start of the next line (what is left of the current one must be blank).
+  void finishLine() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') {
+      if (!isSpace(text_[pos_])) {
+        tokenLine_ = line_;
+        fail("expected the end of the line, found " + inQuotes(next()));
+      }
+      ++pos_;
+    }
+    if (pos_ < text_.size()) {
+      ++pos_;
+      ++line_;
+    }
+  }
+
+  [[noreturn]] void fail(std::string message) const { throw ParseError{tokenLine_, std::move(message)}; }
+
+  static std::string describe(std::string_view token) {
+    return token.empty() ? "the end of the file" : inQuotes(token.substr(0, 40));
+  }
+
+  // A finite decimal number; a leading '+' is allowed.
+  static bool parseNumber(std::string_view token, double& value) {
+    const char* first = token.data();
+    const char* last = first + token.size();
+    if (first != last && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    return ec == std::errc() && ptr == last && std::isfinite(value);
+  }
+
+ private:
+  static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+  void skipSpace() {
+    while (pos_ < text_.size() && isSpace(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+  }
+
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+  int tokenLine_ = 1;
+};
+
+// A channel as the file names it: position or rotation about axis 0, 1 or 2.
+struct ChannelName {
+  bool rotation;
+  int axis;
+};
+
+std::optional<ChannelName> parseChannelName(std::string_view token) {
+  static constexpr std::array<std::string_view, 6> kNames = {"Xposition", "Yposition", "Zposition",
+                                                             "Xrotation", "Yrotation", "Zrotation"};
+  for (int i = 0; i < 6; ++i) {
+    if (token == kNames[static_cast<std::size_t>(i)]) return ChannelName{i >= 3, i % 3};
+  }
+  return std::nullopt;
+}
+
+struct BvhJoint {
+  std::string name;
+  int parent = -1;  // index into the parsed joints
+  int line = 0;     // where ROOT, JOINT or End Site is
+  int channelLine = 0;
+  glm::dvec3 offset{0.0};
+  std::vector<ChannelName> channels;
+  bool endSite = false;
+};
+
+struct ParsedHierarchy {
+  std::vector<BvhJoint> joints;
+  int channelCount = 0;
+};
+
+constexpr double kMaxLength = 1e9;  // larger offsets or translations are taken as a broken file
+constexpr double kMaxDegrees = 1e7;  // and larger angles
+constexpr int kMaxChannelsPerJoint = 6;
+
+ParsedHierarchy parseHierarchy(Scanner& in) {
+  ParsedHierarchy out;
+  in.expect("HIERARCHY");
+  in.expect("ROOT");
+
+  // A joint's body: "{", OFFSET, CHANNELS (not in an End Site), then children and "}".
+  std::vector<int> open;  // the joints whose "}" is still to come
+  const auto beginJoint = [&](std::string name, int line, bool endSite) {
+    BvhJoint joint;
+    joint.name = std::move(name);
+    joint.parent = open.empty() ? -1 : open.back();
+    joint.line = line;
+    joint.endSite = endSite;
+    in.expect("{");
+    in.expect("OFFSET");
+    for (int k = 0; k < 3; ++k) {
+      joint.offset[k] = in.number("an OFFSET number");
+      if (std::abs(joint.offset[k]) > kMaxLength) in.fail("OFFSET " + std::to_string(joint.offset[k]) + " is too large");
+    }
+    if (!endSite) {
+      in.expect("CHANNELS");
+      joint.channelLine = in.tokenLine();
+      const std::string_view countText = in.next();
+      int count = -1;
+      const auto [ptr, ec] = std::from_chars(countText.data(), countText.data() + countText.size(), count);
+      if (ec != std::errc() || ptr != countText.data() + countText.size() || count < 0 || count > kMaxChannelsPerJoint) {
+        in.fail("expected a channel count from 0 to 6, found " + Scanner::describe(countText));
+      }
+      bool seen[2][3] = {};
+      for (int c = 0; c < count; ++c) {
+        const std::string_view token = in.next();
+        const auto channel = parseChannelName(token);
+        if (!channel) {
+          in.fail("expected " + std::to_string(count) + " channel names (Xposition ... Zrotation), found " +
+                  Scanner::describe(token));
+        }
+        if (seen[channel->rotation][channel->axis]) in.fail("channel " + inQuotes(token) + " listed twice");
+        if (!channel->rotation && seen[1][0] + seen[1][1] + seen[1][2] > 0) {
+          in.fail("position channel " + inQuotes(token) + " after a rotation channel is not supported");
+        }
+        seen[channel->rotation][channel->axis] = true;
+        joint.channels.push_back(*channel);
+      }
+      out.channelCount += count;
+    }
+    open.push_back(static_cast<int>(out.joints.size()));
+    out.joints.push_back(std::move(joint));
+  };
+
+  const std::string_view rootName = in.next();
+  if (rootName.empty() || rootName == "{") in.fail("expected the root joint's name, found " + Scanner::describe(rootName));
+  beginJoint(std::string(rootName), in.tokenLine(), false);
+
+  while (!open.empty()) {
+    const std::string_view token = in.next();
+    const int line = in.tokenLine();
+    if (token == "}") {
+      open.pop_back();
+    } else if (out.joints[static_cast<std::size_t>(open.back())].endSite) {
+      in.fail("expected \"}\" to close the End Site, found " + Scanner::describe(token));
+    } else if (token == "JOINT") {
+      const std::string_view name = in.next();
+      if (name.empty() || name == "{") in.fail("expected a joint name, found " + Scanner::describe(name));
+      beginJoint(std::string(name), line, false);
+    } else if (token == "End") {
+      in.expect("Site");
+      beginJoint({}, line, true);
+    } else if (token == "ROOT") {
+      in.fail("a second ROOT inside a joint: expected \"JOINT\", \"End Site\" or \"}\"");
+    } else {
+      in.fail("expected \"JOINT\", \"End Site\" or \"}\", found " + Scanner::describe(token));
+    }
+  }
+  return out;
+}
+
+// How a BVH joint becomes a posekit joint, and where each of its channels goes in a pose.
+struct JointMapping {
+  JointSpec spec;
+  std::vector<int> channelParam;  // per channel: the parameter index within the joint
+};
+
+JointMapping mapJoint(const BvhJoint& joint, const BvhReadOptions& options) {
+  JointMapping out;
+  JointSpec& spec = out.spec;
+  spec.name = joint.name;
+  spec.offset.translation = glm::vec3(joint.offset * options.scale);
+
+  std::vector<int> rotationAxes;  // in listing order
+  bool hasPosition[3] = {};
+  int positionCount = 0;
+  for (const ChannelName& c : joint.channels) {
+    if (c.rotation) {
+      rotationAxes.push_back(c.axis);
+    } else {
+      hasPosition[c.axis] = true;
+      ++positionCount;
+      if (options.positionsReplaceOffset) spec.offset.translation[c.axis] = 0.0f;
+    }
+  }
+  const int rotationCount = static_cast<int>(rotationAxes.size());
+
+  // The Euler order: the listing reversed, with any missing axes acting last.
+  const auto orderFromListing = [&]() {
+    std::array<int, 3> applied{};
+    int n = 0;
+    for (int i = rotationCount - 1; i >= 0; --i) applied[static_cast<std::size_t>(n++)] = rotationAxes[static_cast<std::size_t>(i)];
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::find(applied.begin(), applied.begin() + n, axis) == applied.begin() + n) applied[static_cast<std::size_t>(n++)] = axis;
+    }
+    for (EulerOrder order : kAllEulerOrders) {
+      if (eulerAxis(order, 0) == applied[0] && eulerAxis(order, 1) == applied[1]) return order;
+    }
+    return EulerOrder::XYZ;
+  };
+  const ParamLimit locked{0.0f, 0.0f, 0.0f};
+
+  if (joint.channels.empty()) {
+    spec.type = JointType::Fixed;
+  } else if (positionCount == 0 && rotationCount == 1) {
+    spec.type = JointType::Revolute;
+    spec.axis = glm::vec3(0.0f);
+    spec.axis[rotationAxes[0]] = 1.0f;
+    out.channelParam = {0};
+  } else if (positionCount == 1 && rotationCount == 0) {
+    spec.type = JointType::Prismatic;
+    spec.axis = glm::vec3(0.0f);
+    spec.axis[joint.channels[0].axis] = 1.0f;
+    out.channelParam = {0};
+  } else if (positionCount == 0) {
+    spec.type = JointType::Spherical;
+    spec.order = orderFromListing();
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::find(rotationAxes.begin(), rotationAxes.end(), axis) == rotationAxes.end()) spec.limits[static_cast<std::size_t>(axis)] = locked;
+    }
+    for (const ChannelName& c : joint.channels) out.channelParam.push_back(c.axis);
+  } else {
+    spec.type = JointType::Free;
+    spec.order = orderFromListing();
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!hasPosition[axis]) spec.limits[static_cast<std::size_t>(axis)] = locked;
+      if (std::find(rotationAxes.begin(), rotationAxes.end(), axis) == rotationAxes.end()) spec.limits[static_cast<std::size_t>(3 + axis)] = locked;
+    }
+    for (const ChannelName& c : joint.channels) out.channelParam.push_back(c.rotation ? 3 + c.axis : c.axis);
+  }
+  return out;
+}
+
+// End Sites are named after their parent: "<parent>_end", with a number added if that is taken.
+void nameEndSites(std::vector<BvhJoint>& joints) {
+  std::vector<std::string> taken;
+  for (const BvhJoint& j : joints) {
+    if (!j.endSite) taken.push_back(j.name);
+  }
+  std::sort(taken.begin(), taken.end());
+  const auto isTaken = [&](const std::string& name) { return std::binary_search(taken.begin(), taken.end(), name); };
+  for (BvhJoint& j : joints) {
+    if (!j.endSite) continue;
+    std::string name = joints[static_cast<std::size_t>(j.parent)].name + "_end";
+    for (int n = 2; isTaken(name); ++n) name = joints[static_cast<std::size_t>(j.parent)].name + "_end" + std::to_string(n);
+    taken.insert(std::upper_bound(taken.begin(), taken.end(), name), name);
+    j.name = std::move(name);
+  }
+}
+
+struct Motion {
+  long frameCount = 0;
+  double frameTime = 0.0;
+  std::vector<float> values;  // frameCount rows of channelCount values, file units
+};
+
+// `limits` holds per channel the largest magnitude a sane file has there.
+Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<std::string>& warnings,
+                   std::string_view displayName) {
+  const int channelCount = static_cast<int>(limits.size());
+  Motion motion;
+  in.expect("MOTION");
+  in.expect("Frames:");
+  const std::string_view countText = in.next();
+  const auto [ptr, ec] = std::from_chars(countText.data(), countText.data() + countText.size(), motion.frameCount);
+  if (ec != std::errc() || ptr != countText.data() + countText.size() || motion.frameCount < 0) {
+    in.fail("expected a frame count, found " + Scanner::describe(countText));
+  }
+  in.expect("Frame");
+  in.expect("Time:");
+  motion.frameTime = in.number("the frame time in seconds");
+  if (!(motion.frameTime > 0.0) || !std::isfinite(1.0 / motion.frameTime)) {
+    in.fail("Frame Time must be above 0, found " + std::to_string(motion.frameTime));
+  }
+  in.finishLine();
+
+  // Each row is at least two characters a channel ("0 "), which bounds what a lying Frames: can
+  // make us reserve.
+  const std::size_t perRow = static_cast<std::size_t>(std::max(channelCount, 1));
+  motion.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), (64u << 20) / perRow) * perRow);
+
+  long row = 0;
+  std::string_view lineText;
+  while (in.nextLine(lineText)) {
+    std::size_t pos = 0;
+    const auto skip = [&]() {
+      while (pos < lineText.size() && (lineText[pos] == ' ' || lineText[pos] == '\t' || lineText[pos] == '\r')) ++pos;
+    };
+    skip();
+    if (pos == lineText.size()) continue;  // blank lines (the end of the file, mostly)
+    if (row == motion.frameCount) {
+      warnings.push_back(std::string(displayName) + ":" + std::to_string(in.tokenLine()) +
+                         ": rows after the " + std::to_string(motion.frameCount) + " frames of \"Frames:\" ignored");
+      break;
+    }
+    int count = 0;
+    while (pos < lineText.size()) {
+      const std::size_t begin = pos;
+      while (pos < lineText.size() && lineText[pos] != ' ' && lineText[pos] != '\t' && lineText[pos] != '\r') ++pos;
+      const std::string_view token = lineText.substr(begin, pos - begin);
+      double value = 0.0;
+      if (!Scanner::parseNumber(token, value)) {
+        in.fail("frame " + std::to_string(row) + ": expected a number, found " + Scanner::describe(token));
+      }
+      if (count == channelCount) {
+        in.fail("frame " + std::to_string(row) + " has more than the " + std::to_string(channelCount) + " values the channels need");
+      }
+      if (std::abs(value) > limits[static_cast<std::size_t>(count)]) {
+        in.fail("frame " + std::to_string(row) + ": value " + std::string(token) + " is too large for channel " +
+                std::to_string(count + 1));
+      }
+      motion.values.push_back(static_cast<float>(value));
+      ++count;
+      skip();
+    }
+    if (count != channelCount) {
+      in.fail("frame " + std::to_string(row) + " has " + std::to_string(count) + " values, expected " +
+              std::to_string(channelCount));
+    }
+    ++row;
+  }
+  if (row < motion.frameCount) {
+    in.fail("the file ends after " + std::to_string(row) + " frames; \"Frames:\" says " + std::to_string(motion.frameCount));
+  }
+  return motion;
+}
+
+BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion, int channelCount,
+                  const BvhReadOptions& options, std::string_view displayName) {
+  nameEndSites(joints);
+  SkeletonBuilder builder(std::string(std::filesystem::path(displayName).stem().string()));
+  std::vector<JointMapping> mappings;
+  mappings.reserve(joints.size());
+  for (const BvhJoint& joint : joints) {
+    JointMapping mapping = mapJoint(joint, options);
+    if (joint.parent >= 0) mapping.spec.parent = joints[static_cast<std::size_t>(joint.parent)].name;
+    builder.addJoint(mapping.spec);
+    mappings.push_back(std::move(mapping));
+  }
+  Skeleton skeleton = [&]() {
+    try {
+      return builder.build();
+    } catch (const SkeletonError& e) {
+      const int line = e.joint() >= 0 ? joints[static_cast<std::size_t>(e.joint())].line : 0;
+      const std::string who = e.joint() >= 0 ? "joint " + inQuotes(joints[static_cast<std::size_t>(e.joint())].name) + ": " : "";
+      throw ParseError{line, who + e.detail()};
+    }
+  }();
+
+  const double fps = 1.0 / motion.frameTime;
+  const double last = static_cast<double>(std::max<long>(motion.frameCount - 1, 0));
+  Animation animation(skeleton, fps, 0.0, last);
+  if (motion.frameCount == 0) return BvhClip{std::move(skeleton), std::move(animation)};
+
+  const std::size_t rows = static_cast<std::size_t>(motion.frameCount);
+  const std::size_t stride = static_cast<std::size_t>(channelCount);
+  std::size_t column = 0;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const BvhJoint& joint = joints[j];
+    const JointIndex index = *skeleton.findJoint(joint.name);
+    const int firstParam = skeleton.joint(index).firstParam;
+    for (std::size_t c = 0; c < joint.channels.size(); ++c, ++column) {
+      const bool angle = joint.channels[c].rotation;
+      const double unit = angle ? glm::radians(1.0) : options.scale;
+      std::vector<Key> keys(rows);
+      for (std::size_t f = 0; f < rows; ++f) {
+        keys[f].frame = static_cast<double>(f);
+        keys[f].value = static_cast<float>(static_cast<double>(motion.values[f * stride + column]) * unit);
+      }
+      animation.setCurve(firstParam + mappings[j].channelParam[c], Curve(std::move(keys)));
+    }
+  }
+  return BvhClip{std::move(skeleton), std::move(animation)};
+}
+
+}  // namespace
+
+LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
+  const auto error = [&](int line, std::string message) {
+    return LoadResult<BvhClip>(LoadError{std::string(displayName), line, 0, {}, std::move(message)});
+  };
+  if (!std::isfinite(options.scale) || !(options.scale > 0.0)) {
+    return error(0, "scale must be a finite number above 0, got " + std::to_string(options.scale));
+  }
+  try {
+    Scanner in(text);
+    ParsedHierarchy hierarchy = parseHierarchy(in);
+    std::vector<std::string> warnings;
+    std::vector<double> limits;
+    for (const BvhJoint& joint : hierarchy.joints) {
+      for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
+    }
+    const Motion motion = parseMotion(in, limits, warnings, displayName);
+    BvhClip clip = buildClip(hierarchy.joints, motion, hierarchy.channelCount, options, displayName);
+    return LoadResult<BvhClip>(std::move(clip), std::move(warnings));
+  } catch (const ParseError& e) {
+    return error(e.line, e.message);
+  } catch (const std::bad_alloc&) {
+    return error(0, "not enough memory to load the file");
+  } catch (const std::exception& e) {  // a curve or animation refused a value: a bug, not a crash
+    return error(0, e.what());
+  }
+}
+
+LoadResult<BvhClip> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return readBvh(text.value(), path.string(), options);
+}
+
+}  // namespace posekit::io

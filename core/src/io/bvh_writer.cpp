@@ -1,0 +1,283 @@
+// The BVH writer. Each frame's local transforms come from the FK kernel (buffers.local = T0·M(q)),
+// so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
+
+#include <charconv>
+#include <cstddef>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/trigonometric.hpp>
+
+#include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/bvh.hpp"
+#include "posekit/io/file.hpp"
+
+namespace posekit::io {
+namespace {
+
+// What one joint writes.
+struct JointPlan {
+  bool endSiteOnly = false;  // written as its parent's End Site
+  bool positions = false;    // three position channels (and OFFSET 0 0 0)
+  bool rotations = false;    // three rotation channels
+  EulerOrder order = EulerOrder::XYZ;
+  // The rotation channels are the pose's own angles (no rest rotation to bake in): the first
+  // angle parameter for spherical and free joints, or a revolute joint's angle times its axis.
+  bool directAngles = false;
+  int angleParam = -1;
+  glm::vec3 revoluteAxis{0.0f};
+};
+
+bool hasRestRotation(const JointDesc& joint) { return joint.offset.rotation != glm::vec3(0.0f); }
+
+bool onCoordinateAxis(const glm::vec3& axis) {
+  int nonZero = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (axis[k] != 0.0f) {
+      if (std::abs(axis[k]) != 1.0f) return false;
+      ++nonZero;
+    }
+  }
+  return nonZero == 1;
+}
+
+std::vector<JointPlan> planJoints(const Skeleton& skeleton) {
+  std::vector<JointPlan> plans(static_cast<std::size_t>(skeleton.jointCount()));
+  for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
+    const JointDesc& joint = skeleton.joint(i);
+    JointPlan& plan = plans[static_cast<std::size_t>(i)];
+    const bool root = joint.parent == kNoParent;
+    if (!root && joint.type == JointType::Fixed && !hasRestRotation(joint) && skeleton.children(i).empty() &&
+        joint.name == skeleton.joint(joint.parent).name + "_end") {
+      plan.endSiteOnly = true;
+      continue;
+    }
+    plan.positions = root || joint.type == JointType::Free || joint.type == JointType::Prismatic;
+    plan.rotations = root || joint.type == JointType::Revolute || joint.type == JointType::Spherical ||
+                     joint.type == JointType::Free || hasRestRotation(joint);
+    if (traits(joint.type).hasOrder) plan.order = joint.order;
+    if (!hasRestRotation(joint)) {
+      if (joint.type == JointType::Spherical) {
+        plan.directAngles = true;
+        plan.angleParam = joint.firstParam;
+      } else if (joint.type == JointType::Free) {
+        plan.directAngles = true;
+        plan.angleParam = joint.firstParam + 3;
+      } else if (joint.type == JointType::Revolute && onCoordinateAxis(joint.axis)) {
+        plan.directAngles = true;
+        plan.angleParam = joint.firstParam;
+        plan.revoluteAxis = joint.axis;
+      }
+    }
+  }
+  return plans;
+}
+
+std::string bvhName(std::string_view name) {
+  std::string out(name);
+  for (char& c : out) {
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') c = '_';
+  }
+  return out.empty() ? "_" : out;
+}
+
+void appendFloat(std::string& out, float value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (result.ptr - buffer == 2 && buffer[0] == '-' && buffer[1] == '0') {
+    out += '0';
+  } else {
+    out.append(buffer, result.ptr);
+  }
+}
+
+void appendVec(std::string& out, const glm::vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    if (k) out += ' ';
+    appendFloat(out, v[k]);
+  }
+}
+
+// Where a leaf's End Site goes: on along the bone that reaches it, by a quarter of its length, in
+// the leaf's frame. A leaf at its parent's origin points up by 5 cm.
+glm::vec3 endSiteOffset(const JointDesc& joint) {
+  const glm::vec3 bone = joint.offset.translation;
+  const float length = std::sqrt(bone.x * bone.x + bone.y * bone.y + bone.z * bone.z);
+  if (length == 0.0f) return {0.0f, 0.05f, 0.0f};
+  return glm::transpose(joint.parentFromRest.rotation) * (bone * 0.25f);
+}
+
+void writeHierarchy(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans) {
+  out += "HIERARCHY\n";
+  // Depth-first by hand: a stack of (joint, closing) entries.
+  struct Entry {
+    JointIndex joint;
+    bool close;
+  };
+  std::vector<Entry> stack{{0, false}};
+  std::vector<int> depth(static_cast<std::size_t>(skeleton.jointCount()), 0);
+  while (!stack.empty()) {
+    const Entry entry = stack.back();
+    stack.pop_back();
+    const JointIndex i = entry.joint;
+    const JointDesc& joint = skeleton.joint(i);
+    const JointPlan& plan = plans[static_cast<std::size_t>(i)];
+    const std::string indent(static_cast<std::size_t>(depth[static_cast<std::size_t>(i)]), '\t');
+    if (entry.close) {
+      if (skeleton.children(i).empty()) {
+        out += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\tOFFSET ";
+        appendVec(out, endSiteOffset(joint));
+        out += "\n" + indent + "\t}\n";
+      }
+      out += indent + "}\n";
+      continue;
+    }
+    if (plan.endSiteOnly) {
+      out += indent + "End Site\n" + indent + "{\n" + indent + "\tOFFSET ";
+      appendVec(out, joint.offset.translation);
+      out += "\n" + indent + "}\n";
+      continue;
+    }
+    out += indent + (joint.parent == kNoParent ? "ROOT " : "JOINT ") + bvhName(joint.name) + "\n" + indent + "{\n";
+    out += indent + "\tOFFSET ";
+    appendVec(out, plan.positions ? glm::vec3(0.0f) : joint.offset.translation);
+    const int count = (plan.positions ? 3 : 0) + (plan.rotations ? 3 : 0);
+    out += "\n" + indent + "\tCHANNELS " + std::to_string(count);
+    if (plan.positions) out += " Xposition Yposition Zposition";
+    if (plan.rotations) {
+      // BVH lists rotations in the order they multiply, left to right: our order reversed.
+      for (int step = 2; step >= 0; --step) out += std::string(" ") + "XYZ"[eulerAxis(plan.order, step)] + "rotation";
+    }
+    out += "\n";
+    stack.push_back({i, true});
+    const auto kids = skeleton.children(i);
+    // Pushed in reverse so they come out in skeleton order.
+    for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
+      depth[static_cast<std::size_t>(*it)] = depth[static_cast<std::size_t>(i)] + 1;
+      stack.push_back({*it, false});
+    }
+  }
+}
+
+// The degrees to write for an angle in radians: of the floats near its value in degrees, one that
+// the reader turns back into exactly `radians` (it reads a float and multiplies by pi / 180 in
+// double), the one with the shortest text; so an imported file exports with its own numbers.
+float degreesFor(float radians) {
+  constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+  const float nearest = static_cast<float>(static_cast<double>(radians) / kRadiansPerDegree);
+  if (!std::isfinite(nearest)) return nearest;
+  float best = nearest;
+  std::ptrdiff_t bestLength = 100;
+  float candidate = nearest;
+  for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
+  for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
+    if (static_cast<float>(static_cast<double>(candidate) * kRadiansPerDegree) != radians) continue;
+    char buffer[32];
+    const std::ptrdiff_t length = std::to_chars(buffer, buffer + sizeof buffer, candidate).ptr - buffer;
+    if (length < bestLength) {
+      best = candidate;
+      bestLength = length;
+    }
+  }
+  return best;
+}
+
+// The angle among angle + 2*pi*k nearest `previous`, so curves do not jump by a turn.
+float nearestTurn(float angle, float previous) {
+  constexpr double kTurn = 2.0 * std::numbers::pi;
+  return static_cast<float>(angle + kTurn * std::round((static_cast<double>(previous) - angle) / kTurn));
+}
+
+// Writes the MOTION rows; `fill(frameIndex, params)` supplies each frame's pose.
+template <typename Fill>
+void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans, long frames,
+                 double fps, Fill&& fill) {
+  out += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: ";
+  char buffer[40];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, 1.0 / fps);
+  out.append(buffer, result.ptr);
+  out += '\n';
+
+  FkBuffers fk(skeleton);
+  std::vector<float> params(static_cast<std::size_t>(skeleton.paramCount()));
+  std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));
+  for (long f = 0; f < frames; ++f) {
+    fill(f, params);
+    computeForwardKinematics(skeleton, params, fk);
+    bool first = true;
+    const auto put = [&](float value) {
+      if (!first) out += ' ';
+      first = false;
+      appendFloat(out, value);
+    };
+    for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
+      const JointPlan& plan = plans[static_cast<std::size_t>(i)];
+      if (plan.endSiteOnly) continue;
+      const glm::mat4& local = fk.local[static_cast<std::size_t>(i)];
+      if (plan.positions) {
+        for (int k = 0; k < 3; ++k) put(local[3][k]);
+      }
+      if (!plan.rotations) continue;
+      glm::vec3 angles;
+      if (plan.directAngles && plan.revoluteAxis != glm::vec3(0.0f)) {
+        angles = plan.revoluteAxis * params[static_cast<std::size_t>(plan.angleParam)];
+      } else if (plan.directAngles) {
+        for (int k = 0; k < 3; ++k) angles[k] = params[static_cast<std::size_t>(plan.angleParam + k)];
+      } else {
+        // Of the two decompositions, the one nearer the last frame's angles.
+        glm::vec3& last = previous[static_cast<std::size_t>(i)];
+        const auto both = matrixToEulerBoth(plan.order, glm::mat3(local));
+        angles = both[0];
+        if (f > 0) {
+          float best = INFINITY;
+          for (const glm::vec3& candidate : both) {
+            glm::vec3 shifted;
+            for (int k = 0; k < 3; ++k) shifted[k] = nearestTurn(candidate[k], last[k]);
+            const glm::vec3 d = shifted - last;
+            const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
+            if (distance < best) {
+              best = distance;
+              angles = shifted;
+            }
+          }
+        }
+        last = angles;
+      }
+      for (int step = 2; step >= 0; --step) {
+        put(degreesFor(angles[eulerAxis(plan.order, step)]));
+      }
+    }
+    out += '\n';
+  }
+}
+
+}  // namespace
+
+std::string writeBvh(const Skeleton& skeleton, const Animation& animation) {
+  const auto plans = planJoints(skeleton);
+  std::string out;
+  writeHierarchy(out, skeleton, plans);
+  const long frames = static_cast<long>(std::floor(animation.end() - animation.start())) + 1;
+  AnimationCursor cursor(animation);
+  writeMotion(out, skeleton, plans, frames, animation.fps(), [&](long f, std::vector<float>& params) {
+    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(f), params, cursor);
+  });
+  return out;
+}
+
+std::string writeBvh(const Skeleton& skeleton, const Pose& pose, double fps) {
+  const auto plans = planJoints(skeleton);
+  std::string out;
+  writeHierarchy(out, skeleton, plans);
+  writeMotion(out, skeleton, plans, 1, fps, [&](long, std::vector<float>& params) { params = pose.params; });
+  return out;
+}
+
+std::optional<std::string> saveBvhFile(const std::filesystem::path& path, const Skeleton& skeleton,
+                                       const Pose& pose, const Animation* animation) {
+  return writeTextFileAtomic(path, animation ? writeBvh(skeleton, *animation) : writeBvh(skeleton, pose));
+}
+
+}  // namespace posekit::io
