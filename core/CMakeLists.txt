@@ -31,6 +31,7 @@ add_library(posekit_io
   src/io/file_format.cpp
   src/io/bvh_reader.cpp
   src/io/bvh_writer.cpp
+  src/io/interchange.cpp
 )
 add_library(posekit::io ALIAS posekit_io)
 target_include_directories(posekit_io PUBLIC include PRIVATE src)

@@ -33,6 +33,10 @@ constexpr std::string_view kMainUsage =
     "                                                    write the pose an animation has at a frame\n"
     "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
+    "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,json,csv}\n"
+    "                                                    write a pose or animation for other tools\n"
+    "  import FILE.bvh --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
+    "                                                    read another tool's file into a rig (and animation)\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -206,6 +210,8 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
     if (command == "validate") return runValidate(rest, out, err);
     if (command == "render") return runRender(rest, out, err);
     if (command == "sample") return runSample(rest, out, err);
+    if (command == "export") return runExport(rest, out, err);
+    if (command == "import") return runImport(rest, out, err);
     throw UsageError{"unknown command " + std::string(command), kMainUsage};
   } catch (const UsageError& e) {
     err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'

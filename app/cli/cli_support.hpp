@@ -68,4 +68,8 @@ std::optional<double> parseNumber(std::string_view text);
 // `posekit render ...` (render_command.cpp).
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
+// `posekit export ...` and `posekit import ...` (interchange_commands.cpp).
+int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
 }  // namespace posekit::cli

@@ -261,8 +261,11 @@ std::string writeBvh(const Skeleton& skeleton, const Animation& animation) {
   writeHierarchy(out, skeleton, plans);
   const long frames = static_cast<long>(std::floor(animation.end() - animation.start())) + 1;
   AnimationCursor cursor(animation);
+  Pose sampled = defaultPose(skeleton);
   writeMotion(out, skeleton, plans, frames, animation.fps(), [&](long f, std::vector<float>& params) {
-    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(f), params, cursor);
+    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(f), sampled.params, cursor);
+    clampToLimits(skeleton, sampled);  // as the app plays it
+    params = sampled.params;
   });
   return out;
 }

@@ -56,7 +56,8 @@ LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
                             const BvhReadOptions& options = {});
 LoadResult<BvhClip> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
-// Every frame from the animation's start to its end, in whole frames (start, start + 1, ...).
+// Every frame from the animation's start to its end, in whole frames (start, start + 1, ...), each
+// clamped to the joint limits as the app plays it.
 std::string writeBvh(const Skeleton& skeleton, const Animation& animation);
 // One frame; Frame Time is 1 / fps.
 std::string writeBvh(const Skeleton& skeleton, const Pose& pose, double fps = 30.0);
