@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <filesystem>
 
 #include "posekit/math/conventions.hpp"
 #include "ui/app_commands.hpp"
@@ -22,7 +23,7 @@ constexpr CommandShape kCommands[] = {
     {"id-pass", 1},    {"wait", 1},       {"quit", 0},
     {"frame", 1},      {"key", 0},        {"key-all", 0},             {"play", 0},       {"stop", 0},
     {"auto-key", 1},   {"open-anim", 1},  {"save-anim", 1},           {"delete-key", 1},
-    {"dope-sheet", 1},
+    {"dope-sheet", 1}, {"export", 1},     {"save-rig", 1},
 };
 
 // A finite number; a leading '+' is allowed.
@@ -170,6 +171,14 @@ std::optional<std::string> Runner::step(ui::AppState& state, const Host& host) {
   if (cmd == "dope-sheet") state.dopeSheet = arg(0) == "on";
   if (cmd == "open-anim") return check(ui::openAnimation(state, arg(0)));
   if (cmd == "save-anim") return check(ui::saveAnimation(state, arg(0)));
+  if (cmd == "export") {
+    if (std::filesystem::path(arg(0)).extension() == ".png") {
+      state.pngExportPath = arg(0);
+      return std::nullopt;
+    }
+    return check(ui::exportFigure(state, arg(0)));
+  }
+  if (cmd == "save-rig") return check(ui::saveRig(state, arg(0)));
   if (cmd == "screenshot") return hostResult(host.screenshot(arg(0)));
   if (cmd == "screenshot-viewport") return hostResult(host.screenshotViewport(arg(0)));
   if (cmd == "id-pass") return hostResult(host.idPass(arg(0)));

@@ -7,6 +7,8 @@
 //   screenshot PNG | screenshot-viewport PNG | id-pass PNG | wait FRAMES | quit
 //   frame N (the playhead; "frame" alone frames the camera) | key | key-all | delete-key FRAME
 //   auto-key on|off | dope-sheet on|off | play | stop | open-anim ANIM | save-anim ANIM
+//   export FILE.{bvh,json,csv,png} (File > Export) | save-rig RIG
+// "open" takes a BVH file too (File > Import).
 // Blank lines and lines starting with # are skipped. Relative paths are relative to the
 // working directory.
 

@@ -8,9 +8,10 @@
 #include <imgui.h>
 
 #include "cli/cli.hpp"
+#include "cli/cli_support.hpp"
 #include "platform/glfw_window.hpp"
 #include "posekit/io/file.hpp"
-#include "posekit/io/rig_json.hpp"
+#include "posekit/io/interchange.hpp"
 #include "render/box_renderer.hpp"
 #include "render/gl_loader.hpp"
 #include "render/offscreen_target.hpp"
@@ -54,11 +55,12 @@ std::vector<std::filesystem::path> findPresets() {
 
 int runApp(const AppOptions& options) {
   const auto startTime = std::chrono::steady_clock::now();
-  auto rig = io::loadRigFile(options.rigPath);
-  if (!rig) {
-    std::cerr << rig.error().toString() << '\n';
+  auto figure = io::openFigureFile(options.rigPath);  // a rig, or a BVH or URDF to import
+  if (!figure) {
+    std::cerr << figure.error().toString() << '\n';
     return cli::kExitBadFile;
   }
+  cli::printWarnings(figure.warnings(), std::cerr);
   std::optional<script::Runner> runner;
   if (options.scriptPath) {
     const auto text = io::readTextFile(*options.scriptPath);
@@ -74,8 +76,7 @@ int runApp(const AppOptions& options) {
     runner.emplace(std::move(std::get<script::Script>(parsed)));
   }
 
-  auto skeleton = std::make_shared<const Skeleton>(std::move(rig).value());
-  AppState state(editor::Document{skeleton, options.rigPath, defaultPose(*skeleton), {}, std::nullopt, {}});
+  AppState state(makeDocument(std::move(figure).value(), options.rigPath));
   const std::filesystem::path configDir = editor::configDirectory();
   state.settingsPath = configDir / "settings.ini";
   state.recoveryPath = configDir / "recovery.posekit";
@@ -221,6 +222,21 @@ int runApp(const AppOptions& options) {
       sceneTarget->blitToWindow(x, y);
     } else {
       renderer.draw(drawList, state.camera, frame);
+    }
+    if (!state.pngExportPath.empty()) {
+      // File > Export > PNG: the 3D view as it is, drawn again without the panels over it.
+      render::OffscreenTarget target(frame.width, frame.height, 4);
+      render::FrameSettings pngFrame = frame;
+      pngFrame.x = pngFrame.y = 0;
+      target.bind();
+      renderer.draw(drawList, state.camera, pngFrame);
+      render::Image image;
+      target.readPixels(image);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, window.framebufferWidth(), window.framebufferHeight());
+      const auto error = render::writePng(state.pngExportPath, image);
+      setStatus(state, error ? *error : "Exported the view to " + state.pngExportPath.string(), error.has_value());
+      state.pngExportPath.clear();
     }
     window.renderUi();
 

@@ -4,6 +4,7 @@
 
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/anim_json.hpp"
+#include "posekit/io/interchange.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -19,21 +20,56 @@ void requestQuit(AppState& state) {
   else state.quit = true;
 }
 
+editor::Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path) {
+  auto skeleton = std::make_shared<const Skeleton>(std::move(figure.skeleton));
+  Pose pose = defaultPose(*skeleton);
+  if (figure.animation) {
+    sampleAnimation(*skeleton, *figure.animation, figure.animation->start(), pose.params);
+    clampToLimits(*skeleton, pose);
+  }
+  return editor::Document{skeleton, path, std::move(pose), {}, std::move(figure.animation), {}};
+}
+
 bool openRig(AppState& state, const std::filesystem::path& path) {
-  auto rig = io::loadRigFile(path);
-  if (!rig) {
-    setStatus(state, rig.error().toString(), true);
+  auto figure = io::openFigureFile(path);
+  if (!figure) {
+    setStatus(state, figure.error().toString(), true);
     return false;
   }
-  auto skeleton = std::make_shared<const Skeleton>(std::move(rig).value());
-  editor::Document document{skeleton, path, defaultPose(*skeleton), {}, std::nullopt, {}};
-  state.editor.replaceDocument(std::move(document));
+  const std::vector<std::string> warnings = figure.warnings();
+  state.editor.replaceDocument(makeDocument(std::move(figure).value(), path));
+  const Skeleton* skeleton = &state.editor.skeleton();
   state.fk = FkBuffers(*skeleton);
   state.hovered.reset();
   state.settings.addRecent(path);
   state.frameRequested = true;
-  setStatus(state, "Opened " + path.string());
+  if (!warnings.empty()) {
+    setStatus(state, "warning: " + warnings.front(), true);
+  } else {
+    setStatus(state, (io::importFormatOf(path) ? "Imported " : "Opened ") + path.string() + ": " +
+                         std::to_string(skeleton->jointCount()) + " joints");
+  }
   refresh(state);
+  return true;
+}
+
+bool exportFigure(AppState& state, const std::filesystem::path& path) {
+  const editor::Editor& editor = state.editor;
+  const bool animated = !editor.animation().channels().empty();
+  if (const auto error = io::exportFigure(path, editor.skeleton(), editor.pose(), animated ? &editor.animation() : nullptr)) {
+    setStatus(state, *error, true);
+    return false;
+  }
+  setStatus(state, "Exported " + std::string(animated ? "the animation" : "the pose") + " to " + path.string());
+  return true;
+}
+
+bool saveRig(AppState& state, const std::filesystem::path& path) {
+  if (const auto error = io::saveRigFile(path, state.editor.skeleton())) {
+    setStatus(state, *error, true);
+    return false;
+  }
+  setStatus(state, "Saved the rig to " + path.string());
   return true;
 }
 

@@ -5,11 +5,17 @@
 
 #include <filesystem>
 
+#include "posekit/io/interchange.hpp"
 #include "render/camera.hpp"
 #include "ui/app_state.hpp"
 
 namespace posekit::ui {
 
+// The document for a figure opened from `path`: at rest, or at an imported clip's first frame.
+// The clip counts as saved: its file still holds it.
+editor::Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path);
+
+// A posekit rig, or a file to import (BVH: the rig and its motion; URDF: a robot).
 bool openRig(AppState& state, const std::filesystem::path& path);
 bool openPose(AppState& state, const std::filesystem::path& path);   // one undo step
 bool savePose(AppState& state, const std::filesystem::path& path);   // atomic; marks saved
@@ -17,6 +23,11 @@ bool savePose(AppState& state, const std::filesystem::path& path);   // atomic; 
 // Selects a joint by name; false (and a message) when the rig has no such joint.
 bool openAnimation(AppState& state, const std::filesystem::path& path);  // one undo step
 bool saveAnimation(AppState& state, const std::filesystem::path& path);
+// Writes the rig as a posekit rig file (an imported one, say).
+bool saveRig(AppState& state, const std::filesystem::path& path);
+// Writes the animation (when it has keys; else the pose) in the format the extension names
+// (io::exportFigure; PNG is the window's business: AppState::pngExportPath).
+bool exportFigure(AppState& state, const std::filesystem::path& path);
 
 // Playback: start from the current frame (or the start when at the end), stop, and advance the
 // frame from the clock; returns true while playing.

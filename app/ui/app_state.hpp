@@ -53,6 +53,7 @@ struct AppState {
   double frameMilliseconds = 0.0;
 
   std::filesystem::path screenshotPath;  // taken at the end of the next frame, then cleared
+  std::filesystem::path pngExportPath;   // the 3D view rendered into it in the next frame
   bool showShortcuts = false;
   bool showAbout = false;
 

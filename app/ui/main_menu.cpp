@@ -87,6 +87,36 @@ void saveAnimationOrAsk(AppState& state, FileDialog& dialog) {
   else saveAnimation(state, state.editor.document().animPath);
 }
 
+void importDialog(AppState& state, FileDialog& dialog) {
+  dialog.open(FileDialog::Mode::Open, "Import", folderOf(state.editor.document().rigPath), {".bvh"},
+              [&state](const std::filesystem::path& p) { requestOpen(state, PendingAction::OpenRig, p); });
+}
+
+// Where exports go first: beside the animation or pose the user saved, else the working folder.
+std::filesystem::path exportFolder(const AppState& state) {
+  const auto& doc = state.editor.document();
+  if (!doc.animPath.empty()) return folderOf(doc.animPath);
+  if (!doc.posePath.empty()) return folderOf(doc.posePath);
+  return std::filesystem::current_path();
+}
+
+void exportDialog(AppState& state, FileDialog& dialog, const std::string& title, const std::string& extension) {
+  dialog.open(FileDialog::Mode::Save, title, exportFolder(state), {extension},
+              [&state, extension](const std::filesystem::path& p) {
+                if (extension == ".png") state.pngExportPath = p;
+                else exportFigure(state, p);
+              },
+              state.editor.skeleton().name() + extension);
+}
+
+void saveRigDialog(AppState& state, FileDialog& dialog) {
+  const auto& doc = state.editor.document();
+  const std::string suggested = doc.rigPath.extension() == ".json" ? doc.rigPath.filename().string()
+                                                                   : doc.rigPath.stem().string() + ".json";
+  dialog.open(FileDialog::Mode::Save, "Save rig as", folderOf(doc.rigPath), {".json"},
+              [&state](const std::filesystem::path& p) { saveRig(state, p); }, suggested);
+}
+
 void screenshotDialog(AppState& state, FileDialog& dialog) {
   dialog.open(FileDialog::Mode::Save, "Save screenshot", std::filesystem::current_path(), {".png"},
               [&state](const std::filesystem::path& p) { state.screenshotPath = p; }, "posekit.png");
@@ -106,6 +136,19 @@ void drawMainMenu(AppState& state, FileDialog& dialog) {
     if (ImGui::MenuItem("Open animation...")) openAnimationDialog(state, dialog);
     if (ImGui::MenuItem("Save animation", "Ctrl+Alt+S")) saveAnimationOrAsk(state, dialog);
     if (ImGui::MenuItem("Save animation as...")) saveAnimationAsDialog(state, dialog);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Import BVH...")) importDialog(state, dialog);
+    if (ImGui::BeginMenu("Export")) {
+      const bool animated = !editor.animation().channels().empty();
+      ImGui::TextDisabled(animated ? "the animation, every frame" : "the pose (no keys yet)");
+      if (ImGui::MenuItem("BVH motion capture...")) exportDialog(state, dialog, "Export BVH", ".bvh");
+      if (ImGui::MenuItem("JSON world transforms...")) exportDialog(state, dialog, "Export world transforms (JSON)", ".json");
+      if (ImGui::MenuItem("CSV world transforms...")) exportDialog(state, dialog, "Export world transforms (CSV)", ".csv");
+      ImGui::Separator();
+      if (ImGui::MenuItem("PNG image of the view...")) exportDialog(state, dialog, "Export PNG", ".png");
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save rig as...")) saveRigDialog(state, dialog);
     ImGui::Separator();
     if (ImGui::BeginMenu("Recent files", !state.settings.recentFiles.empty())) {
       for (const std::string& path : state.settings.recentFiles) {

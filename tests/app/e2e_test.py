@@ -162,6 +162,57 @@ quit
     if same < 0.995:
         fail(f"frame 12 of the keyed animation: only {same:.2%} of ID pixels agree between window and offscreen")
     print(f"e2e: ok: keyed in the window, frame 12 agrees with posekit render --anim on {same:.2%} of pixels")
+
+    # File > Import a BVH clip (made here from the bundled wave), then File > Export it as BVH and
+    # PNG: the BVH must be what the command line's import + export writes, byte for byte, and the
+    # PNG the 3D view's size with the figure in it.
+    wave = os.path.join(os.path.dirname(rig), "..", "anims", "wave.json")
+    clip = os.path.join(work, "clip.bvh")
+    for args in (["export", rig, "--anim", wave, "--out", clip],
+                 ["import", clip, "--rig-out", os.path.join(work, "clip.rig.json"), "--anim-out", os.path.join(work, "clip.anim.json")],
+                 ["export", os.path.join(work, "clip.rig.json"), "--anim", os.path.join(work, "clip.anim.json"), "--out", os.path.join(work, "cli.bvh")]):
+        run = subprocess.run([posekit] + args, capture_output=True, text=True, timeout=120)
+        if run.returncode != 0:
+            fail(f"posekit {' '.join(args)} exited {run.returncode}: {run.stderr}")
+    script = os.path.join(work, "import-export.txt")
+    with open(script, "w") as f:
+        f.write(f"""wait 2
+open {clip}
+frame 10
+camera {CAMERA}
+wait 2
+export {work}/app.bvh
+export {work}/app.png
+wait 2
+screenshot-viewport {work}/import_viewport.png
+quit
+""")
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", posekit, "--script", script],
+                         env=env, capture_output=True, text=True, timeout=300)
+    if run.returncode != 0:
+        fail(f"posekit --script (import, export) exited {run.returncode}\n{run.stdout}\n{run.stderr}")
+    with open(os.path.join(work, "app.bvh"), "rb") as a, open(os.path.join(work, "cli.bvh"), "rb") as c:
+        if a.read() != c.read():
+            fail("File > Export BVH of the imported clip differs from posekit import + export")
+    pw, ph, png = read_png(os.path.join(work, "app.png"))
+    vw, vh, _ = read_png(os.path.join(work, "import_viewport.png"))
+    if (pw, ph) != (vw, vh):
+        fail(f"the exported PNG is {pw}x{ph}, the 3D view {vw}x{vh}")
+    # The same frame drawn by `posekit render` (OSMesa): the two renderers share one code path, so
+    # the pictures agree closely (multisampling may differ along edges).
+    cli_png = os.path.join(work, "cli_frame10.png")
+    render = subprocess.run([posekit, "render", os.path.join(work, "clip.rig.json"), "--anim", os.path.join(work, "clip.anim.json"),
+                             "--frame", "10", "--camera", CAMERA, "--size", f"{pw}x{ph}", "--out", cli_png],
+                            capture_output=True, text=True, timeout=120)
+    if render.returncode != 0:
+        fail(f"posekit render of the imported clip exited {render.returncode}: {render.stderr}")
+    _, _, ref = read_png(cli_png)
+    differing = sum(max(abs(a - b) for a, b in zip(r1[x * 4:x * 4 + 3], r2[x * 4:x * 4 + 3])) > 24
+                    for r1, r2 in zip(png, ref) for x in range(pw))
+    if differing > 0.01 * pw * ph:
+        fail(f"the exported PNG differs from posekit render of the same frame in {differing} of {pw * ph} pixels")
+    print(f"e2e: ok: a BVH opened in the window exports byte for byte as the command line does; "
+          f"PNG {pw}x{ph}, {differing} pixels off posekit render")
     shutil.rmtree(work)
     return 0
 

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "posekit/io/bvh.hpp"
@@ -403,9 +404,29 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion, int chann
   for (const BvhJoint& joint : joints) {
     JointMapping mapping = mapJoint(joint, options);
     if (joint.parent >= 0) mapping.spec.parent = joints[static_cast<std::size_t>(joint.parent)].name;
-    builder.addJoint(mapping.spec);
     mappings.push_back(std::move(mapping));
   }
+  // Boxes along the bones, as thick for a figure in centimetres as for one in metres: the rest
+  // figure's largest extent against a person's 1.7 m. (Parents come before children in the file.)
+  std::vector<glm::vec3> rest(joints.size());
+  glm::vec3 low(0.0f), high(0.0f);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int parent = joints[j].parent;
+    rest[j] = mappings[j].spec.offset.translation + (parent >= 0 ? rest[static_cast<std::size_t>(parent)] : glm::vec3(0.0f));
+    low = glm::min(low, rest[j]);
+    high = glm::max(high, rest[j]);
+  }
+  const glm::vec3 extent = high - low;
+  const float size = std::max({extent.x, extent.y, extent.z});
+  const float figureScale = size > 0.0f ? size / 1.7f : 1.0f;
+  std::vector<bool> boxed(joints.size(), false);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int parent = joints[j].parent;
+    if (parent < 0 || boxed[static_cast<std::size_t>(parent)]) continue;
+    boxed[static_cast<std::size_t>(parent)] = true;
+    mappings[static_cast<std::size_t>(parent)].spec.proxy = boneProxy(mappings[j].spec.offset.translation, figureScale);
+  }
+  for (const JointMapping& mapping : mappings) builder.addJoint(mapping.spec);
   Skeleton skeleton = [&]() {
     try {
       return builder.build();

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "posekit/io/file.hpp"
+#include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
 
 namespace posekit::io {
@@ -52,6 +53,14 @@ LoadResult<ImportedFigure> importFigure(const std::filesystem::path& path, const
   std::vector<std::string> warnings = clip.warnings();
   BvhClip value = std::move(clip).value();
   return LoadResult<ImportedFigure>(ImportedFigure{std::move(value.skeleton), std::move(value.animation)}, std::move(warnings));
+}
+
+LoadResult<ImportedFigure> openFigureFile(const std::filesystem::path& path, const ImportOptions& options) {
+  if (importFormatOf(path)) return importFigure(path, options);
+  auto rig = loadRigFile(path);
+  if (!rig) return rig.error();
+  std::vector<std::string> warnings = rig.warnings();
+  return LoadResult<ImportedFigure>(ImportedFigure{std::move(rig).value(), std::nullopt}, std::move(warnings));
 }
 
 }  // namespace posekit::io

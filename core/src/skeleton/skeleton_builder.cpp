@@ -49,19 +49,18 @@ glm::mat3 rotationFromYTo(const glm::vec3& dir) {
   return axisAngleRotation(axis, std::acos(std::clamp(c, -1.0f, 1.0f)));
 }
 
-// A box along the bone from the joint to its first child, for joints whose rig gives none.
-ProxyBox boneBox(const glm::vec3& toChild) {
+}  // namespace
+
+ProxyBox boneProxy(const glm::vec3& toChild, float figureScale) {
   const float length = glm::length(toChild);
-  if (length < 1e-6f) return {};
-  const float thickness = std::clamp(0.2f * length, 0.01f, 0.08f);
+  if (length < 1e-6f * figureScale) return {};
+  const float thickness = std::clamp(0.2f * length, 0.01f * figureScale, 0.08f * figureScale);
   ProxyBox box;
   box.center = 0.5f * toChild;
   box.size = glm::vec3(thickness, length, thickness);
   box.rotation = matrixToEuler(EulerOrder::XYZ, rotationFromYTo(toChild / length));
   return box;
 }
-
-}  // namespace
 
 SkeletonError::SkeletonError(int joint, std::string jointName, std::string field,
                              std::string detail, int param)
@@ -217,7 +216,7 @@ Skeleton SkeletonBuilder::build() const {
     const auto kids = skeleton.children(i);
     desc.proxy = desc.explicitProxy ? *desc.explicitProxy
                  : kids.empty()     ? ProxyBox{}
-                                    : boneBox(skeleton.joints_[kids.front()].offset.translation);
+                                    : boneProxy(skeleton.joints_[kids.front()].offset.translation);
   }
 
   skeleton.fkJoints_.resize(count);

@@ -43,4 +43,7 @@ struct ImportedFigure {
 
 LoadResult<ImportedFigure> importFigure(const std::filesystem::path& path, const ImportOptions& options = {});
 
+// A posekit rig (.json), or any file importFigure reads: what the app opens as a figure.
+LoadResult<ImportedFigure> openFigureFile(const std::filesystem::path& path, const ImportOptions& options = {});
+
 }  // namespace posekit::io

@@ -44,6 +44,12 @@ class SkeletonError : public std::runtime_error {
   std::string detail_;
 };
 
+// The box drawn for a joint without an explicit proxy: along the bone to its first child
+// (`toChild`, in the joint's frame), 20% of its length thick, the thickness kept within 1 cm and
+// 8 cm times `figureScale` (1 for a figure in metres; importers of files in other units pass their
+// size relative to a person's). A bone shorter than a micron times the scale gets no box.
+ProxyBox boneProxy(const glm::vec3& toChild, float figureScale = 1.0f);
+
 class SkeletonBuilder {
  public:
   explicit SkeletonBuilder(std::string name = {}) : name_(std::move(name)) {}
