@@ -23,3 +23,10 @@ if(POSEKIT_BUILD_APP)
   target_link_libraries(render_bench PRIVATE posekit_offscreen posekit_io benchmark::benchmark posekit_warnings)
   target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
 endif()
+
+# bench/bvh_bench: BVH parse and export throughput on a generated 20,000-frame clip, beside plain
+# number scanning and formatting.
+add_executable(bvh_bench bvh_bench.cpp)
+target_link_libraries(bvh_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+target_compile_definitions(bvh_bench PRIVATE
+  POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")

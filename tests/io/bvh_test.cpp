@@ -264,3 +264,20 @@ TEST_CASE("bvh: writing what was read gives the same text again") {
   const io::BvhClip clip = requireBvh(text);
   CHECK(io::writeBvh(clip.skeleton, clip.animation) == text);
 }
+
+TEST_CASE("bvh: a 100,000-frame clip imports whole, its last row in the last key") {
+  std::string text =
+      "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      " JOINT spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\nMOTION\nFrames: 100000\nFrame Time: 0.008333\n";
+  for (int f = 0; f < 100000; ++f) {
+    text += std::to_string(f % 100) + " 0 " + std::to_string(f / 1000) + " 0 0 0 " + std::to_string(f % 360 - 180) + " 0 0\n";
+  }
+  const io::BvhClip clip = requireBvh(text);
+  CHECK(clip.animation.end() == 99999.0);
+  const Pose last = samplePose(clip.skeleton, clip.animation, 99999.0);
+  CHECK(last.params[0] == 99.0f);   // hips tx: 99999 % 100
+  CHECK(last.params[2] == 99.0f);   // hips tz: 99999 / 1000
+  const int spineZ = clip.skeleton.joint(*clip.skeleton.findJoint("spine")).firstParam + 2;
+  CHECK(last.params[static_cast<std::size_t>(spineZ)] == doctest::Approx(glm::radians(99999.0 - 360.0 * 277 - 180.0)));
+}

@@ -1,6 +1,7 @@
 // The BVH writer. Each frame's local transforms come from the FK kernel (buffers.local = T0·M(q)),
 // so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
 
+#include <array>
 #include <charconv>
 #include <cstddef>
 #include <cmath>
@@ -168,16 +169,22 @@ float degreesFor(float radians) {
   constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
   const float nearest = static_cast<float>(static_cast<double>(radians) / kRadiansPerDegree);
   if (!std::isfinite(nearest)) return nearest;
-  float best = nearest;
-  std::ptrdiff_t bestLength = 100;
+  // Usually exactly one candidate reads back right; only a tie needs the texts compared.
+  std::array<float, 5> passing{};
+  std::size_t count = 0;
   float candidate = nearest;
   for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
   for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
-    if (static_cast<float>(static_cast<double>(candidate) * kRadiansPerDegree) != radians) continue;
+    if (static_cast<float>(static_cast<double>(candidate) * kRadiansPerDegree) == radians) passing[count++] = candidate;
+  }
+  if (count == 0) return nearest;
+  float best = passing[0];
+  std::ptrdiff_t bestLength = 100;
+  for (std::size_t i = 0; i < count && count > 1; ++i) {
     char buffer[32];
-    const std::ptrdiff_t length = std::to_chars(buffer, buffer + sizeof buffer, candidate).ptr - buffer;
+    const std::ptrdiff_t length = std::to_chars(buffer, buffer + sizeof buffer, passing[i]).ptr - buffer;
     if (length < bestLength) {
-      best = candidate;
+      best = passing[i];
       bestLength = length;
     }
   }
