@@ -29,6 +29,7 @@ add_library(posekit_io
   src/io/anim_json.cpp
   src/io/world_json.cpp
   src/io/file_format.cpp
+  src/io/gltf_export.cpp
 )
 add_library(posekit::io ALIAS posekit_io)
 target_include_directories(posekit_io PUBLIC include PRIVATE src)
