@@ -15,6 +15,11 @@ target_link_libraries(posekit_core_tests PRIVATE posekit_cli posekit_io posekit_
 target_compile_definitions(posekit_core_tests PRIVATE
   POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POSEKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# An independent glTF reader for the export tests (tests/io/assimp_gltf_test.cpp); tinygltf, the
+# other one, is header-only and needs nothing here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+target_link_libraries(posekit_core_tests PRIVATE PkgConfig::ASSIMP)
 doctest_discover_tests(posekit_core_tests)
 
 # The command as a user runs it: the bundled files validate, a broken one is refused with exit 1.
