@@ -22,6 +22,37 @@ pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 target_link_libraries(posekit_core_tests PRIVATE PkgConfig::ASSIMP)
 doctest_discover_tests(posekit_core_tests)
 
+# glTF exports of the bundled assets through Khronos's validator (npm gltf-validator, pinned in
+# tools/gltf-validator/package-lock.json; scripts/setup runs `npm ci` there). Zero errors and zero
+# warnings pass. Without node or its node_modules these tests fail, never skip.
+add_executable(gltf_export_tool tools/gltf_export_tool.cpp)
+target_link_libraries(gltf_export_tool PRIVATE posekit_io posekit_warnings)
+find_program(POSEKIT_NODE node)
+if(NOT POSEKIT_NODE)
+  message(WARNING "node not found: the gltf_validator tests will fail (apt-get install nodejs npm)")
+  set(POSEKIT_NODE node)
+endif()
+set(GLTF_OUT ${CMAKE_CURRENT_BINARY_DIR}/gltf_out)
+file(MAKE_DIRECTORY ${GLTF_OUT})
+set(GLTF_VALIDATE ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf-validator/validate.mjs)
+function(posekit_gltf_validator_test name out)
+  # ARGN: the rig, then gltf_export_tool options (--pose, --anim).
+  add_test(NAME "gltf_validator: ${name}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf_export_validate.sh $<TARGET_FILE:gltf_export_tool>
+                   ${POSEKIT_NODE} ${GLTF_VALIDATE} ${GLTF_OUT}/${out} ${ARGN})
+endfunction()
+set(ASSETS ${PROJECT_SOURCE_DIR}/assets)
+posekit_gltf_validator_test("human + walk-contact as .gltf" human_walk-contact.gltf
+  ${ASSETS}/rigs/human.json --pose ${ASSETS}/poses/walk-contact.json)
+posekit_gltf_validator_test("human + walk-contact as .glb" human_walk-contact.glb
+  ${ASSETS}/rigs/human.json --pose ${ASSETS}/poses/walk-contact.json)
+posekit_gltf_validator_test("human + wave animation as .glb" human_wave.glb
+  ${ASSETS}/rigs/human.json --anim ${ASSETS}/anims/wave.json)
+posekit_gltf_validator_test("human + wave animation as .gltf" human_wave.gltf
+  ${ASSETS}/rigs/human.json --anim ${ASSETS}/anims/wave.json)
+posekit_gltf_validator_test("robot_arm as .gltf" robot_arm.gltf ${ASSETS}/rigs/robot_arm.json)
+posekit_gltf_validator_test("robot_arm as .glb" robot_arm.glb ${ASSETS}/rigs/robot_arm.json)
+
 # The command as a user runs it: the bundled files validate, a broken one is refused with exit 1.
 set(POSEKIT_EXE $<TARGET_FILE:posekit>)
 foreach(asset rigs/human.json rigs/robot_arm.json poses/t-pose.json poses/a-pose.json

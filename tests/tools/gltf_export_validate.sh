@@ -1,0 +1,10 @@
+#!/bin/sh
+# gltf_export_validate.sh EXPORT_TOOL NODE VALIDATE_MJS OUT RIG [--pose P] [--anim A]
+# Exports RIG (and pose or animation) to OUT with the test export tool, then runs Khronos's glTF
+# validator on it; fails unless both succeed (the validator wants zero errors and zero warnings).
+set -eu
+tool=$1 node=$2 script=$3 out=$4
+shift 4
+rm -f "$out"
+"$tool" "$@" --out "$out"
+exec "$node" "$script" "$out"
