@@ -34,6 +34,13 @@ Skeleton loadRig(const std::string& name) {
   return std::move(rig).value();
 }
 
+// The pose the export holds at `frame`: sampled, then clamped to the limits like the editor's.
+Pose sampledPose(const Skeleton& skeleton, const Animation& animation, double frame) {
+  Pose pose = samplePose(skeleton, animation, frame);
+  clampToLimits(skeleton, pose);
+  return pose;
+}
+
 std::vector<glm::mat4> worldOf(const Skeleton& skeleton, const Pose& pose) {
   FkBuffers fk(skeleton);
   computeForwardKinematics(skeleton, pose, fk);
@@ -210,6 +217,6 @@ TEST_CASE("gltf (assimp): the wave animation's keys give FK's world transforms a
     };
     std::map<std::string, glm::mat4> worlds;
     collectWorlds(scene->mRootNode, glm::mat4(1.0f), localAt, worlds);
-    checkJointWorlds(skeleton, worlds, worldOf(skeleton, samplePose(skeleton, animation, animation.start() + k)));
+    checkJointWorlds(skeleton, worlds, worldOf(skeleton, sampledPose(skeleton, animation, animation.start() + k)));
   }
 }

@@ -83,6 +83,13 @@ Animation makeKeyedClip(const Skeleton& skeleton, double fps, double start, doub
   return animation;
 }
 
+// The pose the export holds at `frame`: sampled, then clamped to the limits like the editor's.
+Pose sampledPose(const Skeleton& skeleton, const Animation& animation, double frame) {
+  Pose pose = samplePose(skeleton, animation, frame);
+  clampToLimits(skeleton, pose);
+  return pose;
+}
+
 std::vector<glm::mat4> worldOf(const Skeleton& skeleton, const Pose& pose) {
   FkBuffers fk(skeleton);
   computeForwardKinematics(skeleton, pose, fk);
@@ -309,14 +316,14 @@ void checkAnimation(const Skeleton& skeleton, const Animation& animation, const 
   }
 
   // The static node TRS: the animation's first frame.
-  checkWorlds(skeleton, model, nodeWorlds(model), worldOf(skeleton, samplePose(skeleton, animation, animation.start())));
+  checkWorlds(skeleton, model, nodeWorlds(model), worldOf(skeleton, sampledPose(skeleton, animation, animation.start())));
 
   std::vector<std::size_t> frames = {0, 1, frameCount / 3, frameCount / 2, frameCount - 2, frameCount - 1};
   for (const std::size_t k : frames) {
     CAPTURE(k);
     const double frame = animation.start() + static_cast<double>(k);
     const std::vector<Trs> trs = animatedTrs(model, input[k]);
-    checkWorlds(skeleton, model, nodeWorlds(model, trs), worldOf(skeleton, samplePose(skeleton, animation, frame)));
+    checkWorlds(skeleton, model, nodeWorlds(model, trs), worldOf(skeleton, sampledPose(skeleton, animation, frame)));
   }
 }
 
@@ -539,6 +546,26 @@ TEST_CASE("gltf: every DOF keyed, quaternion joints, a start above 0 and a fract
       CHECK(model.animations.front().channels.size() == expected);
     }
   }
+}
+
+TEST_CASE("gltf: sampled frames are clamped to the limits, as the editor shows them") {
+  const Skeleton skeleton = loadRig("robot_arm");
+  const JointIndex elbow = *skeleton.findJoint("elbow_pitch");
+  const int param = skeleton.joint(elbow).firstParam;
+  const float max = skeleton.joint(elbow).limits[0].max;
+  Animation animation(skeleton, 10.0, 0.0, 4.0);
+  animation.setCurve(param, Curve({Key{0.0, 0.0f, Interpolation::Linear, {}, {}},
+                                   Key{4.0, max + 1.0f, Interpolation::Linear, {}, {}}}));
+  const tinygltf::Model model = readGlb(io::writeGlb(skeleton, defaultPose(skeleton), &animation));
+  checkAnimation(skeleton, animation, model);
+  // The last frame is past the limit: the export holds the limit, not the curve's value.
+  const std::vector<Trs> last = animatedTrs(model, 0.4f);
+  const glm::quat expected = glm::quat_cast(glm::mat3(worldOf(skeleton, sampledPose(skeleton, animation, 4.0))[elbow]));
+  const glm::quat unclamped = glm::quat_cast(glm::mat3(worldOf(skeleton, samplePose(skeleton, animation, 4.0))[elbow]));
+  const glm::quat exported =
+      glm::quat_cast(glm::mat3(nodeWorlds(model, last)[static_cast<std::size_t>(elbow)]));
+  CHECK(std::abs(glm::dot(exported, expected)) == doctest::Approx(1.0f).epsilon(1e-6));
+  CHECK(std::abs(glm::dot(exported, unclamped)) < 0.99f);
 }
 
 TEST_CASE("gltf: more than 256 joints bind with unsigned short joint indices") {

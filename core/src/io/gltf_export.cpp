@@ -128,6 +128,9 @@ class Buffer {
     return {addAccessor(view, componentType, count, type, std::move(min), std::move(max)), offset};
   }
 
+  // Room for `more` bytes beyond what is there, so the big animation outputs grow the buffer once.
+  void reserveCapacity(std::size_t more) { bytes_.reserve(bytes_.size() + more); }
+
   std::string& bytes() { return bytes_; }
   OrderedJson views() const { return views_.empty() ? OrderedJson::array() : OrderedJson(views_); }
   OrderedJson accessors() const { return accessors_.empty() ? OrderedJson::array() : OrderedJson(accessors_); }
@@ -260,6 +263,9 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
     tracks.push_back({j, 0, 0, hasRotationMotion(joint.type), hasTranslationMotion(joint.type), glm::quat(1, 0, 0, 0)});
   }
   if (tracks.empty()) return nullptr;
+  std::size_t bytesPerFrame = sizeof(float);  // the time
+  for (const Track& track : tracks) bytesPerFrame += (track.rotation ? 16 : 0) + (track.translation ? 12 : 0);
+  buffer.reserveCapacity(bytesPerFrame * frameCount + 4 * (2 * tracks.size() + 1));  // + alignment
 
   const int timeAccessor = buffer.addAccessor(
       buffer.addView(buffer.append(times), times.size() * sizeof(float), 0), kFloat, frameCount, "SCALAR",
@@ -284,11 +290,12 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
   }
 
   FkBuffers fk(skeleton);
-  std::vector<float> params(static_cast<std::size_t>(skeleton.paramCount()));
+  Pose pose = defaultPose(skeleton);
   AnimationCursor cursor(animation);
   for (std::size_t k = 0; k < frameCount; ++k) {
-    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(k), params, cursor);
-    computeForwardKinematics(skeleton, params, fk);
+    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(k), pose.params, cursor);
+    clampToLimits(skeleton, pose);  // as the editor and the commands show it
+    computeForwardKinematics(skeleton, pose, fk);
     for (Track& track : tracks) {
       const glm::mat4& local = fk.local[static_cast<std::size_t>(track.joint)];
       if (track.rotation) {
@@ -330,7 +337,9 @@ GltfDocument buildDocument(const Skeleton& skeleton, const Pose& pose, const Ani
   // Nodes: one per joint, same indices, holding the pose (or the animation's first frame).
   FkBuffers fk(skeleton);
   if (animation != nullptr) {
-    computeForwardKinematics(skeleton, samplePose(skeleton, *animation, animation->start()), fk);
+    Pose first = samplePose(skeleton, *animation, animation->start());
+    clampToLimits(skeleton, first);
+    computeForwardKinematics(skeleton, first, fk);
   } else {
     computeForwardKinematics(skeleton, pose, fk);
   }

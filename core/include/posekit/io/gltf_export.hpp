@@ -7,7 +7,7 @@
 //
 // Without an animation the nodes hold `pose`. With one they hold the animation's start frame,
 // and one LINEAR animation samples every frame from start to end inclusive at time
-// (frame - start) / fps: a `rotation` channel for each animated revolute, spherical or free joint
+// (frame - start) / fps, each sampled pose clamped to the limits as the editor shows it: a `rotation` channel for each animated revolute, spherical or free joint
 // and a `translation` channel for each animated prismatic or free joint (the other part of such a
 // joint's local transform never moves). Between frames a reader slerps, which is close to but not
 // the curves' own interpolation. Left out: scale, morph targets, cameras, textures.
