@@ -23,3 +23,9 @@ if(POSEKIT_BUILD_APP)
   target_link_libraries(render_bench PRIVATE posekit_offscreen posekit_io benchmark::benchmark posekit_warnings)
   target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
 endif()
+
+# bench/gltf_bench: glTF export of a 10,000-frame human clip, beside sampling + FK of the same frames.
+add_executable(gltf_bench gltf_bench.cpp)
+target_link_libraries(gltf_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+target_compile_definitions(gltf_bench PRIVATE
+  POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
