@@ -32,6 +32,7 @@ add_library(posekit_io
   src/io/bvh_reader.cpp
   src/io/bvh_writer.cpp
   src/io/interchange.cpp
+  src/io/gltf_export.cpp
 )
 add_library(posekit::io ALIAS posekit_io)
 target_include_directories(posekit_io PUBLIC include PRIVATE src)

@@ -33,7 +33,7 @@ constexpr std::string_view kMainUsage =
     "                                                    write the pose an animation has at a frame\n"
     "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
-    "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,json,csv}\n"
+    "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,gltf,glb,json,csv}\n"
     "                                                    write a pose or animation for other tools\n"
     "  import FILE.bvh --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
     "                                                    read another tool's file into a rig (and animation)\n"

@@ -15,11 +15,14 @@ namespace {
 
 constexpr std::string_view kExportUsage =
     "usage: posekit export RIG (--pose POSE | --anim ANIM [--frame N | --time SECONDS]) [--set JOINT.DOF=VALUE ...]\n"
-    "                      --out FILE.{bvh,json,csv}\n";
+    "                      --out FILE.{bvh,gltf,glb,json,csv}\n";
 constexpr std::string_view kExportHelp =
     "\n"
     "Writes the figure in another tool's format, chosen by the extension of --out:\n"
     "  .bvh   BVH motion capture: the hierarchy, then every frame (rest rotations baked in)\n"
+    "  .gltf  glTF 2.0: joints as nodes, the boxes as a skinned mesh, the animation sampled per frame;\n"
+    "         the buffer goes to FILE's name with .bin beside it\n"
+    "  .glb   the same glTF in one binary file\n"
     "  .json  world transforms per frame: {\"frames\": [{\"frame\", \"time\", \"joints\": [as posekit fk]}]}\n"
     "  .csv   one row per frame and joint: frame,time,joint,x,y,z,qw,qx,qy,qz\n"
     "With --anim, every frame from the animation's start to its end; with --frame or --time too, that\n"

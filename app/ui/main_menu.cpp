@@ -142,6 +142,8 @@ void drawMainMenu(AppState& state, FileDialog& dialog) {
       const bool animated = !editor.animation().channels().empty();
       ImGui::TextDisabled(animated ? "the animation, every frame" : "the pose (no keys yet)");
       if (ImGui::MenuItem("BVH motion capture...")) exportDialog(state, dialog, "Export BVH", ".bvh");
+      if (ImGui::MenuItem("glTF 2.0 (.gltf + .bin)...")) exportDialog(state, dialog, "Export glTF", ".gltf");
+      if (ImGui::MenuItem("glTF 2.0 binary (.glb)...")) exportDialog(state, dialog, "Export GLB", ".glb");
       if (ImGui::MenuItem("JSON world transforms...")) exportDialog(state, dialog, "Export world transforms (JSON)", ".json");
       if (ImGui::MenuItem("CSV world transforms...")) exportDialog(state, dialog, "Export world transforms (CSV)", ".csv");
       ImGui::Separator();

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "posekit/io/file.hpp"
+#include "posekit/io/gltf_export.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
 
@@ -21,6 +22,8 @@ std::string lowerExtension(const std::filesystem::path& path) {
 std::optional<ExportFormat> exportFormatOf(const std::filesystem::path& path) {
   const std::string ext = lowerExtension(path);
   if (ext == ".bvh") return ExportFormat::Bvh;
+  if (ext == ".gltf") return ExportFormat::Gltf;
+  if (ext == ".glb") return ExportFormat::Glb;
   if (ext == ".json") return ExportFormat::Json;
   if (ext == ".csv") return ExportFormat::Csv;
   return std::nullopt;
@@ -32,6 +35,8 @@ std::optional<std::string> exportFigure(const std::filesystem::path& path, const
   if (!format) return path.string() + ": cannot export to \"" + path.extension().string() + "\"; use " + std::string(kExportExtensions);
   switch (*format) {
     case ExportFormat::Bvh: return saveBvhFile(path, skeleton, pose, animation);
+    case ExportFormat::Gltf:
+    case ExportFormat::Glb: return saveGltfFile(path, skeleton, pose, animation);
     case ExportFormat::Json: return writeTextFileAtomic(path, writeWorldFramesJson(skeleton, pose, animation));
     case ExportFormat::Csv: return writeTextFileAtomic(path, writeWorldFramesCsv(skeleton, pose, animation));
   }

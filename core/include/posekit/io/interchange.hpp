@@ -16,11 +16,12 @@
 
 namespace posekit::io {
 
-enum class ExportFormat : std::uint8_t { Bvh, Json, Csv };
+enum class ExportFormat : std::uint8_t { Bvh, Gltf, Glb, Json, Csv };
 
-// By extension, case-insensitive: .bvh, .json (world transforms per frame), .csv.
+// By extension, case-insensitive: .bvh, .gltf (+ .bin beside it), .glb, .json (world transforms
+// per frame), .csv.
 std::optional<ExportFormat> exportFormatOf(const std::filesystem::path& path);
-inline constexpr std::string_view kExportExtensions = ".bvh, .json or .csv";
+inline constexpr std::string_view kExportExtensions = ".bvh, .gltf, .glb, .json or .csv";
 
 // Writes the animation (every frame, start to end) when there is one, else the pose, in the
 // format the extension names. Returns an error naming the file, or nullopt.
