@@ -19,7 +19,10 @@ add_library(posekit::core ALIAS posekit_core)
 target_include_directories(posekit_core PUBLIC include PRIVATE src)
 target_link_libraries(posekit_core PUBLIC glm::glm PRIVATE posekit_warnings)
 
-# posekit_io: the file formats, on top of core. nlohmann-json stays private to it.
+# posekit_io: the file formats, on top of core. nlohmann-json and urdfdom (with the TinyXML and
+# console_bridge it is built on) stay private to it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml console_bridge)
 add_library(posekit_io
   src/io/load_error.cpp
   src/io/file.cpp
@@ -29,7 +32,8 @@ add_library(posekit_io
   src/io/anim_json.cpp
   src/io/world_json.cpp
   src/io/file_format.cpp
+  src/io/urdf_import.cpp
 )
 add_library(posekit::io ALIAS posekit_io)
 target_include_directories(posekit_io PUBLIC include PRIVATE src)
-target_link_libraries(posekit_io PUBLIC posekit_core PRIVATE nlohmann_json::nlohmann_json posekit_warnings)
+target_link_libraries(posekit_io PUBLIC posekit_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::URDFDOM posekit_warnings)

@@ -1,0 +1,25 @@
+#pragma once
+// URDF import (robot descriptions, as ROS writes them), read with urdfdom. Covers joint types
+// revolute, continuous, prismatic, fixed and floating, `origin xyz rpy`, `axis`, `limit`, `mimic`
+// (imported as an independent joint, with a warning) and link visuals (box, cylinder, sphere
+// become proxy boxes; meshes a small default box, with a warning). Leaves out planar joints (an
+// error), collision, inertial, transmission, gazebo and sensor elements (ignored) and xacro
+// (expand it first). No up-axis change: URDF's z up stays the skeleton's z.
+// Mapping: the root link becomes a fixed root joint named after the link; each URDF joint becomes
+// a joint of the same name whose frame is its child link's frame. See docs/file-formats.md.
+
+#include <filesystem>
+#include <string_view>
+
+#include "posekit/io/load_error.hpp"
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit::io {
+
+// The skeleton described by URDF `text` (named after the robot), or the first problem with its
+// line. `displayName` names the text in errors and warnings. Never throws.
+LoadResult<Skeleton> readUrdf(std::string_view text, std::string_view displayName);
+// Reads the file and calls readUrdf.
+LoadResult<Skeleton> loadUrdfFile(const std::filesystem::path& path);
+
+}  // namespace posekit::io
