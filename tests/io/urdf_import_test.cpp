@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <console_bridge/console.h>
 #include <doctest/doctest.h>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/file.hpp"
 #include "posekit/io/urdf_import.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -491,4 +493,38 @@ TEST_CASE("urdf: loadUrdfFile names the file in errors") {
   CHECK(bad.error().path == truncated);
   CHECK(bad.error().line > 0);
   CHECK(bad.error().message.starts_with("invalid XML"));
+}
+
+TEST_CASE("urdf: every truncation of a real file is refused with a line, never a crash") {
+  const auto text = io::readTextFile(kPanda);
+  REQUIRE(text.ok());
+  const std::string& full = text.value();
+  const std::size_t end = full.rfind("</robot>");
+  REQUIRE(end != std::string::npos);
+  for (std::size_t length = 0; length < end; length += 37) {
+    CAPTURE(length);
+    const auto result = io::readUrdf(std::string_view(full).substr(0, length), "cut.urdf");
+    REQUIRE_FALSE(result.ok());
+    CHECK(result.error().line > 0);
+  }
+}
+
+namespace {
+// Counts what console_bridge is asked to print.
+struct CountingHandler : console_bridge::OutputHandler {
+  void log(const std::string&, console_bridge::LogLevel, const char*, int) override { ++count; }
+  int count = 0;
+};
+}  // namespace
+
+TEST_CASE("urdf: urdfdom's console messages are captured, and the caller's handler is put back") {
+  CountingHandler mine;
+  console_bridge::useOutputHandler(&mine);
+  const auto result = io::readUrdf(twoLinks("hinge", ""), "t.urdf");  // urdfdom logs two errors
+  CHECK_FALSE(result.ok());
+  CHECK(console_bridge::getOutputHandler() == &mine);
+  CHECK(mine.count == 0);
+  console_bridge::log("elsewhere.cpp", 1, console_bridge::CONSOLE_BRIDGE_LOG_ERROR, "%s", "not urdfdom");
+  CHECK(mine.count == 1);
+  console_bridge::restorePreviousOutputHandler();
 }

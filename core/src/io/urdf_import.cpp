@@ -277,6 +277,18 @@ struct UrdfdomParse {
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> errors;
   std::vector<std::string> warnings;
+
+  UrdfdomParse() = default;
+  UrdfdomParse(UrdfdomParse&&) = default;
+  UrdfdomParse& operator=(UrdfdomParse&&) = default;
+  // Links hold their children by shared_ptr, so links joined in a cycle (a file we refuse) would
+  // keep each other alive: cut those edges before the model goes.
+  ~UrdfdomParse() {
+    if (!model) return;
+    for (auto& [name, link] : model->links_) {
+      if (link) link->child_links.clear();
+    }
+  }
 };
 
 UrdfdomParse parseWithUrdfdom(const std::string& text) {
