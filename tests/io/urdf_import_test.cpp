@@ -469,7 +469,7 @@ TEST_CASE("urdf: bad files are refused with their line and a message") {
        "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
        "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n",
        "t.urdf:4: joint 'j': a second joint of this name (the first is on line 3)"},
-      {"no robot name", "<robot>\n<link name=\"a\"/>\n</robot>\n", "t.urdf: urdfdom: No name given for the robot"},
+      {"no robot name", "<robot>\n<link name=\"a\"/>\n</robot>\n", "t.urdf:1: urdfdom: No name given for the robot"},
       {"NUL byte", std::string("<robot name=\"r\">\n<link name=\"a\"/>") + '\0' + "\n</robot>\n",
        "t.urdf:2: the file contains a NUL byte; URDF is text"},
       {"deep nesting", "<robot name=\"r\">\n" + [] { std::string s; for (int i = 0; i < 300; ++i) s += "<x>"; return s; }(),

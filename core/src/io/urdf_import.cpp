@@ -332,8 +332,8 @@ std::vector<std::string> quotedNames(const std::string& message) {
 }
 
 // urdfdom's failure as one error: its messages (first sentence each, without the generic
-// follow-ups), at the line of the first joint or link they name.
-Failure urdfdomFailure(const std::vector<std::string>& errors, const XmlIndex& index) {
+// follow-ups), at the line of the first joint or link they name, else at `robotLine`.
+Failure urdfdomFailure(const std::vector<std::string>& errors, const XmlIndex& index, int robotLine) {
   std::string message;
   int line = 0;
   for (const std::string& error : errors) {
@@ -349,7 +349,7 @@ Failure urdfdomFailure(const std::vector<std::string>& errors, const XmlIndex& i
     }
   }
   if (message.empty()) message = "urdfdom could not read the robot";
-  return Failure{line, "urdfdom: " + message};
+  return Failure{line > 0 ? line : robotLine, "urdfdom: " + message};
 }
 
 // ---- the mapping -------------------------------------------------------------------------------
@@ -564,7 +564,7 @@ Skeleton readOrThrow(std::string_view text, const std::string& displayName, std:
   const XmlIndex index = indexRobot(*robot);
 
   const UrdfdomParse parsed = parseWithUrdfdom(owned);
-  if (!parsed.model) throw urdfdomFailure(parsed.errors, index);
+  if (!parsed.model) throw urdfdomFailure(parsed.errors, index, robot->Row());
   for (const std::string& w : parsed.warnings) {
     warnings.push_back(LoadError{displayName, 0, 0, "", "urdfdom: " + w}.toString());
   }
