@@ -173,8 +173,15 @@ void checkLinkNumbers(const TiXmlElement& link, const std::string& what) {
   for (const TiXmlElement* visual = link.FirstChildElement("visual"); visual;
        visual = visual->NextSiblingElement("visual")) {
     checkOrigin(*visual, what + "visual ");
+    // urdfdom drops a visual it cannot read without failing; refuse it instead.
     const TiXmlElement* geometry = visual->FirstChildElement("geometry");
-    if (!geometry) continue;  // urdfdom reports it
+    if (!geometry) throw Failure{visual->Row(), what + "visual without <geometry>"};
+    const TiXmlElement* shape = geometry->FirstChildElement();
+    if (!shape) throw Failure{geometry->Row(), what + "empty <geometry>"};
+    const std::string& kind = shape->ValueStr();
+    if (kind != "box" && kind != "cylinder" && kind != "sphere" && kind != "mesh") {
+      throw Failure{shape->Row(), what + "geometry <" + kind + "> is not supported; expected box, cylinder, sphere or mesh"};
+    }
     if (const TiXmlElement* box = geometry->FirstChildElement("box")) {
       checkNumbers(*box, "size", 3, Sign::NonNegative, what + "box size");
     }
@@ -565,6 +572,10 @@ Skeleton readOrThrow(std::string_view text, const std::string& displayName, std:
 
   const UrdfdomParse parsed = parseWithUrdfdom(owned);
   if (!parsed.model) throw urdfdomFailure(parsed.errors, index, robot->Row());
+  // Errors urdfdom logged but got past (it skips what it cannot read) are still worth seeing.
+  for (const std::string& w : parsed.errors) {
+    warnings.push_back(LoadError{displayName, 0, 0, "", "urdfdom: " + w}.toString());
+  }
   for (const std::string& w : parsed.warnings) {
     warnings.push_back(LoadError{displayName, 0, 0, "", "urdfdom: " + w}.toString());
   }
