@@ -35,7 +35,7 @@ constexpr std::string_view kMainUsage =
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,gltf,glb,json,csv}\n"
     "                                                    write a pose or animation for other tools\n"
-    "  import FILE.bvh --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
+    "  import FILE.{bvh,urdf} --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
     "                                                    read another tool's file into a rig (and animation)\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";

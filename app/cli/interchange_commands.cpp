@@ -30,15 +30,20 @@ constexpr std::string_view kExportHelp =
     "An existing FILE is replaced.\n";
 
 constexpr std::string_view kImportUsage =
-    "usage: posekit import FILE.bvh --rig-out RIG.json [--anim-out ANIM.json] [--scale S] [--positions-replace-offset]\n";
+    "usage: posekit import FILE.{bvh,urdf} --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
+    "                      [--positions-replace-offset] [--keep-z-up]\n";
 constexpr std::string_view kImportHelp =
     "\n"
     "Reads another tool's file and writes a posekit rig (and animation):\n"
     "  .bvh   joints typed by their channels, End Sites as fixed joints named <parent>_end, and one\n"
     "         key per frame in the animation\n"
-    "  --scale S                  multiplies lengths (a file in centimetres: 0.01)\n"
-    "  --positions-replace-offset BVH position channels replace OFFSET instead of adding to it\n"
+    "  .urdf  a ROS robot: each URDF joint a joint of the same name whose frame is its child link's,\n"
+    "         the root link a fixed root joint, link visuals as boxes (meshes: a small box and a\n"
+    "         warning), mimic joints independent (with a warning); turned from z up to y up\n"
+    "  --scale S                  BVH: multiplies lengths (a file in centimetres: 0.01)\n"
+    "  --positions-replace-offset BVH: position channels replace OFFSET instead of adding to it\n"
     "                             (as Blender reads and writes them)\n"
+    "  --keep-z-up                URDF: keep the file's axes (z up) at the root\n"
     "Existing output files are replaced.\n";
 
 std::string takeValue(std::span<const std::string_view> args, std::size_t& i, std::string_view usage) {
@@ -89,6 +94,7 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> inPath, rigOut, animOut;
   io::ImportOptions options;
+  bool bvhOption = false, urdfOption = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
@@ -104,8 +110,13 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
       const auto scale = parseNumber(text);
       if (!scale || !(*scale > 0.0)) throw UsageError{"--scale needs a number above 0, got " + text, kImportUsage};
       options.bvh.scale = *scale;
+      bvhOption = true;
     } else if (arg == "--positions-replace-offset") {
       options.bvh.positionsReplaceOffset = true;
+      bvhOption = true;
+    } else if (arg == "--keep-z-up") {
+      options.urdf.yUp = false;
+      urdfOption = true;
     } else if (arg.starts_with("--")) {
       throw UsageError{"unknown option " + std::string(arg), kImportUsage};
     } else if (inPath) {
@@ -116,9 +127,12 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
   }
   if (!inPath) throw UsageError{"missing FILE", kImportUsage};
   if (!rigOut) throw UsageError{"missing --rig-out RIG.json", kImportUsage};
-  if (!io::importFormatOf(*inPath)) {
-    throw UsageError{*inPath + ": unknown extension; use " + std::string(io::kImportExtensions), kImportUsage};
+  const auto format = io::importFormatOf(*inPath);
+  if (!format) throw UsageError{*inPath + ": unknown extension; use " + std::string(io::kImportExtensions), kImportUsage};
+  if (*format == io::ImportFormat::Urdf && bvhOption) {
+    throw UsageError{"--scale and --positions-replace-offset apply to BVH files", kImportUsage};
   }
+  if (*format == io::ImportFormat::Bvh && urdfOption) throw UsageError{"--keep-z-up applies to URDF files", kImportUsage};
 
   const auto imported = io::importFigure(*inPath, options);
   if (!imported) {

@@ -88,7 +88,7 @@ void saveAnimationOrAsk(AppState& state, FileDialog& dialog) {
 }
 
 void importDialog(AppState& state, FileDialog& dialog) {
-  dialog.open(FileDialog::Mode::Open, "Import", folderOf(state.editor.document().rigPath), {".bvh"},
+  dialog.open(FileDialog::Mode::Open, "Import BVH or URDF", folderOf(state.editor.document().rigPath), {".bvh", ".urdf"},
               [&state](const std::filesystem::path& p) { requestOpen(state, PendingAction::OpenRig, p); });
 }
 
@@ -137,7 +137,7 @@ void drawMainMenu(AppState& state, FileDialog& dialog) {
     if (ImGui::MenuItem("Save animation", "Ctrl+Alt+S")) saveAnimationOrAsk(state, dialog);
     if (ImGui::MenuItem("Save animation as...")) saveAnimationAsDialog(state, dialog);
     ImGui::Separator();
-    if (ImGui::MenuItem("Import BVH...")) importDialog(state, dialog);
+    if (ImGui::MenuItem("Import BVH or URDF...")) importDialog(state, dialog);
     if (ImGui::BeginMenu("Export")) {
       const bool animated = !editor.animation().channels().empty();
       ImGui::TextDisabled(animated ? "the animation, every frame" : "the pose (no keys yet)");

@@ -44,7 +44,9 @@ std::optional<std::string> exportFigure(const std::filesystem::path& path, const
 }
 
 std::optional<ImportFormat> importFormatOf(const std::filesystem::path& path) {
-  if (lowerExtension(path) == ".bvh") return ImportFormat::Bvh;
+  const std::string ext = lowerExtension(path);
+  if (ext == ".bvh") return ImportFormat::Bvh;
+  if (ext == ".urdf") return ImportFormat::Urdf;
   return std::nullopt;
 }
 
@@ -52,6 +54,12 @@ LoadResult<ImportedFigure> importFigure(const std::filesystem::path& path, const
   const auto format = importFormatOf(path);
   if (!format) {
     return LoadError{path.string(), 0, 0, {}, "cannot import \"" + path.extension().string() + "\" files; use " + std::string(kImportExtensions)};
+  }
+  if (*format == ImportFormat::Urdf) {
+    auto robot = loadUrdfFile(path, options.urdf);
+    if (!robot) return robot.error();
+    std::vector<std::string> warnings = robot.warnings();
+    return LoadResult<ImportedFigure>(ImportedFigure{std::move(robot).value(), std::nullopt}, std::move(warnings));
   }
   auto clip = loadBvhFile(path, options.bvh);
   if (!clip) return clip.error();

@@ -11,6 +11,7 @@
 #include "posekit/animation/clip.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/load_error.hpp"
+#include "posekit/io/urdf_import.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
@@ -28,13 +29,14 @@ inline constexpr std::string_view kExportExtensions = ".bvh, .gltf, .glb, .json 
 std::optional<std::string> exportFigure(const std::filesystem::path& path, const Skeleton& skeleton,
                                         const Pose& pose, const Animation* animation);
 
-enum class ImportFormat : std::uint8_t { Bvh };
+enum class ImportFormat : std::uint8_t { Bvh, Urdf };
 
 std::optional<ImportFormat> importFormatOf(const std::filesystem::path& path);
-inline constexpr std::string_view kImportExtensions = ".bvh";
+inline constexpr std::string_view kImportExtensions = ".bvh or .urdf";
 
 struct ImportOptions {
   BvhReadOptions bvh;
+  UrdfReadOptions urdf;
 };
 
 struct ImportedFigure {
