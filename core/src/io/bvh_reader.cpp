@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -35,6 +36,7 @@ class Scanner {
   explicit Scanner(std::string_view text) : text_(text) {}
 
   int line() const { return line_; }
+  std::size_t remaining() const { return text_.size() - pos_; }
   bool atEnd() {
     skipSpace();
     return pos_ >= text_.size();
@@ -46,9 +48,11 @@ class Scanner {
     tokenLine_ = line_;
     const std::size_t begin = pos_;
     while (pos_ < text_.size() && !isSpace(text_[pos_])) ++pos_;
-    return text_.substr(begin, pos_ - begin);
+    token_ = text_.substr(begin, pos_ - begin);
+    return token_;
   }
   int tokenLine() const { return tokenLine_; }
+  std::string_view lastToken() const { return token_; }
 
   void expect(std::string_view keyword) {
     const std::string_view token = next();
@@ -116,6 +120,7 @@ class Scanner {
   std::size_t pos_ = 0;
   int line_ = 1;
   int tokenLine_ = 1;
+  std::string_view token_;
 };
 
 // A channel as the file names it: position or rotation about axis 0, 1 or 2.
@@ -225,6 +230,16 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
       in.fail("expected \"JOINT\", \"End Site\" or \"}\", found " + Scanner::describe(token));
     }
   }
+  // Checked here rather than left to the builder, whose message counts joints instead of lines.
+  std::map<std::string_view, int> lineOfName;
+  for (const BvhJoint& joint : out.joints) {
+    if (joint.endSite) continue;
+    const auto [it, inserted] = lineOfName.emplace(joint.name, joint.line);
+    if (!inserted) {
+      throw ParseError{joint.line, "duplicate joint name " + inQuotes(joint.name) + " (also on line " +
+                                       std::to_string(it->second) + ")"};
+    }
+  }
   return out;
 }
 
@@ -328,7 +343,9 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
                    std::string_view displayName) {
   const int channelCount = static_cast<int>(limits.size());
   Motion motion;
-  in.expect("MOTION");
+  const std::string_view section = in.next();
+  if (section == "ROOT") in.fail("a second ROOT: only one skeleton per file is supported; expected \"MOTION\"");
+  if (section != "MOTION") in.fail("expected \"MOTION\", found " + Scanner::describe(section));
   in.expect("Frames:");
   const std::string_view countText = in.next();
   const auto [ptr, ec] = std::from_chars(countText.data(), countText.data() + countText.size(), motion.frameCount);
@@ -338,15 +355,16 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   in.expect("Frame");
   in.expect("Time:");
   motion.frameTime = in.number("the frame time in seconds");
-  if (!(motion.frameTime > 0.0) || !std::isfinite(1.0 / motion.frameTime)) {
-    in.fail("Frame Time must be above 0, found " + std::to_string(motion.frameTime));
-  }
+  const std::string timeText(in.lastToken());
+  if (!(motion.frameTime > 0.0)) in.fail("Frame Time must be above 0, found " + timeText);
+  if (!std::isfinite(1.0 / motion.frameTime)) in.fail("Frame Time " + timeText + " is too small");
   in.finishLine();
 
-  // Each row is at least two characters a channel ("0 "), which bounds what a lying Frames: can
-  // make us reserve.
+  // Each value takes at least two characters ("0 "), so the rest of the text bounds what a lying
+  // Frames: can make us reserve.
   const std::size_t perRow = static_cast<std::size_t>(std::max(channelCount, 1));
-  motion.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), (64u << 20) / perRow) * perRow);
+  const std::size_t rowsThatFit = (in.remaining() / 2 + 1) / perRow + 1;
+  motion.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), rowsThatFit) * perRow);
 
   long row = 0;
   std::string_view lineText;
