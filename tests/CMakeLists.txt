@@ -17,6 +17,11 @@ target_compile_definitions(posekit_core_tests PRIVATE
   POSEKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(posekit_core_tests)
 
+# Assimp reads our BVH exports in tests/io/assimp_bvh_test.cpp, as an independent reader.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+target_link_libraries(posekit_core_tests PRIVATE PkgConfig::ASSIMP)
+
 # The command as a user runs it: the bundled files validate, a broken one is refused with exit 1.
 set(POSEKIT_EXE $<TARGET_FILE:posekit>)
 foreach(asset rigs/human.json rigs/robot_arm.json poses/t-pose.json poses/a-pose.json
