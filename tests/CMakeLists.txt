@@ -48,6 +48,26 @@ add_test(NAME "fk_check: bundled rigs and poses" COMMAND ${FK_CHECK}
   --rig ${PROJECT_SOURCE_DIR}/assets/rigs/robot_arm.json
   --tol 1e-5)
 add_test(NAME "fk_check: 200 random rigs" COMMAND ${FK_CHECK} --random 200 --seed 7 --random-tol 1e-4)
+
+# posekit import refuses each broken BVH in tests/data/bvh with exit 1, naming the file and line.
+# Both are checked in the shell: a PASS_REGULAR_EXPRESSION would make CTest ignore the exit code.
+foreach(case "truncated.bvh;11" "short_row.bvh;19" "nan.bvh;20" "bad_keyword.bvh;8" "frames_lie.bvh;20")
+  list(GET case 0 file)
+  list(GET case 1 line)
+  add_test(NAME "smoke: import refuses tests/data/bvh/${file} with exit 1"
+           COMMAND sh -c "out=$(\"$0\" import \"$1\" --rig-out \"$2\" 2>&1); code=$?; echo \"$out\"; test $code -eq 1 && echo \"$out\" | grep -qF -- \"$3\""
+                   ${POSEKIT_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/bvh/${file} ${CMAKE_CURRENT_BINARY_DIR}/refused_${file}.json
+                   "${file}:${line}: ")
+endforeach()
+
+# posekit import + export of the real clips against an independent BVH reading in Python (double
+# precision, its own parser), every joint in every frame to 1e-5 of the clip's size. The clips are
+# listed, not globbed, so a missing one fails its test instead of vanishing from the list.
+set(BVH_CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/bvh_check.py --posekit ${POSEKIT_EXE})
+add_test(NAME "bvh_check: reference self-test" COMMAND ${BVH_CHECK} --self-test)
+foreach(clip cmu_12_03.bvh cmu_02_02_dazfriendly.bvh makehuman_walk1.bvh)
+  add_test(NAME "bvh_check: tests/data/real/bvh/${clip}" COMMAND ${BVH_CHECK} --tol 1e-5 ${CMAKE_CURRENT_SOURCE_DIR}/data/real/bvh/${clip})
+endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render_tests.cmake)
 
 # The real window under Xvfb, driven by --script, checked against the OSMesa render of the same
