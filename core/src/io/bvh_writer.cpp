@@ -56,8 +56,10 @@ std::vector<JointPlan> planJoints(const Skeleton& skeleton) {
       continue;
     }
     plan.positions = root || joint.type == JointType::Free || joint.type == JointType::Prismatic;
-    plan.rotations = root || joint.type == JointType::Revolute || joint.type == JointType::Spherical ||
-                     joint.type == JointType::Free || hasRestRotation(joint);
+    // Joints with positions get rotations too: six channels, the only shape Assimp reads position
+    // channels from.
+    plan.rotations = plan.positions || joint.type == JointType::Revolute || joint.type == JointType::Spherical ||
+                     hasRestRotation(joint);
     if (traits(joint.type).hasOrder) plan.order = joint.order;
     if (!hasRestRotation(joint)) {
       if (joint.type == JointType::Spherical) {

@@ -19,8 +19,9 @@
 // Writing. Every joint's local transform T0·M(q) is written as BVH reads it back: joints with
 // position channels (the root; free and prismatic joints) get OFFSET 0 0 0 and their whole
 // translation in the channels, so readers that add the channels to OFFSET and readers that replace
-// OFFSET with them (Blender) agree. Every joint that rotates (the root; revolute, spherical and
-// free joints; any joint with a rest rotation) gets all three rotation channels, in the joint's
+// OFFSET with them (Blender) agree. Every joint that rotates (revolute, spherical and free
+// joints; any joint with a rest rotation) and every joint with position channels (Assimp reads
+// positions only from six-channel joints) gets all three rotation channels, in the joint's
 // Euler order for spherical and free joints and "XYZ" otherwise, with the rest rotation baked in.
 // A leaf joint gets an End Site that continues its bone by a quarter of its length, except a fixed
 // leaf named `<parent>_end` without rest rotation, which is written back as the End Site it was.
