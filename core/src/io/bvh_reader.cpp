@@ -336,7 +336,7 @@ void nameEndSites(std::vector<BvhJoint>& joints) {
 struct Motion {
   long frameCount = 0;
   double frameTime = 0.0;
-  std::vector<float> values;  // frameCount rows of channelCount values, file units
+  std::vector<std::vector<float>> columns;  // per channel, frameCount values in file units
 };
 
 // `limits` holds per channel the largest magnitude a sane file has there.
@@ -365,7 +365,8 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   // Frames: can make us reserve.
   const std::size_t perRow = static_cast<std::size_t>(std::max(channelCount, 1));
   const std::size_t rowsThatFit = (in.remaining() / 2 + 1) / perRow + 1;
-  motion.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), rowsThatFit) * perRow);
+  motion.columns.resize(static_cast<std::size_t>(channelCount));
+  for (auto& column : motion.columns) column.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), rowsThatFit));
 
   long row = 0;
   std::string_view lineText;
@@ -397,7 +398,7 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
         in.fail("frame " + std::to_string(row) + ": value " + std::string(token) + " is too large for channel " +
                 std::to_string(count + 1));
       }
-      motion.values.push_back(static_cast<float>(value));
+      motion.columns[static_cast<std::size_t>(count)].push_back(static_cast<float>(value));
       ++count;
       skip();
     }
@@ -413,7 +414,7 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   return motion;
 }
 
-BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion, int channelCount,
+BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
                   const BvhReadOptions& options, std::string_view displayName) {
   nameEndSites(joints);
   SkeletonBuilder builder(std::string(std::filesystem::path(displayName).stem().string()));
@@ -461,7 +462,6 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion, int chann
   if (motion.frameCount == 0) return BvhClip{std::move(skeleton), std::move(animation)};
 
   const std::size_t rows = static_cast<std::size_t>(motion.frameCount);
-  const std::size_t stride = static_cast<std::size_t>(channelCount);
   std::size_t column = 0;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const BvhJoint& joint = joints[j];
@@ -470,10 +470,12 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion, int chann
     for (std::size_t c = 0; c < joint.channels.size(); ++c, ++column) {
       const bool angle = joint.channels[c].rotation;
       const double unit = angle ? glm::radians(1.0) : options.scale;
-      std::vector<Key> keys(rows);
+      const std::vector<float>& values = motion.columns[column];
+      std::vector<Key> keys;
+      keys.reserve(rows);
       for (std::size_t f = 0; f < rows; ++f) {
-        keys[f].frame = static_cast<double>(f);
-        keys[f].value = static_cast<float>(static_cast<double>(motion.values[f * stride + column]) * unit);
+        keys.push_back(Key{static_cast<double>(f), static_cast<float>(static_cast<double>(values[f]) * unit),
+                           Interpolation::Linear, {}, {}});
       }
       animation.setCurve(firstParam + mappings[j].channelParam[c], Curve(std::move(keys)));
     }
@@ -499,7 +501,7 @@ LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
       for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
     }
     const Motion motion = parseMotion(in, limits, warnings, displayName);
-    BvhClip clip = buildClip(hierarchy.joints, motion, hierarchy.channelCount, options, displayName);
+    BvhClip clip = buildClip(hierarchy.joints, motion, options, displayName);
     return LoadResult<BvhClip>(std::move(clip), std::move(warnings));
   } catch (const ParseError& e) {
     return error(e.line, e.message);
