@@ -31,7 +31,7 @@ editor::Document makeDocument(io::ImportedFigure figure, const std::filesystem::
 }
 
 bool openRig(AppState& state, const std::filesystem::path& path) {
-  auto figure = io::openFigureFile(path);
+  auto figure = io::openFigureFile(path, state.importOptions);
   if (!figure) {
     setStatus(state, figure.error().toString(), true);
     return false;

@@ -12,6 +12,7 @@
 #include "editor/app_files.hpp"
 #include "editor/editor.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/interchange.hpp"
 #include "render/camera.hpp"
 #include "render/scene_style.hpp"
 
@@ -80,6 +81,10 @@ struct AppState {
   std::optional<int> curveParam;
   std::optional<std::size_t> curveKey;
   int curveDrag = 0;
+
+  // What File > Import applies to BVH clips (scale, Blender's reading of position channels); set
+  // in the Import menu and kept for the session.
+  io::ImportOptions importOptions;
 
   PendingAction pending = PendingAction::None;
   std::filesystem::path pendingPath;

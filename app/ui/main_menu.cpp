@@ -137,7 +137,17 @@ void drawMainMenu(AppState& state, FileDialog& dialog) {
     if (ImGui::MenuItem("Save animation", "Ctrl+Alt+S")) saveAnimationOrAsk(state, dialog);
     if (ImGui::MenuItem("Save animation as...")) saveAnimationAsDialog(state, dialog);
     ImGui::Separator();
-    if (ImGui::MenuItem("Import BVH or URDF...")) importDialog(state, dialog);
+    if (ImGui::BeginMenu("Import")) {
+      if (ImGui::MenuItem("BVH clip or URDF robot...")) importDialog(state, dialog);
+      ImGui::Separator();
+      ImGui::TextDisabled("BVH options");
+      double& scale = state.importOptions.bvh.scale;
+      ImGui::SetNextItemWidth(120.0f * ImGui::GetIO().FontGlobalScale);
+      if (ImGui::InputDouble("scale", &scale, 0.0, 0.0, "%.6g") && !(scale > 0.0)) scale = 1.0;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Multiplies lengths: 0.01 for a clip in centimetres");
+      ImGui::Checkbox("positions replace OFFSET (Blender)", &state.importOptions.bvh.positionsReplaceOffset);
+      ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu("Export")) {
       const bool animated = !editor.animation().channels().empty();
       ImGui::TextDisabled(animated ? "the animation, every frame" : "the pose (no keys yet)");
