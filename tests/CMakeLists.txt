@@ -89,6 +89,25 @@ foreach(case "truncated.bvh;11" "short_row.bvh;19" "nan.bvh;20" "bad_keyword.bvh
                    "${file}:${line}: ")
 endforeach()
 
+# The same for broken URDF files, and the real robots and our own import with exit 0 into rigs
+# that validate.
+foreach(case "truncated.urdf;6" "planar.urdf;5" "nan_origin.urdf;8")
+  list(GET case 0 file)
+  list(GET case 1 line)
+  add_test(NAME "smoke: import refuses tests/data/urdf/${file} with exit 1"
+           COMMAND sh -c "out=$(\"$0\" import \"$1\" --rig-out \"$2\" 2>&1); code=$?; echo \"$out\"; test $code -eq 1 && echo \"$out\" | grep -qF -- \"$3\""
+                   ${POSEKIT_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/${file} ${CMAKE_CURRENT_BINARY_DIR}/refused_${file}.json
+                   "${file}:${line}")
+endforeach()
+foreach(robot ${CMAKE_CURRENT_SOURCE_DIR}/data/real/urdf/ur5_robot.urdf ${CMAKE_CURRENT_SOURCE_DIR}/data/real/urdf/panda.urdf
+              ${CMAKE_CURRENT_SOURCE_DIR}/data/real/urdf/r2d2_flexible.urdf ${PROJECT_SOURCE_DIR}/assets/robots/pk_arm.urdf)
+  get_filename_component(name ${robot} NAME_WE)
+  add_test(NAME "smoke: import ${name}.urdf writes a rig that validates"
+           COMMAND sh -c "\"$0\" import \"$1\" --rig-out \"$2\" && \"$0\" validate \"$2\""
+                   ${POSEKIT_EXE} ${robot} ${CMAKE_CURRENT_BINARY_DIR}/imported_${name}.json)
+  set_tests_properties("smoke: import ${name}.urdf writes a rig that validates" PROPERTIES PASS_REGULAR_EXPRESSION "ok: [0-9]+ joints")
+endforeach()
+
 # posekit import + export of the real clips against an independent BVH reading in Python (double
 # precision, its own parser), every joint in every frame to 1e-5 of the clip's size. The clips are
 # listed, not globbed, so a missing one fails its test instead of vanishing from the list.
