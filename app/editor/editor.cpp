@@ -45,6 +45,8 @@ void Editor::replaceDocument(Document document) {
   locked_.assign(document_.skeleton->paramCount(), false);
   undo_.clear();
   redo_.clear();
+  undoBytes_ = 0;
+  snapshot_.reset();
   dragBefore_.reset();
   changed_ = true;
 }
@@ -67,9 +69,32 @@ void Editor::enforce(Pose& next) const {
   clampToLimits(skeleton(), next);
 }
 
+namespace {
+
+// Roughly what an animation's curves hold in memory.
+std::size_t animationBytes(const Animation& animation) {
+  std::size_t bytes = sizeof(Animation);
+  for (const Channel& channel : animation.channels()) {
+    bytes += sizeof(Channel) + channel.curve.keys().size() * (sizeof(Key) + sizeof(double) + sizeof(float));
+  }
+  return bytes;
+}
+
+}  // namespace
+
+std::shared_ptr<const Animation> Editor::animationSnapshot() {
+  if (!snapshot_) snapshot_ = std::make_shared<const Animation>(*document_.animation);
+  return snapshot_;
+}
+
 void Editor::pushStep(UndoStep step) {
+  if (step.animationAfter) step.bytes = animationBytes(*step.animationAfter);
+  undoBytes_ += step.bytes;
   undo_.push_back(std::move(step));
-  if (undo_.size() > kUndoLimit) undo_.pop_front();
+  while (undo_.size() > kUndoLimit || (undoBytes_ > undoMemoryLimit_ && undo_.size() > 1)) {
+    undoBytes_ -= undo_.front().bytes;
+    undo_.pop_front();
+  }
   redo_.clear();
 }
 
@@ -84,11 +109,12 @@ std::vector<int> Editor::changedParams(const Pose& before, const Pose& after) co
 void Editor::commit(Pose next, std::string label) {
   enforce(next);
   if (next == document_.pose) return;
-  UndoStep step{std::move(label), document_.pose, next, std::nullopt, std::nullopt};
+  UndoStep step{std::move(label), document_.pose, next, nullptr, nullptr, 0};
   if (autoKey_) {
-    step.animationBefore = *document_.animation;
+    step.animationBefore = animationSnapshot();
     document_.animation = withKeys(*document_.animation, next, changedParams(document_.pose, next));
-    step.animationAfter = *document_.animation;
+    snapshot_.reset();
+    step.animationAfter = animationSnapshot();
   }
   pushStep(std::move(step));
   document_.pose = std::move(next);
@@ -97,9 +123,10 @@ void Editor::commit(Pose next, std::string label) {
 
 void Editor::commitAnimation(Animation next, std::string label) {
   if (next == *document_.animation) return;
-  UndoStep step{std::move(label), document_.pose, document_.pose, *document_.animation, std::nullopt};
+  UndoStep step{std::move(label), document_.pose, document_.pose, animationSnapshot(), nullptr, 0};
   document_.animation = std::move(next);
-  step.animationAfter = *document_.animation;
+  snapshot_.reset();
+  step.animationAfter = animationSnapshot();
   setFrame(frame_);  // the pose follows the new curves at the playhead
   step.after = document_.pose;
   pushStep(std::move(step));
@@ -389,11 +416,12 @@ void Editor::endDrag() {
   Pose before = std::move(*dragBefore_);
   dragBefore_.reset();
   if (before == document_.pose) return;
-  UndoStep step{std::move(dragLabel_), before, document_.pose, std::nullopt, std::nullopt};
+  UndoStep step{std::move(dragLabel_), before, document_.pose, nullptr, nullptr, 0};
   if (autoKey_) {  // the drag's end value is keyed, in the same step
-    step.animationBefore = *document_.animation;
+    step.animationBefore = animationSnapshot();
     document_.animation = withKeys(*document_.animation, document_.pose, changedParams(before, document_.pose));
-    step.animationAfter = *document_.animation;
+    snapshot_.reset();
+    step.animationAfter = animationSnapshot();
   }
   pushStep(std::move(step));
 }
@@ -435,8 +463,12 @@ void Editor::undo() {
   if (undo_.empty()) return;
   UndoStep step = std::move(undo_.back());
   undo_.pop_back();
+  undoBytes_ -= step.bytes;
   document_.pose = step.before;
-  if (step.animationBefore) document_.animation = *step.animationBefore;
+  if (step.animationBefore) {
+    document_.animation = *step.animationBefore;
+    snapshot_ = step.animationBefore;
+  }
   redo_.push_back(std::move(step));
   changed_ = true;
 }
@@ -447,7 +479,11 @@ void Editor::redo() {
   UndoStep step = std::move(redo_.back());
   redo_.pop_back();
   document_.pose = step.after;
-  if (step.animationAfter) document_.animation = *step.animationAfter;
+  if (step.animationAfter) {
+    document_.animation = *step.animationAfter;
+    snapshot_ = step.animationAfter;
+  }
+  undoBytes_ += step.bytes;
   undo_.push_back(std::move(step));
   changed_ = true;
 }

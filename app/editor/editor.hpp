@@ -28,18 +28,24 @@ struct Document {
 };
 
 // One undoable step: the pose (and, for key edits, the animation) before and after, and a label
-// for the Edit menu ("Set elbow_l.angle", "Key elbow_l at 12").
+// for the Edit menu ("Set elbow_l.angle", "Key elbow_l at 12"). Animations are immutable snapshots
+// shared between neighbouring steps (one step's after is the next one's before), so a step costs
+// one copy of the animation, and `bytes` says how large that copy is.
 struct UndoStep {
   std::string label;
   Pose before;
   Pose after;
-  std::optional<Animation> animationBefore;  // set only by steps that change the animation
-  std::optional<Animation> animationAfter;
+  std::shared_ptr<const Animation> animationBefore;  // set only by steps that change the animation
+  std::shared_ptr<const Animation> animationAfter;
+  std::size_t bytes = 0;
 };
 
 class Editor {
  public:
   static constexpr std::size_t kUndoLimit = 500;
+  // The animation copies undo keeps, at most (older steps are dropped first; the newest step
+  // always stays): an imported clip of 100,000 frames is hundreds of MB a copy.
+  static constexpr std::size_t kUndoMemoryLimit = std::size_t{512} << 20;
 
   explicit Editor(Document document);
 
@@ -141,6 +147,8 @@ class Editor {
   void undo();
   void redo();
   std::size_t undoDepth() const { return undo_.size(); }
+  std::size_t undoBytes() const { return undoBytes_; }
+  void setUndoMemoryLimit(std::size_t bytes) { undoMemoryLimit_ = bytes; }
 
   // Changes since the last call; the UI re-runs FK only when this is true.
   bool consumeChanged();
@@ -151,6 +159,8 @@ class Editor {
   // Applies a new animation (and the pose it implies at the playhead) as one step.
   void commitAnimation(Animation next, std::string label);
   void pushStep(UndoStep step);
+  // The current animation as a snapshot, made once and shared until the animation changes.
+  std::shared_ptr<const Animation> animationSnapshot();
   // `animation` with `params` keyed at the current frame to their values in `pose`.
   Animation withKeys(const Animation& animation, const Pose& pose, const std::vector<int>& params) const;
   // `edit(keys)` applied to the key list of every curve of `joint` (or all) that has a key at
@@ -169,6 +179,9 @@ class Editor {
   std::vector<bool> locked_;
   std::deque<UndoStep> undo_;
   std::vector<UndoStep> redo_;
+  std::size_t undoBytes_ = 0;  // the sum of undo_'s bytes
+  std::size_t undoMemoryLimit_ = kUndoMemoryLimit;
+  std::shared_ptr<const Animation> snapshot_;  // null, or equal to *document_.animation
   std::optional<Pose> dragBefore_;
   std::optional<Animation> savedAnimation_;  // always set after construction
   double frame_ = 0.0;

@@ -259,3 +259,46 @@ TEST_CASE("editor anim: a DOF row's column edits touch only that DOF") {
   CHECK(framesOf(editor, kBallY) == std::vector<double>{0});
   CHECK(editor.keyFrames(2) == std::vector<double>{0, 10});
 }
+
+TEST_CASE("editor anim: undo keeps one animation copy a step, and drops the oldest steps past its memory limit") {
+  auto skeleton = std::make_shared<const Skeleton>(
+      test::build({spec("root", std::nullopt, JointType::Fixed),
+                   test::withLimit(spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}), 0, 0.0f, 2.5f, 0.0f)},
+                  "clip-rig"));
+  // An imported clip's shape: a key on every frame.
+  Animation clip(*skeleton, 120.0, 0.0, 19999.0);
+  std::vector<Key> keys;
+  for (int f = 0; f < 20000; ++f) keys.push_back(Key{static_cast<double>(f), 0.001f * static_cast<float>(f % 1000), Interpolation::Linear, {}, {}});
+  clip.setCurve(kElbow, Curve(std::move(keys)));
+  Editor editor(Document{skeleton, "clip.bvh", defaultPose(*skeleton), {}, clip, {}});
+
+  std::vector<Animation> states{editor.animation()};
+  editor.setParam(kElbow, 0.5f);
+  editor.keyJoint(1);
+  states.push_back(editor.animation());
+  const std::size_t oneCopy = editor.undoBytes();
+  CHECK(oneCopy > 20000 * sizeof(Key));  // the step holds the keyed animation
+  CHECK(oneCopy < 2 * 20000 * (sizeof(Key) + 12));  // and only one copy of it
+
+  editor.setUndoMemoryLimit(3 * oneCopy + oneCopy / 2);
+  for (int i = 1; i < 10; ++i) {
+    editor.setFrame(100.0 * i);
+    editor.setParam(kElbow, 0.1f * static_cast<float>(i) + 0.05f);  // a pose step: no animation copy
+    states.push_back(editor.animation());
+    editor.keyJoint(1);  // a key step: one copy
+    states.push_back(editor.animation());
+  }
+  // 19 steps were made; the pose steps cost nothing, and three key steps fit the limit.
+  const std::size_t depth = editor.undoDepth();
+  CHECK(depth >= 5);
+  CHECK(depth <= 7);
+  CHECK(editor.undoBytes() <= 3 * oneCopy + oneCopy / 2);
+  // What is kept still undoes exactly, newest first; then there is nothing more to undo.
+  for (std::size_t d = 1; d <= depth; ++d) {
+    editor.undo();
+    CHECK(editor.animation() == states[states.size() - 1 - d]);
+  }
+  CHECK_FALSE(editor.canUndo());
+  editor.redo();
+  CHECK(editor.animation() == states[states.size() - depth]);
+}
