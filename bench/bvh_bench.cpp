@@ -9,7 +9,7 @@
 //   FormatNumbers   the baseline for Export: std::to_chars of as many floats as Export writes
 // bytes_per_second is the BVH text read or written. The clip: the human rig, every DOF keyed every
 // 5 frames (cubic, random values within limits) over 20,000 frames, exported once before timing
-// (about 11 MB); the program checks the text reads back with the right frame count first.
+// (about 12.8 MB); the program checks the text reads back with the right frame count first.
 //
 // Typical run (Release build):
 //   bvh_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -25,6 +25,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_clips.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -36,10 +37,7 @@ constexpr unsigned kSeed = 20241214u;
 constexpr int kFrames = 20000;
 constexpr int kKeyStep = 5;
 
-[[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "bvh_bench: %s\n", message.c_str());
-  std::abort();
-}
+[[noreturn]] void fail(const std::string& message) { bench::fail("bvh_bench", message); }
 
 struct Clip {
   Skeleton skeleton;
@@ -49,21 +47,8 @@ struct Clip {
 
 const Clip& clip() {
   static const Clip instance = [] {
-    const char* env = std::getenv("POSEKIT_HUMAN_RIG");
-    auto rig = io::loadRigFile(env != nullptr ? env : POSEKIT_HUMAN_RIG_PATH);
-    if (!rig) fail("cannot load the human rig: " + rig.error().toString());
-    Skeleton skeleton = std::move(rig).value();
-    std::mt19937 rng(kSeed);
-    Animation animation(skeleton, 120.0, 0.0, kFrames - 1);
-    for (int p = 0; p < skeleton.paramCount(); ++p) {
-      const ParamLimit& limit = skeleton.paramLimit(p);
-      const float lo = std::isfinite(limit.min) ? limit.min : -std::numbers::pi_v<float>;
-      const float hi = std::isfinite(limit.max) ? limit.max : std::numbers::pi_v<float>;
-      std::uniform_real_distribution<float> value(lo, hi);
-      std::vector<Key> keys;
-      for (int f = 0; f < kFrames; f += kKeyStep) keys.push_back(Key{static_cast<double>(f), value(rng), Interpolation::Cubic, {}, {}});
-      animation.setCurve(p, Curve(std::move(keys)));
-    }
+    Skeleton skeleton = bench::loadHuman("bvh_bench");
+    Animation animation = bench::keyedClip(skeleton, kFrames - 1, kKeyStep, kSeed, 120.0);
     std::string text = io::writeBvh(skeleton, animation);
     const auto back = io::readBvh(text, "bench.bvh");
     if (!back) fail("the generated clip does not read back: " + back.error().toString());

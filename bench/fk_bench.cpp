@@ -24,6 +24,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "naive_fk.hpp"
+#include "bench_clips.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/pose/pose.hpp"
@@ -40,19 +41,9 @@ constexpr int kTreeJoints = 1000;
 constexpr int kBatchPoses = 1000;
 constexpr float kPiF = std::numbers::pi_v<float>;
 
-[[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "fk_bench: %s\n", message.c_str());
-  std::abort();
-}
-
-// A random value for one parameter: within its limits, or within +-pi (angles) / +-0.5 m
-// (lengths) where a side is unlimited.
-float randomParam(std::mt19937& rng, const ParamLimit& limit, ParamKind kind) {
-  const float span = kind == ParamKind::Angle ? kPiF : 0.5f;
-  const float lo = std::isfinite(limit.min) ? limit.min : -span;
-  const float hi = std::isfinite(limit.max) ? limit.max : span;
-  return std::uniform_real_distribution<float>(lo, hi)(rng);
-}
+[[noreturn]] void fail(const std::string& message) { bench::fail("fk_bench", message); }
+Skeleton loadHuman() { return bench::loadHuman("fk_bench"); }
+using bench::randomParam;
 
 std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng) {
   std::vector<float> params(skeleton.paramCount());
@@ -62,14 +53,6 @@ std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng) {
     }
   }
   return params;
-}
-
-Skeleton loadHuman() {
-  const char* env = std::getenv("POSEKIT_HUMAN_RIG");
-  const std::string path = env != nullptr ? env : POSEKIT_HUMAN_RIG_PATH;
-  auto rig = io::loadRigFile(path);
-  if (!rig) fail("cannot load the human rig: " + rig.error().toString());
-  return std::move(rig).value();
 }
 
 // kTreeJoints joints; each joint's parent is the previous joint half the time (chains) and a

@@ -24,6 +24,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_clips.hpp"
 #include "posekit/animation/clip.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/gltf_export.hpp"
@@ -38,27 +39,9 @@ using namespace posekit;
 constexpr unsigned kSeed = 20240611u;
 constexpr int kFrames = 10000;
 constexpr int kKeyStep = 5;
-constexpr float kPiF = std::numbers::pi_v<float>;
 
-[[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "gltf_bench: %s\n", message.c_str());
-  std::abort();
-}
-
-Skeleton loadHuman() {
-  const char* env = std::getenv("POSEKIT_HUMAN_RIG");
-  const std::string path = env != nullptr ? env : POSEKIT_HUMAN_RIG_PATH;
-  auto rig = io::loadRigFile(path);
-  if (!rig) fail("cannot load the human rig: " + rig.error().toString());
-  return std::move(rig).value();
-}
-
-float randomParam(std::mt19937& rng, const ParamLimit& limit, ParamKind kind) {
-  const float span = kind == ParamKind::Angle ? kPiF : 0.5f;
-  const float lo = std::isfinite(limit.min) ? limit.min : -span;
-  const float hi = std::isfinite(limit.max) ? limit.max : span;
-  return std::uniform_real_distribution<float>(lo, hi)(rng);
-}
+[[noreturn]] void fail(const std::string& message) { bench::fail("gltf_bench", message); }
+Skeleton loadHuman() { return bench::loadHuman("gltf_bench"); }
 
 struct Input {
   Skeleton skeleton;
@@ -68,18 +51,7 @@ struct Input {
 const Input& input() {
   static const Input in = [] {
     Skeleton skeleton = loadHuman();
-    std::mt19937 rng(kSeed);
-    Animation animation(skeleton, 30.0, 0.0, kFrames);
-    for (const JointDesc& joint : skeleton.joints()) {
-      for (int p = 0; p < joint.paramCount(); ++p) {
-        std::vector<Key> keys;
-        for (int frame = 0; frame <= kFrames; frame += kKeyStep) {
-          keys.push_back(Key{static_cast<double>(frame), randomParam(rng, joint.limits[p], joint.paramKind(p)),
-                             Interpolation::Cubic, {}, {}});
-        }
-        animation.setCurve(joint.firstParam + p, Curve(std::move(keys)));
-      }
-    }
+    Animation animation = bench::keyedClip(skeleton, kFrames, kKeyStep, kSeed);
     if (const char* out = std::getenv("POSEKIT_GLTF_BENCH_OUT")) {
       if (auto error = io::saveGltfFile(out, skeleton, defaultPose(skeleton), &animation)) fail(*error);
       std::fprintf(stderr, "gltf_bench: wrote %s\n", out);
