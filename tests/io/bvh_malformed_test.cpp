@@ -123,7 +123,7 @@ const std::vector<BadBvh>& badFiles() {
       {"CHANNELS count x", replaceLine(9, "\t\tCHANNELS x Xrotation"), 9, "expected a channel count from 0 to 6, found \"x\""},
       {"CHANNELS count 1.5", replaceLine(9, "\t\tCHANNELS 1.5 Xrotation"), 9, "expected a channel count from 0 to 6, found \"1.5\""},
       {"CHANNELS count larger than the names given", replaceLine(9, "\t\tCHANNELS 3 Xrotation Yrotation"), 10,
-       "expected 3 channel names (Xposition ... Zrotation), found \"End\""},
+       "expected channel 3 of 3 (Xposition ... Zrotation), found \"End\""},
       {"unknown channel name", replaceLine(9, "\t\tCHANNELS 1 Wrotation"), 9, "found \"Wrotation\""},
       {"channel name in lower case", replaceLine(9, "\t\tCHANNELS 1 xrotation"), 9, "found \"xrotation\""},
       {"channel listed twice", replaceLine(5, "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Zrotation"), 5,

@@ -191,8 +191,8 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
         const std::string_view token = in.next();
         const auto channel = parseChannelName(token);
         if (!channel) {
-          in.fail("expected " + std::to_string(count) + " channel names (Xposition ... Zrotation), found " +
-                  Scanner::describe(token));
+          in.fail("expected channel " + std::to_string(c + 1) + " of " + std::to_string(count) +
+                  " (Xposition ... Zrotation), found " + Scanner::describe(token));
         }
         if (seen[channel->rotation][channel->axis]) in.fail("channel " + inQuotes(token) + " listed twice");
         if (!channel->rotation && seen[1][0] + seen[1][1] + seen[1][2] > 0) {
