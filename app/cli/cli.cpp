@@ -11,6 +11,7 @@
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/file_format.hpp"
+#include "posekit/io/interchange.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
@@ -31,7 +32,7 @@ constexpr std::string_view kMainUsage =
     "                                                    print world transforms as JSON\n"
     "  sample RIG --anim ANIM (--frame N | --time S) --out POSE.json\n"
     "                                                    write the pose an animation has at a frame\n"
-    "  validate FILE [--rig RIG]                         check a rig or a pose file\n"
+    "  validate FILE [--rig RIG]                         check a rig, pose, BVH or URDF file\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,gltf,glb,json,csv}\n"
     "                                                    write a pose or animation for other tools\n"
@@ -58,8 +59,9 @@ constexpr std::string_view kFkHelp =
 constexpr std::string_view kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
 constexpr std::string_view kValidateHelp =
     "\n"
-    "Checks a rig file, or a pose file against its rig, and prints 'ok: ...' or the first error.\n"
-    "  FILE       a posekit-rig or posekit-pose file\n"
+    "Checks a rig file, a pose file against its rig, or a BVH or URDF file as posekit import reads\n"
+    "it, and prints 'ok: ...' or the first error.\n"
+    "  FILE       a posekit-rig or posekit-pose file, or FILE.bvh or FILE.urdf\n"
     "  --rig RIG  the rig a pose is checked against (default: the bundled rig the pose names)\n";
 
 int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -142,6 +144,20 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
   }
   if (!filePath) throw UsageError{"missing FILE", kValidateUsage};
 
+  if (io::importFormatOf(*filePath)) {  // BVH and URDF: what posekit import would make of it
+    if (rigPath) throw UsageError{"--rig applies to pose files", kValidateUsage};
+    const auto figure = io::importFigure(*filePath);
+    if (!figure) {
+      err << figure.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    printWarnings(figure.warnings(), err);
+    const io::ImportedFigure& value = figure.value();
+    out << "ok: " << value.skeleton.jointCount() << " joints, " << value.skeleton.paramCount() << " DOFs";
+    if (value.animation) out << ", " << static_cast<long>(value.animation->end() - value.animation->start()) + 1 << " frames";
+    out << '\n';
+    return kExitOk;
+  }
   const auto text = io::readTextFile(*filePath);
   if (!text) {
     err << text.error().toString() << '\n';

@@ -140,3 +140,19 @@ TEST_CASE("cli import: --scale multiplies lengths; a broken file is exit 1 namin
   CHECK(test::runCli({"export", kHuman, "--anim", kWave, "--set", "elbow_l.angle=10", "--out", (dir / "a.bvh").string()}).code == kExitUsage);
   CHECK(test::runCli({"export", kHuman}).code == kExitUsage);  // no --out
 }
+
+TEST_CASE("cli validate: BVH and URDF files are checked as import reads them") {
+  const std::string data = POSEKIT_TEST_DATA_DIR;
+  const test::CliRun clip = requireRun({"validate", data + "/real/bvh/makehuman_walk1.bvh"});
+  // 75 joints and 16 End Sites; 75 x 3 rotation channels and the root's 3 positions.
+  CHECK(clip.out == "ok: 91 joints, 228 DOFs, 14 frames\n");
+  const test::CliRun robot = requireRun({"validate", data + "/real/urdf/panda.urdf"});
+  CHECK(robot.out == "ok: 12 joints, 9 DOFs\n");
+  CHECK(robot.err.find("mimics") != std::string::npos);  // the finger's warning
+
+  const test::CliRun bad = test::runCli({"validate", data + "/bvh/nan.bvh"});
+  CHECK(bad.code == kExitBadFile);
+  CHECK(bad.err.find("nan.bvh:20: ") != std::string::npos);
+  CHECK(test::runCli({"validate", data + "/urdf/planar.urdf"}).code == kExitBadFile);
+  CHECK(test::runCli({"validate", data + "/bvh/nan.bvh", "--rig", kHuman}).code == kExitUsage);
+}
