@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -78,13 +79,20 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
   return io::writeTextFileAtomic(file, out.str());
 }
 
-std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor) {
+std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
+                                         const io::BvhReadOptions* bvh) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   std::ostringstream out;
   // Line one and two name the files; the rest is the pose document itself.
-  out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n"
-      << "pose=" << (editor.document().posePath.empty() ? std::string()
+  out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n";
+  if (bvh) {  // so the clip is imported again as it was: scale, and Blender's position reading
+    char scale[40];
+    const auto end = std::to_chars(scale, scale + sizeof scale, bvh->scale).ptr;
+    out << "bvh=" << std::string_view(scale, static_cast<std::size_t>(end - scale)) << ' '
+        << (bvh->positionsReplaceOffset ? 1 : 0) << "\n";
+  }
+  out << "pose=" << (editor.document().posePath.empty() ? std::string()
                                                          : std::filesystem::absolute(editor.document().posePath, ec).string())
       << "\n"
       << io::writePose(editor.skeleton(), editor.pose());
@@ -106,8 +114,18 @@ std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
   std::istringstream in(text.value());
   std::string rigLine, poseLine;
   if (!std::getline(in, rigLine) || !std::getline(in, poseLine)) return std::nullopt;
+  std::optional<io::BvhReadOptions> bvh;
+  if (poseLine.starts_with("bvh=")) {
+    std::istringstream fields(poseLine.substr(4));
+    io::BvhReadOptions options;
+    int replace = 0;
+    if (!(fields >> options.scale >> replace) || !(options.scale > 0.0) || !std::isfinite(options.scale)) return std::nullopt;
+    options.positionsReplaceOffset = replace != 0;
+    bvh = options;
+    if (!std::getline(in, poseLine)) return std::nullopt;
+  }
   if (!rigLine.starts_with("rig=") || !poseLine.starts_with("pose=")) return std::nullopt;
-  Recovery recovery{rigLine.substr(4), poseLine.substr(5), {}, {}, {}};
+  Recovery recovery{rigLine.substr(4), bvh, poseLine.substr(5), {}, {}, {}};
   std::ostringstream rest;
   rest << in.rdbuf();
   recovery.poseJson = rest.str();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "editor/editor.hpp"
+#include "posekit/io/bvh.hpp"
 
 namespace posekit::editor {
 
@@ -35,13 +36,16 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
 // What a recovery file holds: enough to reopen the rig and restore the pose and the animation.
 struct Recovery {
   std::filesystem::path rigPath;
+  std::optional<io::BvhReadOptions> bvh;  // how the rig was imported, when it is a BVH clip
   std::filesystem::path posePath;  // may be empty
   std::string poseJson;            // a posekit-pose document
   std::filesystem::path animPath;  // may be empty
   std::string animJson;            // a posekit-anim document; empty when the animation was saved
 };
 
-std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor);
+// `bvh`: the options the rig was imported with, when the rig path is a BVH clip.
+std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
+                                         const io::BvhReadOptions* bvh = nullptr);
 std::optional<Recovery> readRecovery(const std::filesystem::path& file);
 
 }  // namespace posekit::editor

@@ -37,6 +37,7 @@ bool openRig(AppState& state, const std::filesystem::path& path) {
     return false;
   }
   const std::vector<std::string> warnings = figure.warnings();
+  state.rigImportOptions = state.importOptions;
   state.editor.replaceDocument(makeDocument(std::move(figure).value(), path));
   const Skeleton* skeleton = &state.editor.skeleton();
   state.fk = FkBuffers(*skeleton);
@@ -226,7 +227,10 @@ void maybeWriteRecovery(AppState& state, double intervalSeconds) {
   if (std::chrono::duration<double>(now - state.lastRecoveryWrite).count() < intervalSeconds) return;
   state.lastRecoveryWrite = now;
   state.recoveryStale = false;
-  if (const auto error = editor::writeRecovery(state.recoveryPath, state.editor)) setStatus(state, *error, true);
+  const bool bvhRig = io::importFormatOf(state.editor.document().rigPath) == io::ImportFormat::Bvh;
+  if (const auto error = editor::writeRecovery(state.recoveryPath, state.editor, bvhRig ? &state.rigImportOptions.bvh : nullptr)) {
+    setStatus(state, *error, true);
+  }
 }
 
 void removeRecovery(AppState& state) {

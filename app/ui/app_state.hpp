@@ -85,6 +85,7 @@ struct AppState {
   // What File > Import applies to BVH clips (scale, Blender's reading of position channels); set
   // in the Import menu and kept for the session.
   io::ImportOptions importOptions;
+  io::ImportOptions rigImportOptions;  // what the open rig was imported with (recovery reuses them)
 
   PendingAction pending = PendingAction::None;
   std::filesystem::path pendingPath;

@@ -100,6 +100,7 @@ void drawRecoveryOffer(AppState& state) {
   ImGui::TextUnformatted("posekit did not close cleanly last time.");
   ImGui::Text("An unsaved pose for %s was kept.", recovery.rigPath.filename().string().c_str());
   if (ImGui::Button("Restore it")) {
+    if (recovery.bvh) state.importOptions.bvh = *recovery.bvh;  // the clip is read as it was
     if (openRig(state, recovery.rigPath)) {
       auto pose = io::readPose(recovery.poseJson, "recovered pose", state.editor.skeleton());
       if (pose) {

@@ -195,6 +195,24 @@ TEST_CASE("app files: junk lines and bad numbers keep the defaults") {
   CHECK(loaded.localAxes == true);
 }
 
+TEST_CASE("app files: the recovery file of an imported BVH rig keeps how it was imported") {
+  TempDir dir;
+  editor::Editor editor(humanDocument("clip.bvh"));
+  editor.setParam(0, 0.25f);
+  const fs::path file = dir.path() / "recovery.txt";
+  const io::BvhReadOptions imported{.scale = 0.0254, .positionsReplaceOffset = true};
+  REQUIRE_FALSE(editor::writeRecovery(file, editor, &imported).has_value());
+  const auto recovery = editor::readRecovery(file);
+  REQUIRE(recovery.has_value());
+  REQUIRE(recovery->bvh.has_value());
+  CHECK(recovery->bvh->scale == 0.0254);  // written in its shortest exact form
+  CHECK(recovery->bvh->positionsReplaceOffset);
+  CHECK(io::readPose(recovery->poseJson, "recovery", editor.skeleton()).value() == editor.pose());
+
+  REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());  // a posekit rig: no such line
+  CHECK_FALSE(editor::readRecovery(file)->bvh.has_value());
+}
+
 TEST_CASE("app files: the recovery file holds the absolute rig path and a readable pose") {
   TempDir dir;
   editor::Editor editor(humanDocument("assets/rigs/../rigs/human.json"));  // relative on purpose
