@@ -61,6 +61,7 @@ int runApp(const AppOptions& options) {
     return cli::kExitBadFile;
   }
   cli::printWarnings(figure.warnings(), std::cerr);
+  const std::vector<std::string> openWarnings = figure.warnings();
   std::optional<script::Runner> runner;
   if (options.scriptPath) {
     const auto text = io::readTextFile(*options.scriptPath);
@@ -77,6 +78,11 @@ int runApp(const AppOptions& options) {
   }
 
   AppState state(makeDocument(std::move(figure).value(), options.rigPath));
+  if (!openWarnings.empty()) {  // an imported file's warnings show in the window too
+    setStatus(state, "warning: " + openWarnings.front() +
+                         (openWarnings.size() > 1 ? " (and " + std::to_string(openWarnings.size() - 1) + " more)" : ""),
+              true);
+  }
   const std::filesystem::path configDir = editor::configDirectory();
   state.settingsPath = configDir / "settings.ini";
   state.recoveryPath = configDir / "recovery.posekit";

@@ -45,7 +45,9 @@ bool openRig(AppState& state, const std::filesystem::path& path) {
   state.settings.addRecent(path);
   state.frameRequested = true;
   if (!warnings.empty()) {
-    setStatus(state, "warning: " + warnings.front(), true);
+    setStatus(state, "warning: " + warnings.front() +
+                         (warnings.size() > 1 ? " (and " + std::to_string(warnings.size() - 1) + " more)" : ""),
+              true);
   } else {
     setStatus(state, (io::importFormatOf(path) ? "Imported " : "Opened ") + path.string() + ": " +
                          std::to_string(skeleton->jointCount()) + " joints");
