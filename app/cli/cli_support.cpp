@@ -66,6 +66,7 @@ void Figure::sampleAt(double at) {
     clampToLimits(skeleton, pose);  // Bezier handles and slerps may leave the limits
   }
   for (const auto& [param, value] : overrides) pose.params[param] = value;
+  applyMimic(skeleton, pose.params);  // a --set leader moves its followers
 }
 
 void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
@@ -126,6 +127,7 @@ std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage,
     figure.sampleAt(args.frame ? *args.frame : figure.animation->frameAtTime(*args.time));
   } else {
     for (const auto& [param, value] : figure.overrides) figure.pose.params[param] = value;
+    applyMimic(figure.skeleton, figure.pose.params);
   }
   return figure;
 }

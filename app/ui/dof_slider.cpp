@@ -31,7 +31,9 @@ bool dofSlider(AppState& state, int param, bool showJointName) {
   else std::snprintf(label, sizeof label, "%s", std::string(joint.paramName(local)).c_str());
 
   bool changed = false;
-  ImGui::BeginDisabled(locked);
+  // A mimic joint follows its leader: shown, not edited.
+  const bool follows = joint.mimic.has_value();
+  ImGui::BeginDisabled(locked || follows);
   const ImGuiStyle& style = ImGui::GetStyle();
   const float trailing = ImGui::CalcTextSize(label).x + ImGui::CalcTextSize("reset").x + ImGui::CalcTextSize("lock").x +
                          ImGui::GetFrameHeight() + style.ItemSpacing.x * 4 + style.FramePadding.x * 2;
@@ -42,7 +44,12 @@ bool dofSlider(AppState& state, int param, bool showJointName) {
   }
   if (ImGui::IsItemActivated()) editor.beginDrag("Set " + editor::paramLabel(skeleton, param));
   if (ImGui::IsItemDeactivated()) editor.endDrag();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Drag, or ctrl+click to type a value");
+  if (follows && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("Follows %s: %g x its value %+g", skeleton.joint(joint.mimic->leader).name.c_str(),
+                      static_cast<double>(joint.mimic->multiplier), static_cast<double>(joint.mimic->offset * scale));
+  } else if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Drag, or ctrl+click to type a value");
+  }
   ImGui::SameLine();
   if (ImGui::SmallButton("reset")) {
     editor.resetParam(param);

@@ -302,3 +302,22 @@ TEST_CASE("editor anim: undo keeps one animation copy a step, and drops the olde
   editor.redo();
   CHECK(editor.animation() == states[states.size() - depth]);
 }
+
+TEST_CASE("editor: a mimic joint follows its leader through every edit, and through undo") {
+  JointSpec follower = spec("follower", "root", JointType::Revolute, {0, 0.1f, 0});
+  follower.mimic = MimicSpec{"elbow", -0.5f, 0.2f};
+  auto skeleton = std::make_shared<const Skeleton>(
+      test::build({spec("root", std::nullopt, JointType::Fixed), spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}),
+                   follower},
+                  "mimic-rig"));
+  Editor editor(Document{skeleton, "rig.json", defaultPose(*skeleton), {}, std::nullopt, {}});
+  const int elbow = skeleton->joint(*skeleton->findJoint("elbow")).firstParam;
+  const int follows = skeleton->joint(*skeleton->findJoint("follower")).firstParam;
+  editor.setParam(elbow, 1.0f);
+  CHECK(editor.pose().params[static_cast<std::size_t>(follows)] == doctest::Approx(-0.5 * 1.0 + 0.2));
+  editor.setParam(follows, 3.0f);  // a follower cannot be set on its own
+  CHECK(editor.pose().params[static_cast<std::size_t>(follows)] == doctest::Approx(-0.3));
+  editor.setParam(elbow, 0.4f);
+  editor.undo();
+  CHECK(editor.pose().params[static_cast<std::size_t>(follows)] == doctest::Approx(-0.3));
+}

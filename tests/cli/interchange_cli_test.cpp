@@ -148,7 +148,7 @@ TEST_CASE("cli validate: BVH and URDF files are checked as import reads them") {
   CHECK(clip.out == "ok: 91 joints, 228 DOFs, 14 frames\n");
   const test::CliRun robot = requireRun({"validate", data + "/real/urdf/panda.urdf"});
   CHECK(robot.out == "ok: 12 joints, 9 DOFs\n");
-  CHECK(robot.err.find("mimics") != std::string::npos);  // the finger's warning
+  CHECK(robot.err.find("is not loaded") != std::string::npos);  // its mesh visuals
 
   const test::CliRun bad = test::runCli({"validate", data + "/bvh/nan.bvh"});
   CHECK(bad.code == kExitBadFile);

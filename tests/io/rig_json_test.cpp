@@ -448,7 +448,7 @@ TEST_CASE("io: malformed rigs give one error with file, line, column and field")
       {"unknown field ofset points at the key",
        rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "ofset": {"translation": [1, 0, 0]}})"),
        "rig.json:3:52: joints[1].ofset: unknown field; expected one of: name, parent, type, order, axis, offset, "
-       "dofs, proxy, comment"},
+       "dofs, proxy, mimic, comment"},
       {"unknown offset field",
        rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "offset": {"position": [1, 0, 0]}})"),
        "rig.json:3:63: joints[1].offset.position: unknown field; expected one of: translation, rotation, order"},

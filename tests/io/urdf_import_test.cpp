@@ -207,7 +207,7 @@ TEST_CASE("urdf: UR5 has its joints, names, limits and frames") {
   turned.checkFrame("shoulder_lift_joint", then(turnedPan, {0, 0.13585, 0}, {0, h, 0}));
 }
 
-TEST_CASE("urdf: Panda's fingers are prismatic, and the mimic finger is independent with a warning") {
+TEST_CASE("urdf: Panda's fingers are prismatic, and the mimic finger follows the other") {
   std::vector<std::string> warnings;
   const Skeleton panda = loadOk(kPanda, &warnings);
   CHECK(panda.name() == "panda");
@@ -224,14 +224,21 @@ TEST_CASE("urdf: Panda's fingers are prismatic, and the mimic finger is independ
   CHECK(jointNamed(panda, "panda_finger_joint1").axis == glm::vec3(0, 1, 0));
   CHECK(jointNamed(panda, "panda_finger_joint2").axis == glm::vec3(0, -1, 0));
   CHECK(isType(jointNamed(panda, "panda_joint8"), JointType::Fixed));  // its zero axis is ignored
-  CHECK(panda.paramCount() == 9);  // the mimic finger keeps its own parameter
+  CHECK(panda.paramCount() == 9);  // the mimic finger keeps its own parameter, set from its leader
 
-  const std::string mimic =
-      kPanda + ":222: joint 'panda_finger_joint2': mimics 'panda_finger_joint1' (multiplier 1, offset 0); "
-               "posekit has no joint coupling, so it is imported as an independent joint";
-  CHECK(countContaining(warnings, mimic) == 1);
+  // <mimic joint="panda_finger_joint1"/> (multiplier 1, offset 0 by default).
+  const JointDesc& follower = jointNamed(panda, "panda_finger_joint2");
+  REQUIRE(follower.mimic.has_value());
+  CHECK(panda.joint(follower.mimic->leader).name == "panda_finger_joint1");
+  CHECK(follower.mimic->multiplier == 1.0f);
+  CHECK(follower.mimic->offset == 0.0f);
+  Pose opened = defaultPose(panda);
+  opened.params[jointNamed(panda, "panda_finger_joint1").firstParam] = 0.03f;
+  clampToLimits(panda, opened);
+  CHECK(opened.params[follower.firstParam] == 0.03f);
+  CHECK(countContaining(warnings, "mimic") == 0);
   CHECK(countContaining(warnings, "is not loaded") == 11);
-  CHECK(warnings.size() == 12);
+  CHECK(warnings.size() == 11);
 
   const double h = 1.57079632679;
   const Frame l1 = then(Frame{}, {0, 0, 0.333});
@@ -335,9 +342,8 @@ TEST_CASE("urdf: our pk_arm asset imports cleanly, straight up z at zero") {
   const Skeleton arm = loadOk(kPkArm, &warnings);
   CHECK(arm.name() == "pk_arm");
   REQUIRE(arm.jointCount() == 12);  // 12 links: the root and 11 joints
-  REQUIRE(warnings.size() == 1);  // the mimic finger, nothing else
-  CHECK(warnings[0] == kPkArm + ":161: joint 'finger_right_joint': mimics 'finger_left_joint' (multiplier 1, "
-                                "offset 0); posekit has no joint coupling, so it is imported as an independent joint");
+  CHECK(warnings.empty());
+  REQUIRE(jointNamed(arm, "finger_right_joint").mimic.has_value());  // follows finger_left_joint
   CHECK(countType(arm, JointType::Prismatic) == 3);
   CHECK(countType(arm, JointType::Revolute) == 6);
   CHECK(countType(arm, JointType::Fixed) == 3);

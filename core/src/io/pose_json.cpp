@@ -82,6 +82,7 @@ LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, c
         pose.params[*param] = clamped;
       }
     }
+    clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
     return LoadResult<Pose>(std::move(pose), std::move(warnings));
   } catch (const FieldError& e) {
     return detail::toLoadError(e, text, displayName);

@@ -99,7 +99,7 @@ std::vector<PathStep> pathOfBuildError(const SkeletonError& e, const Json& joint
 }
 
 JointSpec readJoint(const Cursor& j, const Units& units) {
-  j.expectObject({"name", "parent", "type", "order", "axis", "offset", "dofs", "proxy", "comment"});
+  j.expectObject({"name", "parent", "type", "order", "axis", "offset", "dofs", "proxy", "mimic", "comment"});
   JointSpec spec;
   spec.name = j.field("name").string();
 
@@ -173,6 +173,19 @@ JointSpec readJoint(const Cursor& j, const Units& units) {
     box.size = toLengths(proxy->field("size"), units);
     if (const auto c = proxy->optionalField("rotation")) box.rotation = toAngles(*c, units);
     spec.proxy = box;
+  }
+
+  if (const auto mimic = j.optionalField("mimic")) {
+    mimic->expectObject({"joint", "multiplier", "offset"});
+    MimicSpec m;
+    m.leader = mimic->field("joint").string();
+    if (const auto c = mimic->optionalField("multiplier")) m.multiplier = static_cast<float>(c->number());
+    if (const auto c = mimic->optionalField("offset")) {
+      // In the follower's file units: degrees for a revolute joint, metres for a prismatic one.
+      m.offset = spec.type == JointType::Revolute ? static_cast<float>(c->number() * units.angle)
+                                                    : static_cast<float>(c->number() * units.length);
+    }
+    spec.mimic = m;
   }
   return spec;
 }
@@ -271,6 +284,13 @@ std::string writeRig(const Skeleton& skeleton) {
       proxy["size"] = lengthsJson(joint.explicitProxy->size);
       if (joint.explicitProxy->rotation != glm::vec3(0.0f)) proxy["rotation"] = anglesJson(joint.explicitProxy->rotation);
       j["proxy"] = proxy;
+    }
+    if (joint.mimic) {
+      OrderedJson mimic;
+      mimic["joint"] = skeleton.joint(joint.mimic->leader).name;
+      mimic["multiplier"] = detail::shortestForFloat(joint.mimic->multiplier);
+      mimic["offset"] = paramJson(joint.paramKind(0), joint.mimic->offset);
+      j["mimic"] = mimic;
     }
     joints.push_back(j);
   }

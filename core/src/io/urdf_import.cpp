@@ -545,11 +545,20 @@ Mapped mapModel(const urdf::ModelInterface& model, const XmlIndex& index, const 
       if (!index.joints.contains(mimic.joint_name)) {
         throw Failure{mimicLine, what + "mimic names unknown joint '" + mimic.joint_name + "'"};
       }
-      warnings.push_back(LoadError{displayName, mimicLine, 0, "",
-                                   what + "mimics '" + mimic.joint_name + "' (multiplier " +
-                                       formatNumber(mimic.multiplier) + ", offset " + formatNumber(mimic.offset) +
-                                       "); posekit has no joint coupling, so it is imported as an independent joint"}
-                             .toString());
+      const auto oneDof = [](int type) {
+        return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
+      };
+      const auto leader = model.joints_.find(mimic.joint_name);
+      if (oneDof(joint.type) && leader != model.joints_.end() && leader->second && oneDof(leader->second->type)) {
+        spec.mimic = MimicSpec{mimic.joint_name, static_cast<float>(mimic.multiplier), static_cast<float>(mimic.offset)};
+      } else {
+        warnings.push_back(LoadError{displayName, mimicLine, 0, "",
+                                     what + "mimics '" + mimic.joint_name + "' (multiplier " +
+                                         formatNumber(mimic.multiplier) + ", offset " + formatNumber(mimic.offset) +
+                                         "); posekit couples only revolute and prismatic joints, so it is imported "
+                                         "as an independent joint"}
+                               .toString());
+      }
     }
     const auto child = model.getLink(joint.child_link_name);
     if (child) spec.proxy = proxyOfLink(*child, linkXml(joint.child_link_name), displayName, warnings);

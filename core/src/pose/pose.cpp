@@ -27,8 +27,15 @@ Pose defaultPose(const Skeleton& skeleton) {
   return pose;
 }
 
+void applyMimic(const Skeleton& skeleton, std::span<float> params) {
+  for (const ParamCoupling& c : skeleton.couplings()) {
+    params[static_cast<std::size_t>(c.param)] = c.multiplier * params[static_cast<std::size_t>(c.leaderParam)] + c.offset;
+  }
+}
+
 void clampToLimits(const Skeleton& skeleton, Pose& pose) {
   checkSize("clampToLimits", skeleton, pose);
+  applyMimic(skeleton, pose.params);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
     float& value = pose.params[p];

@@ -120,6 +120,25 @@ Skeleton SkeletonBuilder::build() const {
     }
   }
 
+  // Mimics: of a known one-DOF joint, from a one-DOF joint, finite, and no loops.
+  const auto oneDof = [](JointType type) { return type == JointType::Revolute || type == JointType::Prismatic; };
+  for (int s = 0; s < count; ++s) {
+    const JointSpec& spec = specs_[s];
+    if (!spec.mimic) continue;
+    const auto fail = [&](const std::string& detail) { throw SkeletonError(s, spec.name, "mimic", detail); };
+    if (!oneDof(spec.type)) fail("only revolute and prismatic joints can mimic another");
+    const auto leader = specByName.find(spec.mimic->leader);
+    if (leader == specByName.end()) fail("unknown joint \"" + spec.mimic->leader + "\"");
+    if (!oneDof(specs_[leader->second].type)) fail("the leader \"" + spec.mimic->leader + "\" is not revolute or prismatic");
+    if (!std::isfinite(spec.mimic->multiplier) || !std::isfinite(spec.mimic->offset)) fail("not a finite number");
+    int at = leader->second;
+    for (int steps = 0; steps <= count && specs_[at].mimic; ++steps) {
+      if (at == s) fail("the mimics form a loop through \"" + spec.mimic->leader + "\"");
+      at = specByName.at(specs_[at].mimic->leader);
+    }
+    if (at == s) fail("the mimics form a loop through \"" + spec.mimic->leader + "\"");
+  }
+
   // Parents: known, exactly one root.
   std::vector<int> parentSpec(count, -1);
   int root = -1;
@@ -199,10 +218,27 @@ Skeleton SkeletonBuilder::build() const {
     desc.firstParam = nextParam;
     for (int p = 0; p < desc.paramCount(); ++p) desc.limits[p] = spec.limits[p];
     desc.explicitProxy = spec.proxy;
+    if (spec.mimic) desc.mimic = Mimic{indexOfSpec[specByName.at(spec.mimic->leader)], spec.mimic->multiplier, spec.mimic->offset};
     nextParam += desc.paramCount();
     skeleton.parents_[i] = desc.parent;
   }
   skeleton.paramCount_ = nextParam;
+  // Couplings leaders first: a follower after every joint up its chain of leaders.
+  const auto mimicDepth = [&](int i) {
+    int depth = 0;
+    for (int at = i; skeleton.joints_[at].mimic; at = skeleton.joints_[at].mimic->leader) ++depth;
+    return depth;
+  };
+  std::vector<std::pair<int, int>> followers;  // (depth, joint)
+  for (int i = 0; i < count; ++i) {
+    if (skeleton.joints_[i].mimic) followers.emplace_back(mimicDepth(i), i);
+  }
+  std::stable_sort(followers.begin(), followers.end());
+  for (const auto& [depth, i] : followers) {
+    const JointDesc& desc = skeleton.joints_[i];
+    skeleton.couplings_.push_back(ParamCoupling{desc.firstParam, skeleton.joints_[desc.mimic->leader].firstParam,
+                                                desc.mimic->multiplier, desc.mimic->offset});
+  }
 
   skeleton.childStart_.assign(count + 1, 0);
   for (int i = 1; i < count; ++i) ++skeleton.childStart_[skeleton.parents_[i] + 1];

@@ -1,7 +1,8 @@
 #pragma once
 // URDF import (robot descriptions, as ROS writes them), read with urdfdom. Covers joint types
 // revolute, continuous, prismatic, fixed and floating, `origin xyz rpy`, `axis`, `limit`, `mimic`
-// (imported as an independent joint, with a warning) and link visuals (box, cylinder, sphere
+// (the joint follows its leader; one that cannot, being neither revolute nor prismatic, is imported
+// as an independent joint with a warning) and link visuals (box, cylinder, sphere
 // become proxy boxes; meshes a small default box, with a warning). Leaves out planar joints (an
 // error), collision, inertial, transmission, gazebo and sensor elements (ignored) and xacro
 // (expand it first). ROS is z up with x forward and y left; posekit is y up with figures facing +z

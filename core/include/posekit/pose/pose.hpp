@@ -21,8 +21,11 @@ struct Pose {
 // Every parameter at its default.
 Pose defaultPose(const Skeleton& skeleton);
 
-// Clamps every parameter into [min, max]; a NaN becomes the default. Throws std::invalid_argument
-// on a size mismatch.
+// Sets every mimic joint from its leader (multiplier * leader + offset), leaders first.
+void applyMimic(const Skeleton& skeleton, std::span<float> params);
+// Sets the mimic joints from their leaders, then clamps every parameter into [min, max]; a NaN
+// becomes the default. What every edit, sampled frame and loaded pose goes through. Throws
+// std::invalid_argument on a size mismatch.
 void clampToLimits(const Skeleton& skeleton, Pose& pose);
 
 // True when every parameter lies within its limits.

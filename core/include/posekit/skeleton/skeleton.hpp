@@ -57,6 +57,21 @@ struct ProxyBox {
   bool operator==(const ProxyBox&) const = default;
 };
 
+// A follower's value from its leader: param = multiplier * leaderParam + offset.
+struct Mimic {
+  JointIndex leader = kNoParent;
+  float multiplier = 1.0f;
+  float offset = 0.0f;
+  bool operator==(const Mimic&) const = default;
+};
+
+struct ParamCoupling {
+  int param;        // the follower's parameter
+  int leaderParam;
+  float multiplier;
+  float offset;
+};
+
 struct JointDesc {
   std::string name;
   JointIndex parent = kNoParent;
@@ -69,6 +84,7 @@ struct JointDesc {
   std::array<ParamLimit, kMaxParamsPerJoint> limits{};  // the first paramCount() are used
   std::optional<ProxyBox> explicitProxy;  // as given; nullopt: derived along the bone
   ProxyBox proxy;                    // the box to draw: explicit, or derived from the first child
+  std::optional<Mimic> mimic;        // a revolute or prismatic joint following another one
 
   int paramCount() const { return posekit::paramCount(type); }
   std::string_view paramName(int i) const { return traits(type).paramNames[i]; }
@@ -111,6 +127,8 @@ class Skeleton {
   // The joint owning pose parameter `param`.
   JointIndex jointOfParam(int param) const { return paramJoint_[param]; }
   const ParamLimit& paramLimit(int param) const;
+  // The mimic joints' parameters, leaders before their followers (see applyMimic in pose.hpp).
+  std::span<const ParamCoupling> couplings() const { return couplings_; }
 
   // The joint on the other side (`arm_l` <-> `arm_r`, `arm.L` <-> `arm.R`, `LeftArm` <->
   // `RightArm`), or the joint itself when it has no counterpart.
@@ -131,6 +149,7 @@ class Skeleton {
   std::vector<JointIndex> paramJoint_;
   std::vector<JointIndex> mirror_;
   std::vector<Side> side_;
+  std::vector<ParamCoupling> couplings_;
   std::vector<std::pair<std::string, JointIndex>> byName_;  // sorted by name
   int paramCount_ = 0;
 };

@@ -11,6 +11,14 @@
 
 namespace posekit {
 
+// A one-DOF joint that follows another one-DOF joint (URDF's mimic): its value is
+// multiplier * leader + offset, in radians and metres, whatever it is set to.
+struct MimicSpec {
+  std::string leader;
+  float multiplier = 1.0f;
+  float offset = 0.0f;
+};
+
 // A joint as a caller describes it. Angles in radians, lengths in metres.
 struct JointSpec {
   std::string name;
@@ -21,11 +29,12 @@ struct JointSpec {
   EulerOrder order = EulerOrder::XYZ;
   std::array<ParamLimit, kMaxParamsPerJoint> limits{};
   std::optional<ProxyBox> proxy;
+  std::optional<MimicSpec> mimic;     // revolute and prismatic only, following one of those
 };
 
 // What build() rejected. `joint` is the index of the offending spec in the order they were added
 // (-1 when the problem is not one joint's), `field` the spec field ("name", "parent", "axis",
-// "offset.translation", "offset.rotation", "limits.<param>", "proxy"), `param` the parameter index
+// "offset.translation", "offset.rotation", "limits.<param>", "proxy", "mimic"), `param` the parameter index
 // within the joint for limit problems (-1 otherwise), and `detail` the message without context
 // (limits in degrees or metres, as files write them).
 class SkeletonError : public std::runtime_error {
@@ -60,7 +69,8 @@ class SkeletonBuilder {
 
   // Orders the joints parent-before-child and checks them: at least one joint, exactly one root,
   // non-empty unique names, known parents, no cycles, non-zero axes, finite numbers, limits with
-  // min <= default <= max. Throws SkeletonError naming the first problem.
+  // min <= default <= max, mimics of a known one-DOF joint without cycles. Throws SkeletonError
+  // naming the first problem.
   Skeleton build() const;
 
  private:

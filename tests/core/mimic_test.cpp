@@ -1,0 +1,94 @@
+// Mimic joints: a revolute or prismatic joint that follows another one (URDF's <mimic>), checked
+// by the builder, applied leaders first by clampToLimits, and kept by rig files.
+
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "posekit/io/rig_json.hpp"
+#include "posekit/pose/pose.hpp"
+#include "posekit/skeleton/skeleton_builder.hpp"
+#include "support/fixtures.hpp"
+
+using namespace posekit;
+using test::spec;
+
+namespace {
+
+JointSpec follower(const char* name, const char* parent, JointType type, const char* leader, float multiplier,
+                   float offset) {
+  JointSpec s = spec(name, parent, type);
+  s.mimic = MimicSpec{leader, multiplier, offset};
+  return s;
+}
+
+// A gripper: a slide, a finger following it (x -1, +0.01 m), and a knuckle following the finger.
+Skeleton gripper() {
+  return test::build({spec("palm", std::nullopt, JointType::Fixed),
+                      follower("knuckle", "palm", JointType::Revolute, "finger", 2.0f, 0.1f),
+                      follower("finger", "palm", JointType::Prismatic, "slide", -1.0f, 0.01f),
+                      spec("slide", "palm", JointType::Prismatic)},
+                     "gripper");
+}
+
+}  // namespace
+
+TEST_CASE("mimic: followers take multiplier x leader + offset, leaders first, then their own limits") {
+  const Skeleton s = gripper();
+  REQUIRE(s.couplings().size() == 2);
+  const int slide = s.joint(*s.findJoint("slide")).firstParam;
+  const int finger = s.joint(*s.findJoint("finger")).firstParam;
+  const int knuckle = s.joint(*s.findJoint("knuckle")).firstParam;
+  Pose pose = defaultPose(s);
+  pose.params[static_cast<std::size_t>(slide)] = 0.03f;
+  pose.params[static_cast<std::size_t>(finger)] = 5.0f;  // whatever it was set to
+  clampToLimits(s, pose);
+  CHECK(pose.params[static_cast<std::size_t>(finger)] == doctest::Approx(-0.02));          // -1 x 0.03 + 0.01
+  CHECK(pose.params[static_cast<std::size_t>(knuckle)] == doctest::Approx(2 * -0.02 + 0.1));  // from the new finger
+}
+
+TEST_CASE("mimic: the builder refuses unknown leaders, multi-DOF joints on either side, loops and NaN") {
+  const auto refuses = [](std::vector<JointSpec> specs, const std::string& detail) {
+    SkeletonBuilder builder("bad");
+    for (auto& s : specs) builder.addJoint(s);
+    try {
+      (void)builder.build();
+      FAIL("built: " << detail);
+    } catch (const SkeletonError& e) {
+      CHECK(e.field() == "mimic");
+      CHECK(e.detail() == detail);
+    }
+  };
+  refuses({spec("a", std::nullopt, JointType::Fixed), follower("b", "a", JointType::Revolute, "nope", 1, 0)},
+          "unknown joint \"nope\"");
+  refuses({spec("a", std::nullopt, JointType::Spherical), follower("b", "a", JointType::Revolute, "a", 1, 0)},
+          "the leader \"a\" is not revolute or prismatic");
+  refuses({spec("a", std::nullopt, JointType::Revolute), follower("b", "a", JointType::Spherical, "a", 1, 0)},
+          "only revolute and prismatic joints can mimic another");
+  refuses({spec("r", std::nullopt, JointType::Fixed), follower("a", "r", JointType::Revolute, "b", 1, 0),
+           follower("b", "r", JointType::Revolute, "a", 1, 0)},
+          "the mimics form a loop through \"b\"");
+  refuses({spec("a", std::nullopt, JointType::Revolute), follower("b", "a", JointType::Revolute, "b", 1, 0)},
+          "the mimics form a loop through \"b\"");
+  refuses({spec("a", std::nullopt, JointType::Revolute), follower("b", "a", JointType::Revolute, "a", NAN, 0)},
+          "not a finite number");
+}
+
+TEST_CASE("mimic: rig files keep it, the offset in degrees or metres; a bad leader names the field") {
+  const Skeleton s = gripper();
+  const std::string text = io::writeRig(s);
+  CHECK(text.find(R"("mimic": {"joint": "slide", "multiplier": -1, "offset": 0.01})") != std::string::npos);
+  const auto back = io::readRig(text, "gripper.json");
+  REQUIRE(back.ok());
+  CHECK(io::writeRig(back.value()) == text);
+  const JointDesc& knuckle = back.value().joint(*back.value().findJoint("knuckle"));
+  REQUIRE(knuckle.mimic.has_value());
+  CHECK(knuckle.mimic->offset == doctest::Approx(0.1));  // 5.7295... degrees in the file
+
+  const std::string bad = R"({"format": "posekit-rig", "version": 1, "name": "x", "joints": [
+    {"name": "a", "parent": null, "type": "revolute", "axis": [0, 0, 1]},
+    {"name": "b", "parent": "a", "type": "revolute", "axis": [0, 0, 1], "mimic": {"joint": "zz"}}]})";
+  const auto refused = io::readRig(bad, "x.json");
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().toString() == "x.json:3:82: joints[1].mimic: unknown joint \"zz\"");  // at the mimic object
+}
