@@ -1,10 +1,14 @@
 // Mimic joints: a revolute or prismatic joint that follows another one (URDF's <mimic>), checked
 // by the builder, applied leaders first by clampToLimits, and kept by rig files.
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
+#include "posekit/io/gltf_export.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton_builder.hpp"
@@ -91,4 +95,20 @@ TEST_CASE("mimic: rig files keep it, the offset in degrees or metres; a bad lead
   const auto refused = io::readRig(bad, "x.json");
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.error().toString() == "x.json:3:82: joints[1].mimic: unknown joint \"zz\"");  // at the mimic object
+}
+
+TEST_CASE("mimic: a glTF export animates a follower whose leader is keyed") {
+  const Skeleton s = gripper();
+  Animation anim(s, 24.0, 0.0, 10.0);
+  const int slide = s.joint(*s.findJoint("slide")).firstParam;
+  anim.setCurve(slide, Curve({Key{0.0, 0.0f, Interpolation::Linear, {}, {}}, Key{10.0, 0.04f, Interpolation::Linear, {}, {}}}));
+  const auto doc = nlohmann::json::parse(io::writeGltf(s, defaultPose(s), &anim, "g.bin").json);
+  std::vector<int> targets;
+  for (const auto& channel : doc["animations"][0]["channels"]) targets.push_back(channel["target"]["node"].get<int>());
+  // Nodes are joints in skeleton order; the finger and the knuckle follow the slide.
+  for (const char* name : {"slide", "finger", "knuckle"}) {
+    CAPTURE(name);
+    CHECK(std::count(targets.begin(), targets.end(), *s.findJoint(name)) == 1);
+  }
+  CHECK(std::count(targets.begin(), targets.end(), *s.findJoint("palm")) == 0);
 }

@@ -254,11 +254,17 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
     if (k > 0 && times[k] <= times[k - 1]) times[k] = std::nextafter(times[k - 1], std::numeric_limits<float>::infinity());
   }
 
+  // The DOFs that move: animated ones, and mimic joints following one that moves.
+  std::vector<bool> moves(static_cast<std::size_t>(skeleton.paramCount()));
+  for (int p = 0; p < skeleton.paramCount(); ++p) moves[static_cast<std::size_t>(p)] = animation.channelOf(p) >= 0;
+  for (const ParamCoupling& c : skeleton.couplings()) {  // leaders first
+    if (moves[static_cast<std::size_t>(c.leaderParam)]) moves[static_cast<std::size_t>(c.param)] = true;
+  }
   std::vector<Track> tracks;
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
     const JointDesc& joint = skeleton.joint(j);
     bool animated = false;
-    for (int p = 0; p < joint.paramCount(); ++p) animated = animated || animation.channelOf(joint.firstParam + p) >= 0;
+    for (int p = 0; p < joint.paramCount(); ++p) animated = animated || moves[static_cast<std::size_t>(joint.firstParam + p)];
     if (!animated) continue;
     tracks.push_back({j, 0, 0, hasRotationMotion(joint.type), hasTranslationMotion(joint.type), glm::quat(1, 0, 0, 0)});
   }
