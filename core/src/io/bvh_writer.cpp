@@ -14,6 +14,7 @@
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
+#include "export_frames.hpp"
 
 namespace posekit::io {
 namespace {
@@ -199,22 +200,19 @@ float nearestTurn(float angle, float previous) {
   return static_cast<float>(angle + kTurn * std::round((static_cast<double>(previous) - angle) / kTurn));
 }
 
-// Writes the MOTION rows; `fill(frameIndex, params)` supplies each frame's pose.
-template <typename Fill>
-void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans, long frames,
-                 double fps, Fill&& fill) {
-  out += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: ";
+// Writes the MOTION rows: the animation's frames when there is one, else the pose at `fps`.
+void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans, const Pose& pose,
+                 const Animation* animation, double fps) {
+  if (animation) fps = animation->fps();
+  out += "MOTION\nFrames: " + std::to_string(detail::exportFrameCount(animation)) + "\nFrame Time: ";
   char buffer[40];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, 1.0 / fps);
   out.append(buffer, result.ptr);
   out += '\n';
 
-  FkBuffers fk(skeleton);
-  std::vector<float> params(static_cast<std::size_t>(skeleton.paramCount()));
   std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));
-  for (long f = 0; f < frames; ++f) {
-    fill(f, params);
-    computeForwardKinematics(skeleton, params, fk);
+  detail::forEachExportFrame(skeleton, pose, animation, [&](long f, double, const Pose& frame, const FkBuffers& fk) {
+    const std::vector<float>& params = frame.params;
     bool first = true;
     const auto put = [&](float value) {
       if (!first) out += ' ';
@@ -259,7 +257,7 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
       }
     }
     out += '\n';
-  }
+  });
 }
 
 }  // namespace
@@ -268,14 +266,7 @@ std::string writeBvh(const Skeleton& skeleton, const Animation& animation) {
   const auto plans = planJoints(skeleton);
   std::string out;
   writeHierarchy(out, skeleton, plans);
-  const long frames = static_cast<long>(std::floor(animation.end() - animation.start())) + 1;
-  AnimationCursor cursor(animation);
-  Pose sampled = defaultPose(skeleton);
-  writeMotion(out, skeleton, plans, frames, animation.fps(), [&](long f, std::vector<float>& params) {
-    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(f), sampled.params, cursor);
-    clampToLimits(skeleton, sampled);  // as the app plays it
-    params = sampled.params;
-  });
+  writeMotion(out, skeleton, plans, defaultPose(skeleton), &animation, animation.fps());
   return out;
 }
 
@@ -283,7 +274,7 @@ std::string writeBvh(const Skeleton& skeleton, const Pose& pose, double fps) {
   const auto plans = planJoints(skeleton);
   std::string out;
   writeHierarchy(out, skeleton, plans);
-  writeMotion(out, skeleton, plans, 1, fps, [&](long, std::vector<float>& params) { params = pose.params; });
+  writeMotion(out, skeleton, plans, pose, nullptr, fps);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "export_frames.hpp"
 #include "json_support.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/file.hpp"
@@ -244,7 +245,7 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
     bool translation;
     glm::quat previous;  // the last rotation written, to keep consecutive samples in one hemisphere
   };
-  const std::size_t frameCount = static_cast<std::size_t>(std::floor(animation.end() - animation.start())) + 1;
+  const std::size_t frameCount = static_cast<std::size_t>(detail::exportFrameCount(&animation));
 
   // Times: frame k at k / fps, nudged up where float rounding would repeat a time (inputs must
   // strictly increase).
@@ -295,13 +296,9 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
     }
   }
 
-  FkBuffers fk(skeleton);
-  Pose pose = defaultPose(skeleton);
-  AnimationCursor cursor(animation);
-  for (std::size_t k = 0; k < frameCount; ++k) {
-    sampleAnimation(skeleton, animation, animation.start() + static_cast<double>(k), pose.params, cursor);
-    clampToLimits(skeleton, pose);  // as the editor and the commands show it
-    computeForwardKinematics(skeleton, pose, fk);
+  detail::forEachExportFrame(skeleton, defaultPose(skeleton), &animation, [&](long frameIndex, double, const Pose&,
+                                                                           const FkBuffers& fk) {
+    const std::size_t k = static_cast<std::size_t>(frameIndex);
     for (Track& track : tracks) {
       const glm::mat4& local = fk.local[static_cast<std::size_t>(track.joint)];
       if (track.rotation) {
@@ -316,7 +313,7 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
         buffer.put(track.translationOffset + k * sizeof t, t.data(), 3);
       }
     }
-  }
+  });
   return {{"name", "animation"}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}};
 }
 

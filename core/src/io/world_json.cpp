@@ -8,10 +8,13 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "posekit/fk/forward_kinematics.hpp"
+#include "export_frames.hpp"
 #include "json_support.hpp"
 
 namespace posekit::io {
 namespace {
+
+using detail::forEachExportFrame;
 
 void appendDouble(std::string& out, double value) {
   char buffer[40];
@@ -43,28 +46,6 @@ std::vector<std::string> jsonNames(const Skeleton& skeleton) {
   std::vector<std::string> names;
   for (const JointDesc& joint : skeleton.joints()) names.push_back(detail::Json(joint.name).dump());
   return names;
-}
-
-// Calls visit(frame, time, world) for every frame, as writeWorldFramesJson describes, each frame
-// clamped to the limits as the app plays it.
-template <typename Visit>
-void forEachFrame(const Skeleton& skeleton, const Pose& pose, const Animation* animation, Visit&& visit) {
-  FkBuffers fk(skeleton);
-  if (!animation) {
-    computeForwardKinematics(skeleton, pose, fk);
-    visit(0.0, 0.0, std::span<const glm::mat4>(fk.world));
-    return;
-  }
-  Pose sampled = defaultPose(skeleton);
-  AnimationCursor cursor(*animation);
-  const long frames = static_cast<long>(std::floor(animation->end() - animation->start())) + 1;
-  for (long i = 0; i < frames; ++i) {
-    const double frame = animation->start() + static_cast<double>(i);
-    sampleAnimation(skeleton, *animation, frame, sampled.params, cursor);
-    clampToLimits(skeleton, sampled);  // as the app plays it
-    computeForwardKinematics(skeleton, sampled, fk);
-    visit(frame, animation->timeAtFrame(frame), std::span<const glm::mat4>(fk.world));
-  }
 }
 
 // A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
@@ -100,7 +81,9 @@ std::string writeWorldFramesJson(const Skeleton& skeleton, const Pose& pose, con
   const std::vector<std::string> names = jsonNames(skeleton);
   std::string out = "{\"frames\": [";
   bool first = true;
-  forEachFrame(skeleton, pose, animation, [&](double frame, double time, std::span<const glm::mat4> world) {
+  forEachExportFrame(skeleton, pose, animation, [&](long, double frame, const Pose&, const FkBuffers& fk) {
+    const double time = animation ? animation->timeAtFrame(frame) : 0.0;
+    const std::span<const glm::mat4> world = fk.world;
     out += first ? "\n  {\"frame\": " : ",\n  {\"frame\": ";
     first = false;
     appendDouble(out, frame);
@@ -118,7 +101,9 @@ std::string writeWorldFramesCsv(const Skeleton& skeleton, const Pose& pose, cons
   std::vector<std::string> names;
   for (const JointDesc& joint : skeleton.joints()) names.push_back(csvField(joint.name));
   std::string out = "frame,time,joint,x,y,z,qw,qx,qy,qz\n";
-  forEachFrame(skeleton, pose, animation, [&](double frame, double time, std::span<const glm::mat4> world) {
+  forEachExportFrame(skeleton, pose, animation, [&](long, double frame, const Pose&, const FkBuffers& fk) {
+    const double time = animation ? animation->timeAtFrame(frame) : 0.0;
+    const std::span<const glm::mat4> world = fk.world;
     for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
       const glm::mat4& m = world[static_cast<std::size_t>(i)];
       glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(m)));
