@@ -26,52 +26,66 @@ add_custom_command(
   COMMENT "Embedding shaders"
   VERBATIM)
 
-# posekit_render: core + OpenGL only. No GLFW, no OSMesa, no ImGui: the context's owner passes
-# its get-proc-address to render::initGl.
+# Each part below has its own include root (PART/include/PART/*.hpp) and sees only the parts it
+# links, so an include against the layers fails to compile. The picture: docs/architecture.md.
+
+# posekit_scene: what a frame shows, on the CPU (box instances, the orbit camera, colours, PNG
+# images). Core only: the session layer and the no-GL tests use it.
+add_library(posekit_scene scene/box_instances.cpp scene/camera.cpp scene/image.cpp)
+target_include_directories(posekit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
+target_link_libraries(posekit_scene PUBLIC posekit_core PRIVATE posekit_io PkgConfig::STB posekit_warnings)
+
+# posekit_render: scene + OpenGL 3.3 through glad. No GLFW, no OSMesa, no ImGui: the context's
+# owner passes its get-proc-address to render::initGl.
 add_library(posekit_render
   render/gl_loader.cpp
   render/shader_program.cpp
   render/box_renderer.cpp
-  render/box_instances.cpp
-  render/camera.cpp
-  render/image.cpp
   render/offscreen_target.cpp
   ${SHADER_SOURCE})
 add_library(posekit::render ALIAS posekit_render)
-target_include_directories(posekit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_render PUBLIC posekit_core posekit_glad PRIVATE posekit_io PkgConfig::STB posekit_warnings)
+target_include_directories(posekit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
+target_link_libraries(posekit_render PUBLIC posekit_scene posekit_glad PRIVATE posekit_warnings)
 
-# Headless contexts for the CLI, the image tests and the benchmarks.
-add_library(posekit_offscreen platform/osmesa_context.cpp platform/offscreen_renderer.cpp)
-target_include_directories(posekit_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# posekit_offscreen: headless GL contexts for the CLI, the image tests and the benchmarks.
+add_library(posekit_offscreen offscreen/osmesa_context.cpp offscreen/offscreen_renderer.cpp)
+target_include_directories(posekit_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/include)
 target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE PkgConfig::OSMESA posekit_warnings)
 
-# The posekit command-line library (testable in-process) and the posekit executable.
+# posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
+# GL, no GLFW, tested by unit tests.
+add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/app_files.cpp)
+target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
+target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
+
+# posekit_script: `posekit --script` lines, parsed and run against the session layer.
+add_library(posekit_script script/script.cpp)
+target_include_directories(posekit_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/script/include)
+target_link_libraries(posekit_script PUBLIC posekit_editor PRIVATE posekit_warnings)
+
+# posekit_cli: the headless commands (testable in-process).
 add_library(posekit_cli cli/cli.cpp cli/cli_support.cpp cli/render_command.cpp cli/interchange_commands.cpp)
-target_include_directories(posekit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_cli PUBLIC posekit_io PRIVATE posekit_offscreen posekit_warnings)
+target_include_directories(posekit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(posekit_cli PUBLIC posekit_io PRIVATE posekit_scene posekit_offscreen posekit_warnings)
 target_compile_definitions(posekit_cli PRIVATE
   POSEKIT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   POSEKIT_VERSION="${PROJECT_VERSION}")
-
-
-# The editor's state and commands: no ImGui, no GLFW, tested by unit tests.
-add_library(posekit_editor editor/editor.cpp editor/app_files.cpp)
-target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io PRIVATE posekit_warnings)
 
 # Dear ImGui with its GLFW and OpenGL3 backends, from Debian's libimgui-dev (pkg-config imgui,
 # which brings Debian's stb along).
 find_package(glfw3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(posekit_imgui INTERFACE)
-target_link_libraries(posekit_imgui INTERFACE PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
 
-# The window, its panels and the script runner.
-add_library(posekit_app
-  platform/glfw_window.cpp
-  ui/app.cpp
-  ui/app_commands.cpp
+# posekit_platform: the desktop window (GLFW, a GL 3.3 context, ImGui's backends).
+add_library(posekit_platform platform/glfw_window.cpp)
+target_include_directories(posekit_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/platform/include)
+target_link_libraries(posekit_platform PUBLIC posekit_scene PRIVATE posekit_render PkgConfig::IMGUI glfw OpenGL::GL
+  ${CMAKE_DL_LIBS} posekit_warnings)
+
+# posekit_ui: the panels, drawn with ImGui from the session layer's state. No GL calls, no window:
+# the top layer hands it what it draws into. GLFW's header only for key codes (ImGui 1.86 indexes
+# keys by the backend's codes).
+add_library(posekit_ui
   ui/dialogs.cpp
   ui/dof_slider.cpp
   ui/file_dialog.cpp
@@ -80,11 +94,15 @@ add_library(posekit_app
   ui/main_menu.cpp
   ui/pose_panel.cpp
   ui/status_bar.cpp
+  ui/curve_view.cpp
+  ui/dope_sheet.cpp
   ui/timeline_panel.cpp
-  ui/viewport.cpp
-  script/script.cpp)
-target_include_directories(posekit_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_app PUBLIC posekit_editor posekit_render posekit_cli PRIVATE posekit_imgui posekit_warnings)
+  ui/ui.cpp
+  ui/viewport.cpp)
+target_include_directories(posekit_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui/include)
+target_link_libraries(posekit_ui PUBLIC posekit_editor PRIVATE PkgConfig::IMGUI posekit_warnings)
 
-add_executable(posekit main.cpp)
-target_link_libraries(posekit PRIVATE posekit_app posekit_cli posekit_warnings)
+# The top layer: main.cpp (the command line or the window) and the App that runs the frame loop.
+add_executable(posekit main.cpp app.cpp)
+target_link_libraries(posekit PRIVATE posekit_ui posekit_script posekit_platform posekit_render posekit_cli
+  posekit_editor posekit_warnings)

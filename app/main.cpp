@@ -7,26 +7,22 @@
 #include <string_view>
 #include <vector>
 
+#include "app.hpp"
 #include "cli/cli.hpp"
-#include "ui/app.hpp"
 
 namespace {
 
 constexpr std::string_view kAppUsage = "usage: posekit [RIG] [--pose POSE] [--script FILE]   (the posing window)\n";
 
-bool isCommand(std::string_view arg) {
-  return arg == "fk" || arg == "validate" || arg == "render" || arg == "sample" || arg == "export" || arg == "import" || arg == "help" || arg == "--help" || arg == "-h" ||
-         arg == "--version";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
-  if (!args.empty() && isCommand(args[0])) return posekit::cli::run(args, std::cout, std::cerr);
+  if (!args.empty() && posekit::cli::isCommand(args[0])) return posekit::cli::run(args, std::cout, std::cerr);
 
-  posekit::ui::AppOptions options;
-  options.rigPath = posekit::cli::assetDirectory() / "rigs" / "human.json";
+  posekit::app::AppOptions options;
+  options.assetFolder = posekit::cli::assetDirectory();
+  options.rigPath = options.assetFolder / "rigs" / "human.json";
   bool haveRig = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
@@ -41,7 +37,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return posekit::ui::runApp(options);
+    return posekit::app::runApp(options);
   } catch (const std::exception& e) {
     std::cerr << "posekit: " << e.what() << '\n';
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {

@@ -23,7 +23,7 @@
 #include <glad/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "platform/osmesa_context.hpp"
+#include "offscreen/osmesa_context.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -45,7 +45,7 @@ double millisecondsSince(Clock::time_point start) {
 
 // One GL context, renderer, target and rig for the whole run.
 struct Fixture {
-  platform::OsMesaContext context;
+  offscreen::OsMesaContext context;
   render::BoxRenderer renderer;
   render::OffscreenTarget target{kWidth, kHeight, 0};
   Skeleton skeleton;
@@ -98,13 +98,13 @@ void BareBoxes(benchmark::State& state) {
   Fixture& f = fixture();
   const int count = static_cast<int>(state.range(0));
   // A square wall of boxes facing the camera, filling the view as the crowd does.
-  render::DrawList list;
+  scene::DrawList list;
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
   for (int i = 0; i < count; ++i) {
     const glm::vec3 at((i % side - side / 2) * 0.5f, (i / side - side / 2) * 0.5f, 0.0f);
     list.boxes.add({glm::translate(glm::mat4(1.0f), at), glm::vec4(0.3f, 0.3f, 0.3f, 1.0f), glm::vec4(0.8f)});
   }
-  render::OrbitCamera camera;
+  scene::OrbitCamera camera;
   camera.target = glm::vec3(0.0f);
   camera.frame(Bounds{glm::vec3(-0.25f * side, -0.25f * side, -0.2f), glm::vec3(0.25f * side, 0.25f * side, 0.2f)},
                static_cast<float>(kWidth) / kHeight);
@@ -130,11 +130,11 @@ void Frame(benchmark::State& state, int figures) {
     placement[k] = glm::translate(glm::mat4(1.0f), glm::vec3((k % columns - columns / 2) * 1.0f, 0.0f,
                                                              -(k / columns) * 1.0f));
   }
-  render::SceneOptions options;
+  scene::SceneOptions options;
   options.selected = options.axesJoint = skeleton.findJoint("elbow_l");
-  render::DrawList list;
-  render::OrbitCamera camera;
-  camera.applyPreset(render::CameraPreset::ThreeQuarter);
+  scene::DrawList list;
+  scene::OrbitCamera camera;
+  camera.applyPreset(scene::CameraPreset::ThreeQuarter);
   computeWorldTransformsBatch(skeleton, poses, world, scratch);
   Bounds bounds = proxyBounds(skeleton, std::span(world).first(skeleton.jointCount()));
   if (figures > 1) {
@@ -157,7 +157,7 @@ void Frame(benchmark::State& state, int figures) {
     for (int k = 0; k < figures; ++k) {
       const auto figureWorld = std::span<const glm::mat4>(world).subspan(static_cast<std::size_t>(k) * skeleton.jointCount(),
                                                                           skeleton.jointCount());
-      if (k == 0) render::addFigureToDrawList(skeleton, figureWorld, options, list);
+      if (k == 0) scene::addFigureToDrawList(skeleton, figureWorld, options, list);
       else list.boxes.addFigure(skeleton, figureWorld, options, placement[k]);
     }
     buildMs += millisecondsSince(t);

@@ -26,6 +26,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml console_bridg
 add_library(posekit_io
   src/io/load_error.cpp
   src/io/file.cpp
+  src/io/parse_number.cpp
   src/io/json_support.cpp
   src/io/rig_json.cpp
   src/io/pose_json.cpp

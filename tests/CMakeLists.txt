@@ -2,15 +2,16 @@ find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# Every test that needs no GL context: core, io and the CLI run in-process.
+# Every test that needs no GL context, no window and no ImGui: core, io, the session layer, the
+# script parser and the CPU side of the scene. The layering test below checks that it links
+# none of them.
 file(GLOB POSEKIT_CORE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(posekit_core_tests support/doctest_main.cpp ${POSEKIT_CORE_TEST_SOURCES})
 target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(posekit_core_tests PRIVATE posekit_cli posekit_io posekit_editor posekit_app
+target_link_libraries(posekit_core_tests PRIVATE posekit_io posekit_editor posekit_script posekit_scene
   nlohmann_json::nlohmann_json doctest::doctest posekit_warnings)
 target_compile_definitions(posekit_core_tests PRIVATE
   POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -21,6 +22,20 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 target_link_libraries(posekit_core_tests PRIVATE PkgConfig::ASSIMP)
 doctest_discover_tests(posekit_core_tests)
+add_test(NAME "layering: posekit_core_tests links no GL, GLFW, ImGui or OSMesa"
+         COMMAND sh -c "needed=$(readelf -d \"$0\" | grep NEEDED); echo \"$needed\"; echo \"$needed\" | grep -q libstdc || exit 1; ! echo \"$needed\" | grep -Ei 'lib(GL|OpenGL|GLX|EGL|glfw|imgui|OSMesa)[.-]'"
+                 $<TARGET_FILE:posekit_core_tests>)
+
+# The command line, in-process (`posekit render` draws through OSMesa).
+file(GLOB POSEKIT_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(posekit_cli_tests support/doctest_main.cpp ${POSEKIT_CLI_TEST_SOURCES})
+target_include_directories(posekit_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(posekit_cli_tests PRIVATE posekit_cli posekit_io posekit_scene nlohmann_json::nlohmann_json
+  doctest::doctest posekit_warnings)
+target_compile_definitions(posekit_cli_tests PRIVATE
+  POSEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POSEKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(posekit_cli_tests)
 
 # glTF exports of the bundled assets through Khronos's validator (npm gltf-validator, pinned in
 # tools/gltf-validator/package-lock.json; scripts/setup runs `npm ci` there). Zero errors and zero

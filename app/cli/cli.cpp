@@ -199,7 +199,27 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
   return kExitOk;
 }
 
+using CommandFunction = int (*)(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+struct Command {
+  std::string_view name;
+  CommandFunction run;
+};
+
+constexpr Command kCommands[] = {
+    {"fk", runFk},         {"validate", runValidate}, {"render", runRender},
+    {"sample", runSample}, {"export", runExport},     {"import", runImport},
+};
+
 }  // namespace
+
+bool isCommand(std::string_view arg) {
+  if (isHelp(arg) || arg == "help" || arg == "--version") return true;
+  for (const Command& c : kCommands) {
+    if (c.name == arg) return true;
+  }
+  return false;
+}
 
 std::filesystem::path assetDirectory() {
   if (const char* env = std::getenv("POSEKIT_ASSETS"); env && *env) return env;
@@ -222,12 +242,9 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
       out << "posekit " << POSEKIT_VERSION << '\n';
       return kExitOk;
     }
-    if (command == "fk") return runFk(rest, out, err);
-    if (command == "validate") return runValidate(rest, out, err);
-    if (command == "render") return runRender(rest, out, err);
-    if (command == "sample") return runSample(rest, out, err);
-    if (command == "export") return runExport(rest, out, err);
-    if (command == "import") return runImport(rest, out, err);
+    for (const Command& c : kCommands) {
+      if (c.name == command) return c.run(rest, out, err);
+    }
     throw UsageError{"unknown command " + std::string(command), kMainUsage};
   } catch (const UsageError& e) {
     err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "posekit/io/anim_json.hpp"
+#include "posekit/io/parse_number.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -26,7 +27,7 @@ std::optional<SetArg> parseSet(std::string_view text) {
   const std::string_view number = text.substr(equals + 1);
   const std::size_t dot = target.rfind('.');
   if (dot == std::string_view::npos || dot == 0 || dot + 1 == target.size()) return std::nullopt;
-  const auto value = parseNumber(number);
+  const auto value = io::parseNumber(number);
   if (!value) return std::nullopt;
   return SetArg{std::string(target.substr(0, dot)), std::string(target.substr(dot + 1)), *value};
 }
@@ -34,15 +35,6 @@ std::optional<SetArg> parseSet(std::string_view text) {
 }  // namespace
 
 bool isHelp(std::string_view arg) { return arg == "--help" || arg == "-h"; }
-
-std::optional<double> parseNumber(std::string_view text) {
-  if (text.starts_with('+')) text.remove_prefix(1);  // from_chars takes no '+'
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  if (!std::isfinite(value) || std::abs(value) > 3.0e38) return std::nullopt;  // nan, inf, beyond float
-  return value;
-}
 
 bool FigureArgs::take(std::span<const std::string_view> args, std::size_t& i, std::string_view usage) {
   const std::string_view arg = args[i];
@@ -53,7 +45,7 @@ bool FigureArgs::take(std::span<const std::string_view> args, std::size_t& i, st
   else if (arg == "--anim") animPath = std::string(value);
   else if (arg == "--set") sets.push_back(value);
   else {
-    const auto number = parseNumber(value);
+    const auto number = io::parseNumber(value);
     if (!number) throw UsageError{std::string(arg) + " " + std::string(value) + ": expected a number", usage};
     (arg == "--frame" ? frame : time) = *number;
   }

@@ -6,6 +6,7 @@
 
 #include "cli/cli.hpp"
 #include "cli/cli_support.hpp"
+#include "posekit/io/parse_number.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/interchange.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -39,7 +40,8 @@ constexpr std::string_view kImportHelp =
     "         key per frame in the animation\n"
     "  .urdf  a ROS robot: each URDF joint a joint of the same name whose frame is its child link's,\n"
     "         the root link a fixed root joint, link visuals as boxes (meshes: a small box and a\n"
-    "         warning), mimic joints independent (with a warning); turned from z up to y up\n"
+    "         warning), mimic joints following their leader (a rig's mimic field); turned from z up to\n"
+    "         y up\n"
     "  --scale S                  BVH: multiplies lengths (a file in centimetres: 0.01)\n"
     "  --positions-replace-offset BVH: position channels replace OFFSET instead of adding to it\n"
     "                             (as Blender reads and writes them)\n"
@@ -107,7 +109,7 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
       animOut = takeValue(args, i, kImportUsage);
     } else if (arg == "--scale") {
       const std::string text = takeValue(args, i, kImportUsage);
-      const auto scale = parseNumber(text);
+      const auto scale = io::parseNumber(text);
       if (!scale || !(*scale > 0.0)) throw UsageError{"--scale needs a number above 0, got " + text, kImportUsage};
       options.bvh.scale = *scale;
       bvhOption = true;

@@ -12,12 +12,13 @@
 
 #include "cli/cli.hpp"
 #include "cli/cli_support.hpp"
-#include "platform/offscreen_renderer.hpp"
+#include "offscreen/offscreen_renderer.hpp"
+#include "posekit/io/parse_number.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/math/conventions.hpp"
-#include "render/camera.hpp"
-#include "render/image.hpp"
+#include "scene/camera.hpp"
+#include "scene/image.hpp"
 
 namespace posekit::cli {
 namespace {
@@ -48,8 +49,8 @@ constexpr std::string_view kRenderHelp =
 std::optional<std::pair<int, int>> parseFrameRange(std::string_view text) {
   const std::size_t colon = text.find(':');
   if (colon == std::string_view::npos) return std::nullopt;
-  const auto a = parseNumber(text.substr(0, colon));
-  const auto b = parseNumber(text.substr(colon + 1));
+  const auto a = io::parseNumber(text.substr(0, colon));
+  const auto b = io::parseNumber(text.substr(colon + 1));
   if (!a || !b || *a != std::floor(*a) || *b != std::floor(*b) || *a > *b || *b - *a > 1e6) return std::nullopt;
   return std::pair(static_cast<int>(*a), static_cast<int>(*b));
 }
@@ -72,37 +73,15 @@ bool isFramePattern(std::string_view pattern) {
   return conversions == 1;
 }
 
-struct CameraArg {
-  std::optional<render::CameraPreset> preset;
-  float yawDegrees = 0, pitchDegrees = 0, distance = 0;
-};
-
-std::optional<CameraArg> parseCamera(std::string_view text) {
-  if (const auto preset = render::parseCameraPreset(text)) return CameraArg{preset};
-  CameraArg arg;
-  float* parts[] = {&arg.yawDegrees, &arg.pitchDegrees, &arg.distance};
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = k < 2 ? text.find(',', start) : text.size();
-    if (comma == std::string_view::npos) return std::nullopt;
-    const std::string_view part = text.substr(start, comma - start);
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), *parts[k]);
-    if (ec != std::errc() || end != part.data() + part.size() || part.empty()) return std::nullopt;
-    start = comma + 1;
-  }
-  if (!(arg.distance > 0)) return std::nullopt;
-  return arg;
-}
-
 }  // namespace
 
 int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   FigureArgs figureArgs;
   std::optional<std::string> outPath;
   std::pair<int, int> size{1280, 720};
-  CameraArg camera{render::CameraPreset::ThreeQuarter};
+  scene::CameraView camera{scene::CameraPreset::ThreeQuarter};
   std::optional<std::string> select;
-  render::SceneOptions options;
+  scene::SceneOptions options;
   bool ids = false;
   std::optional<std::pair<int, int>> frames;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -125,12 +104,8 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
       size = *parsed;
     } else if (arg == "--camera") {
       const std::string_view text = value();
-      const auto parsed = parseCamera(text);
-      if (!parsed) {
-        throw UsageError{"--camera " + std::string(text) +
-                             ": expected front, back, left, right, side, top, three-quarter or YAW,PITCH,DIST",
-                         kRenderUsage};
-      }
+      const auto parsed = scene::parseCameraView(text);
+      if (!parsed) throw UsageError{"--camera " + std::string(text) + ": expected " + std::string(scene::kCameraViewHelp), kRenderUsage};
       camera = *parsed;
     } else if (arg == "--select") {
       select = std::string(value());
@@ -145,7 +120,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     } else if (arg == "--ids") {
       ids = true;
     } else if (arg == "--light") {
-      options.palette = render::lightPalette();
+      options.palette = scene::lightPalette();
     } else if (arg.starts_with("--")) {
       throw UsageError{"unknown option " + std::string(arg), kRenderUsage};
     } else if (figureArgs.rigPath) {
@@ -186,7 +161,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     const Bounds b = proxyBounds(skeleton, fk.world);
     bounds = frame == first ? b : Bounds{glm::min(bounds.min, b.min), glm::max(bounds.max, b.max)};
   }
-  render::OrbitCamera view;
+  scene::OrbitCamera view;
   const float aspect = static_cast<float>(size.first) / static_cast<float>(size.second);
   if (camera.preset) {
     view.applyPreset(*camera.preset);
@@ -198,8 +173,8 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
   if (!camera.preset) view.distance = camera.distance;
 
   try {
-    platform::OffscreenRenderer renderer(size.first, size.second);
-    render::Image image;
+    offscreen::OffscreenRenderer renderer(size.first, size.second);
+    scene::Image image;
     std::vector<char> name(outPath->size() + 32);
     for (int frame = first; frame <= last; ++frame) {
       poseAt(frame);
@@ -210,7 +185,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
         std::snprintf(name.data(), name.size(), outPath->c_str(), frame);
         path = name.data();
       }
-      if (const auto error = render::writePng(path, image)) {
+      if (const auto error = scene::writePng(path, image)) {
         err << *error << '\n';
         return kExitBadFile;
       }

@@ -37,12 +37,12 @@ std::filesystem::path configDirectory() {
   return std::filesystem::temp_directory_path() / "posekit";
 }
 
-void Settings::addRecent(const std::filesystem::path& path) {
+void addRecentFile(std::vector<std::string>& files, const std::filesystem::path& path) {
   std::error_code ec;
   const std::string absolute = std::filesystem::absolute(path, ec).lexically_normal().string();
-  std::erase(recentFiles, absolute);
-  recentFiles.insert(recentFiles.begin(), absolute);
-  if (recentFiles.size() > kMaxRecent) recentFiles.resize(kMaxRecent);
+  std::erase(files, absolute);
+  files.insert(files.begin(), absolute);
+  if (files.size() > Settings::kMaxRecent) files.resize(Settings::kMaxRecent);
 }
 
 Settings loadSettings(const std::filesystem::path& file) {
@@ -84,7 +84,8 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   std::ostringstream out;
-  // Line one and two name the files; the rest is the pose document itself.
+  // The first lines name the files (rig=, then bvh= for an imported clip, then pose=); the rest
+  // is the pose document itself.
   out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n";
   if (bvh) {  // so the clip is imported again as it was: scale, and Blender's position reading
     char scale[40];

@@ -12,11 +12,19 @@ namespace {
 
 const std::string kEmpty;
 
+// Two frames are one key's frame when they are this close.
+bool sameFrame(double a, double b) { return std::abs(a - b) < 1e-6; }
+
 // "12", or "12.5" for a fractional frame.
 std::string formatFrame(double frame) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", frame);
   return text;
+}
+
+// Puts `key` into frame-sorted `keys`, after any key on the same frame.
+void insertSorted(std::vector<Key>& keys, const Key& key) {
+  keys.insert(std::upper_bound(keys.begin(), keys.end(), key.frame, [](double f, const Key& k) { return f < k.frame; }), key);
 }
 
 }  // namespace
@@ -139,11 +147,11 @@ Animation Editor::withKeys(const Animation& animation, const Pose& pose, const s
     std::vector<Key> keys;
     if (const Curve* curve = animation.curve(p)) keys.assign(curve->keys().begin(), curve->keys().end());
     const Key key{frame_, pose.params[p], Interpolation::Cubic, {}, {}};
-    const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return std::abs(k.frame - frame_) < 1e-6; });
+    const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame_); });
     if (at != keys.end()) {
       at->value = key.value;  // keep the key's interpolation and handles, change its value
     } else {
-      keys.insert(std::upper_bound(keys.begin(), keys.end(), frame_, [](double f, const Key& k) { return f < k.frame; }), key);
+      insertSorted(keys, key);
     }
     const Extrapolation extrapolation = animation.curve(p) ? animation.curve(p)->extrapolation() : Extrapolation::Hold;
     next.setCurve(p, Curve(std::move(keys), extrapolation));
@@ -188,7 +196,7 @@ bool Editor::deleteKey(int param, double frame) {
   const Curve* curve = document_.animation->curve(param);
   if (!curve) return false;
   std::vector<Key> keys(curve->keys().begin(), curve->keys().end());
-  const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return std::abs(k.frame - frame) < 1e-6; });
+  const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame); });
   if (at == keys.end()) return false;
   keys.erase(at);
   Animation next = *document_.animation;
@@ -198,11 +206,6 @@ bool Editor::deleteKey(int param, double frame) {
   return true;
 }
 
-namespace {
-
-bool sameFrame(double a, double b) { return std::abs(a - b) < 1e-6; }
-
-}  // namespace
 
 bool Editor::inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const {
   if (onlyParam) return param == *onlyParam;
@@ -238,7 +241,7 @@ bool Editor::moveKeys(std::optional<JointIndex> joint, double from, double to, s
     Key moved = keys[i];
     moved.frame = to;
     keys.erase(keys.begin() + i);
-    keys.insert(std::upper_bound(keys.begin(), keys.end(), to, [](double f, const Key& k) { return f < k.frame; }), moved);
+    insertSorted(keys, moved);
     return true;
   });
 }
@@ -268,7 +271,7 @@ bool Editor::setKey(int param, std::size_t index, const Key& key) {
   }
   if (keys[index] == key) return false;
   keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(index));
-  keys.insert(std::upper_bound(keys.begin(), keys.end(), key.frame, [](double f, const Key& k) { return f < k.frame; }), key);
+  insertSorted(keys, key);
   Animation next = *document_.animation;
   next.setCurve(param, Curve(std::move(keys), curve->extrapolation()));
   commitAnimation(std::move(next), "Edit key " + paramLabel(skeleton(), param) + " at " + formatFrame(key.frame));
@@ -298,7 +301,7 @@ bool Editor::pasteKeys(double frame) {
     std::erase_if(keys, [&](const Key& k) { return sameFrame(k.frame, frame); });
     Key key = copied;
     key.frame = frame;
-    keys.insert(std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const Key& k) { return f < k.frame; }), key);
+    insertSorted(keys, key);
     const Extrapolation extrapolation = next.curve(param) ? next.curve(param)->extrapolation() : Extrapolation::Hold;
     next.setCurve(param, Curve(std::move(keys), extrapolation));
   }

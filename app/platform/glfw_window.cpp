@@ -30,7 +30,7 @@ GlfwWindow::GlfwWindow(const std::string& title, int width, int height) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 0);  // the 3D view multisamples in its own framebuffer (see app.cpp)
+  glfwWindowHint(GLFW_SAMPLES, 0);  // the 3D view multisamples in its own framebuffer (app/app.cpp)
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
@@ -138,7 +138,7 @@ float GlfwWindow::pixelRatio() const {
   return windowWidth() > 0 ? static_cast<float>(framebufferWidth()) / static_cast<float>(windowWidth()) : 1.0f;
 }
 
-void GlfwWindow::readFramebuffer(render::Image& out, int x, int y, int width, int height) const {
+void GlfwWindow::readFramebuffer(scene::Image& out, int x, int y, int width, int height) const {
   // (x, y) is from the top-left; GL counts rows from the bottom.
   const int glY = framebufferHeight() - y - height;
   out.width = width;
@@ -156,6 +156,20 @@ void GlfwWindow::readFramebuffer(render::Image& out, int x, int y, int width, in
   for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;  // the window has no alpha to keep
 }
 
-std::string GlfwWindow::glDescription() const { return render::glDescription(); }
+void GlfwWindow::setUiSettingsFile(const std::string& path) {
+  uiSettingsFile_ = path;
+  ImGui::GetIO().IniFilename = uiSettingsFile_.c_str();
+}
+
+bool GlfwWindow::uiHadInput() {
+  const ImGuiIO& io = ImGui::GetIO();
+  bool input = io.MousePos.x != lastMouseX_ || io.MousePos.y != lastMouseY_ || io.MouseWheel != 0.0f ||
+               io.MouseWheelH != 0.0f || io.InputQueueCharacters.Size > 0;
+  lastMouseX_ = io.MousePos.x;
+  lastMouseY_ = io.MousePos.y;
+  for (bool down : io.MouseDown) input = input || down;
+  for (bool down : io.KeysDown) input = input || down;
+  return input;
+}
 
 }  // namespace posekit::platform

@@ -42,11 +42,11 @@ void makeCube(std::vector<CubeVertex>& vertices, std::vector<unsigned short>& in
 
 // The ground grid on y = 0: minor lines every half metre, major every metre, and the world x
 // (red) and z (blue) axes through the origin.
-std::vector<LineVertex> makeGrid(const Palette& palette) {
+std::vector<scene::LineVertex> makeGrid(const scene::Palette& palette) {
   constexpr int kHalfLines = 10;  // out to 5 m
   constexpr float kStep = 0.5f;
   constexpr float kExtent = kHalfLines * kStep;
-  std::vector<LineVertex> lines;
+  std::vector<scene::LineVertex> lines;
   for (int i = -kHalfLines; i <= kHalfLines; ++i) {
     const float t = i * kStep;
     const bool major = i % 2 == 0;
@@ -72,9 +72,9 @@ void upload(GLuint buffer, std::size_t& capacity, const void* data, std::size_t 
 
 void setupLineAttributes() {
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<void*>(offsetof(LineVertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(scene::LineVertex), reinterpret_cast<void*>(offsetof(scene::LineVertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<void*>(offsetof(LineVertex, color)));
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(scene::LineVertex), reinterpret_cast<void*>(offsetof(scene::LineVertex, color)));
 }
 
 }  // namespace
@@ -95,7 +95,7 @@ struct BoxRenderer::Gl {
   std::size_t lineCapacity = 0;
   GLuint gridVao = 0, gridBuffer = 0;
   GLsizei gridVertexCount = 0;
-  Palette gridPalette = darkPalette();
+  scene::Palette gridPalette = scene::darkPalette();
   GLuint emptyVao = 0;
 
   Gl() {
@@ -126,15 +126,15 @@ struct BoxRenderer::Gl {
       for (int column = 0; column < 4; ++column) {
         const GLuint location = 2 + column;
         glEnableVertexAttribArray(location);
-        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance),
-                              reinterpret_cast<void*>(offsetof(BoxInstance, worldFromBox) + column * sizeof(glm::vec4)));
+        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(scene::BoxInstance),
+                              reinterpret_cast<void*>(offsetof(scene::BoxInstance, worldFromBox) + column * sizeof(glm::vec4)));
         glVertexAttribDivisor(location, 1);
       }
       glEnableVertexAttribArray(6);
-      glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance), reinterpret_cast<void*>(offsetof(BoxInstance, sizeAndId)));
+      glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, sizeof(scene::BoxInstance), reinterpret_cast<void*>(offsetof(scene::BoxInstance, sizeAndId)));
       glVertexAttribDivisor(6, 1);
       glEnableVertexAttribArray(7);
-      glVertexAttribPointer(7, 4, GL_FLOAT, GL_FALSE, sizeof(BoxInstance), reinterpret_cast<void*>(offsetof(BoxInstance, color)));
+      glVertexAttribPointer(7, 4, GL_FLOAT, GL_FALSE, sizeof(scene::BoxInstance), reinterpret_cast<void*>(offsetof(scene::BoxInstance, color)));
       glVertexAttribDivisor(7, 1);
     }
 
@@ -167,22 +167,22 @@ struct BoxRenderer::Gl {
     glDeleteVertexArrays(1, &emptyVao);
   }
 
-  void writeGrid(const Palette& palette) {
-    const std::vector<LineVertex> grid = makeGrid(palette);
+  void writeGrid(const scene::Palette& palette) {
+    const std::vector<scene::LineVertex> grid = makeGrid(palette);
     gridVertexCount = static_cast<GLsizei>(grid.size());
     glBindBuffer(GL_ARRAY_BUFFER, gridBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(LineVertex)), grid.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(scene::LineVertex)), grid.data(), GL_STATIC_DRAW);
     gridPalette = palette;
   }
 
-  void drawBoxes(int stream, std::span<const BoxInstance> boxes) {
+  void drawBoxes(int stream, std::span<const scene::BoxInstance> boxes) {
     upload(instanceBuffer[stream], instanceCapacity[stream], boxes.data(), boxes.size_bytes());
     if (boxes.empty()) return;
     glBindVertexArray(boxVao[stream]);
     glDrawElementsInstanced(GL_TRIANGLES, cubeIndexCount, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(boxes.size()));
   }
 
-  void drawLines(std::span<const LineVertex> vertices, GLenum mode) {
+  void drawLines(std::span<const scene::LineVertex> vertices, GLenum mode) {
     if (vertices.empty()) return;
     upload(lineBuffer, lineCapacity, vertices.data(), vertices.size_bytes());
     glBindVertexArray(lineVao);
@@ -193,7 +193,7 @@ struct BoxRenderer::Gl {
 BoxRenderer::BoxRenderer() : gl_(std::make_unique<Gl>()) {}
 BoxRenderer::~BoxRenderer() = default;
 
-void BoxRenderer::draw(const DrawList& list, const OrbitCamera& camera, const FrameSettings& frame) {
+void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& camera, const FrameSettings& frame) {
   Gl& gl = *gl_;
   const float aspect = static_cast<float>(frame.width) / static_cast<float>(std::max(frame.height, 1));
   const glm::mat4 clipFromWorld = camera.clipFromWorld(aspect);
@@ -268,7 +268,7 @@ void BoxRenderer::draw(const DrawList& list, const OrbitCamera& camera, const Fr
   glDisable(GL_DEPTH_TEST);
 }
 
-void BoxRenderer::drawIds(const DrawList& list, const OrbitCamera& camera, int width, int height) {
+void BoxRenderer::drawIds(const scene::DrawList& list, const scene::OrbitCamera& camera, int width, int height) {
   Gl& gl = *gl_;
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
   glViewport(0, 0, width, height);
@@ -280,6 +280,13 @@ void BoxRenderer::drawIds(const DrawList& list, const OrbitCamera& camera, int w
   glUniformMatrix4fv(gl.idProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(camera.clipFromWorld(aspect)));
   gl.drawBoxes(0, list.boxes.boxes());
   glBindVertexArray(0);
+}
+
+void clearWindow(int width, int height, glm::vec3 color) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+  glClearColor(color.r, color.g, color.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
 }
 
 }  // namespace posekit::render

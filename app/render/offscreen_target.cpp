@@ -59,7 +59,7 @@ void OffscreenTarget::blitToWindow(int x, int y) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void OffscreenTarget::readPixels(Image& out) {
+void OffscreenTarget::readPixels(scene::Image& out) {
   unsigned source = drawFbo_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);

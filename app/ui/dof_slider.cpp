@@ -1,16 +1,15 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <imgui.h>
 
+#include "panels.hpp"
 #include "posekit/math/conventions.hpp"
-#include "ui/panels.hpp"
 
 namespace posekit::ui {
 
-bool dofSlider(AppState& state, int param, bool showJointName) {
-  editor::Editor& editor = state.editor;
+void dofSlider(Context& context, int param) {
+  editor::Editor& editor = context.session.editor();
   const Skeleton& skeleton = editor.skeleton();
   const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(param));
   const int local = param - joint.firstParam;
@@ -18,29 +17,24 @@ bool dofSlider(AppState& state, int param, bool showJointName) {
   const ParamLimit& limit = skeleton.paramLimit(param);
 
   // Sliders show degrees and metres. Unlimited ends get a range a hand can drag through.
-  const float scale = angle ? static_cast<float>(180.0 / kPi) : 1.0f;
+  const float scale = angle ? radiansToDegrees(1.0f) : 1.0f;
   const float lo = std::isfinite(limit.min) ? limit.min * scale : (angle ? -180.0f : -2.0f);
   const float hi = std::isfinite(limit.max) ? limit.max * scale : (angle ? 180.0f : 2.0f);
   float shown = editor.pose().params[param] * scale;
 
   ImGui::PushID(param);
   bool locked = editor.locked(param);
+  const std::string label(joint.paramName(local));
 
-  char label[160];
-  if (showJointName) std::snprintf(label, sizeof label, "%s.%s", joint.name.c_str(), std::string(joint.paramName(local)).c_str());
-  else std::snprintf(label, sizeof label, "%s", std::string(joint.paramName(local)).c_str());
-
-  bool changed = false;
   // A mimic joint follows its leader: shown, not edited.
   const bool follows = joint.mimic.has_value();
   ImGui::BeginDisabled(locked || follows);
   const ImGuiStyle& style = ImGui::GetStyle();
-  const float trailing = ImGui::CalcTextSize(label).x + ImGui::CalcTextSize("reset").x + ImGui::CalcTextSize("lock").x +
+  const float trailing = ImGui::CalcTextSize(label.c_str()).x + ImGui::CalcTextSize("reset").x + ImGui::CalcTextSize("lock").x +
                          ImGui::GetFrameHeight() + style.ItemSpacing.x * 4 + style.FramePadding.x * 2;
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - trailing));
-  if (ImGui::SliderFloat(label, &shown, lo, hi, angle ? "%.1f deg" : "%.3f m", ImGuiSliderFlags_AlwaysClamp)) {
+  if (ImGui::SliderFloat(label.c_str(), &shown, lo, hi, angle ? "%.1f deg" : "%.3f m", ImGuiSliderFlags_AlwaysClamp)) {
     editor.dragParam(param, shown / scale);
-    changed = true;
   }
   if (ImGui::IsItemActivated()) editor.beginDrag("Set " + editor::paramLabel(skeleton, param));
   if (ImGui::IsItemDeactivated()) editor.endDrag();
@@ -51,16 +45,12 @@ bool dofSlider(AppState& state, int param, bool showJointName) {
     ImGui::SetTooltip("Drag, or ctrl+click to type a value");
   }
   ImGui::SameLine();
-  if (ImGui::SmallButton("reset")) {
-    editor.resetParam(param);
-    changed = true;
-  }
+  if (ImGui::SmallButton("reset")) editor.resetParam(param);
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Checkbox("lock", &locked)) editor.setLocked(param, locked);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip(locked ? "Locked: untick to edit" : "Lock this DOF against edits");
   ImGui::PopID();
-  return changed;
 }
 
 }  // namespace posekit::ui

@@ -4,29 +4,30 @@
 
 #include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
-#include "ui/panels.hpp"
+#include "theme.hpp"
+#include "panels.hpp"
 
 namespace posekit::ui {
 namespace {
 
-constexpr float kGimbalWarning = static_cast<float>(10.0 * kPi / 180.0);
+constexpr float kGimbalWarning = degreesToRadians(10.0f);
 
-void drawGimbalWarning(AppState& state, JointIndex index) {
-  const JointDesc& joint = state.editor.skeleton().joint(index);
+void drawGimbalWarning(Context& context, JointIndex index) {
+  editor::Editor& editor = context.session.editor();
+  const JointDesc& joint = editor.skeleton().joint(index);
   const int first = joint.firstParam + (joint.type == JointType::Free ? 3 : 0);
-  const auto& params = state.editor.pose().params;
+  const auto& params = editor.pose().params;
   const glm::vec3 angles(params[first], params[first + 1], params[first + 2]);
   const float distance = gimbalLockDistance(joint.order, angles);
   if (distance >= kGimbalWarning) return;
-  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.2f, 1.0f));
+  ImGui::PushStyleColor(ImGuiCol_Text, theme::kWarning);
   ImGui::TextWrapped("Near gimbal lock: the middle angle (%c) is %.1f deg from +-90, so the first and last "
                      "axes almost coincide.",
                      "XYZ"[eulerAxis(joint.order, 1)], radiansToDegrees(distance));
   ImGui::PopStyleColor();
   if (ImGui::Button("Use the alternate angles")) {
-    if (!state.editor.useAlternateEuler(index)) {
-      state.statusMessage = "The alternate angles of " + joint.name + " lie outside its limits";
-      state.statusIsError = true;
+    if (!editor.useAlternateEuler(index)) {
+      context.session.setStatus("The alternate angles of " + joint.name + " lie outside its limits", true);
     }
   }
   if (ImGui::IsItemHovered()) {
@@ -36,43 +37,43 @@ void drawGimbalWarning(AppState& state, JointIndex index) {
 
 }  // namespace
 
-void drawJointPanel(AppState& state, const Layout& layout) {
+void drawJointPanel(Context& context, const Layout& layout) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + viewport->Size.x - layout.rightWidth, viewport->Pos.y + layout.menuHeight));
   ImGui::SetNextWindowSize(ImVec2(layout.rightWidth, viewport->Size.y - layout.menuHeight - layout.statusHeight));
   ImGui::Begin("Joint", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
-  const Skeleton& skeleton = state.editor.skeleton();
-  if (const auto selected = state.editor.selected()) {
+  editor::Editor& editor = context.session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+  if (const auto selected = editor.selected()) {
     const JointDesc& joint = skeleton.joint(*selected);
     ImGui::Text("%s", joint.name.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("%s%s%s", std::string(toString(joint.type)).c_str(), traits(joint.type).hasOrder ? ", order " : "",
                         traits(joint.type).hasOrder ? std::string(toString(joint.order)).c_str() : "");
     if (joint.parent != kNoParent) ImGui::TextDisabled("parent %s", skeleton.joint(joint.parent).name.c_str());
-    for (int p = 0; p < joint.paramCount(); ++p) dofSlider(state, joint.firstParam + p, false);
+    for (int p = 0; p < joint.paramCount(); ++p) dofSlider(context, joint.firstParam + p);
     if (joint.paramCount() == 0) ImGui::TextDisabled("A fixed joint: nothing to pose.");
-    if (traits(joint.type).hasOrder) drawGimbalWarning(state, *selected);
+    if (traits(joint.type).hasOrder) drawGimbalWarning(context, *selected);
     if (joint.paramCount() > 0) {
-      if (ImGui::Button("Reset joint")) state.editor.resetJoint(*selected);
+      if (ImGui::Button("Reset joint")) editor.resetJoint(*selected);
       ImGui::SameLine();
-      if (ImGui::Button("Copy")) state.editor.copyJoint(*selected);
+      if (ImGui::Button("Copy")) editor.copyJoint(*selected);
       ImGui::SameLine();
-      if (ImGui::Button("Paste") && !state.editor.pasteJoint(*selected)) {
-        state.statusMessage = "Nothing to paste onto a " + std::string(toString(joint.type)) + " joint";
-        state.statusIsError = true;
+      if (ImGui::Button("Paste") && !editor.pasteJoint(*selected)) {
+        context.session.setStatus("Nothing to paste onto a " + std::string(toString(joint.type)) + " joint", true);
       }
       const JointIndex other = skeleton.mirror(*selected);
       if (other != *selected) {
         ImGui::SameLine();
-        if (ImGui::Button("Select mirror")) state.editor.select(other);
+        if (ImGui::Button("Select mirror")) editor.select(other);
       }
     }
   } else {
     ImGui::TextDisabled("Click a box in the viewport or a joint in the hierarchy.");
   }
   ImGui::Separator();
-  drawPosePanel(state);
+  drawPosePanel(context);
   ImGui::End();
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// The ImGui layer: each function draws one part of the window from AppState and issues editor
-// commands. None of them holds state of its own beyond what ImGui keeps (open tree nodes, text
-// being typed).
+// The panels of the window, each drawing one part from the Context and issuing its commands.
+// None holds state of its own beyond UiState and what ImGui keeps (open tree nodes, text being typed).
 
-#include "ui/app_state.hpp"
-#include "ui/file_dialog.hpp"
+#include <cstdint>
+
+#include <imgui.h>
+
+#include "ui/ui.hpp"
 
 namespace posekit::ui {
 
@@ -16,25 +18,38 @@ struct Layout {
   float timelineHeight = 0;  // under the viewport
 };
 
-// The sidebars' widths and the viewport rectangle for a window of this size (window coordinates).
-Layout computeLayout(float windowWidth, float windowHeight, float scale, bool dopeSheet);
+// The sidebars' widths and the timeline's height for a window of this size (window coordinates).
+Layout computeLayout(float windowWidth, float windowHeight, float scale, bool showKeys);
 
-void drawMainMenu(AppState& state, FileDialog& dialog);
-void drawHierarchyPanel(AppState& state, const Layout& layout);
-void drawJointPanel(AppState& state, const Layout& layout);  // also holds the pose panel below it
-void drawPosePanel(AppState& state);
-void drawStatusBar(AppState& state, const Layout& layout);
-void drawTimelinePanel(AppState& state, const Layout& layout);
-// Space plays and pauses, left/right step a frame (shift: first/last key), K or I keys the
-// selection, shift+K every DOF; skipped while typing.
-void handleTimelineShortcuts(AppState& state);
-void drawDialogs(AppState& state, FileDialog& dialog);  // unsaved changes, recovery, help, about
+void drawMainMenu(Context& context);
+void drawHierarchyPanel(Context& context, const Layout& layout);
+void drawJointPanel(Context& context, const Layout& layout);  // also holds the pose panel below it
+void drawPosePanel(Context& context);
+void drawStatusBar(Context& context, const Layout& layout);
+void drawTimelinePanel(Context& context, const Layout& layout);
+void drawDopeSheet(Context& context);
+void drawCurveView(Context& context);
+void drawDialogs(Context& context);  // unsaved changes, recovery, help, about
 
 // Keyboard shortcuts (undo, redo, save, open, camera keys); skipped while typing in a field.
-void handleShortcuts(AppState& state, FileDialog& dialog);
+void handleShortcuts(Context& context);
+// Space plays and pauses, left/right step a frame (shift: first/last key), K or I keys the
+// selection, shift+K every DOF; skipped while typing.
+void handleTimelineShortcuts(Context& context);
+// Orbit (left drag), pan (middle drag or shift+left), zoom (wheel), hover and click-to-select
+// through the core's ray test against the proxy boxes. `pixelRatio` converts ImGui's window
+// coordinates to framebuffer pixels.
+void handleViewportInput(Context& context, float pixelRatio);
 
 // One DOF slider in degrees or metres, clamped to its limits, ctrl+click to type; a drag is one
-// undo step. Returns true when it changed the pose.
-bool dofSlider(AppState& state, int param, bool showJointName);
+// undo step.
+void dofSlider(Context& context, int param);
+
+// File dialogs the menu and the shortcuts share.
+void openPoseDialog(Context& context);
+void saveAnimationOrAsk(Context& context);
+void savePoseOrAsk(Context& context);
+void savePoseAsDialog(Context& context);
+
 
 }  // namespace posekit::ui

@@ -1,13 +1,12 @@
 #include <imgui.h>
 
 #include "posekit/io/pose_json.hpp"
-#include "ui/app_commands.hpp"
-#include "ui/panels.hpp"
+#include "panels.hpp"
 
 namespace posekit::ui {
 
-void drawPosePanel(AppState& state) {
-  editor::Editor& editor = state.editor;
+void drawPosePanel(Context& context) {
+  editor::Editor& editor = context.session.editor();
   const Skeleton& skeleton = editor.skeleton();
   ImGui::TextUnformatted("Pose");
   if (ImGui::Button("Reset all")) editor.resetAll();
@@ -22,19 +21,19 @@ void drawPosePanel(AppState& state) {
   if (ImGui::Button("Copy pose")) editor.copyPose();
   ImGui::SameLine();
   if (ImGui::Button("Paste pose") && !editor.pastePose()) {
-    setStatus(state, "No pose of rig \"" + skeleton.name() + "\" to paste", true);
+    context.session.setStatus("No pose of rig \"" + skeleton.name() + "\" to paste", true);
   }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   if (ImGui::BeginCombo("##preset", "Preset...")) {
-    for (const auto& path : state.presets) {
+    for (const auto& path : context.ui.presets) {
       if (ImGui::Selectable(path.stem().string().c_str())) {
         auto pose = io::loadPoseFile(path, skeleton);
         if (pose) editor.applyPose(pose.value(), "Preset " + path.stem().string());
-        else setStatus(state, pose.error().toString(), true);
+        else context.session.setStatus(pose.error().toString(), true);
       }
     }
-    if (state.presets.empty()) ImGui::TextDisabled("no presets in assets/poses");
+    if (context.ui.presets.empty()) ImGui::TextDisabled("no presets in assets/poses");
     ImGui::EndCombo();
   }
 
@@ -45,16 +44,16 @@ void drawPosePanel(AppState& state) {
     if (joint.paramCount() == 0) continue;
     const bool selected = editor.selected() == i;
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_SpanAvailWidth | (selected ? ImGuiTreeNodeFlags_Selected : 0);
-    if (selected && state.channelBoxOpened != i) {  // a new selection opens its group once
+    if (selected && context.ui.channelBoxOpened != i) {  // a new selection opens its group once
       ImGui::SetNextItemOpen(true);
       ImGui::SetScrollHereY();
-      state.channelBoxOpened = i;
+      context.ui.channelBoxOpened = i;
     }
     const bool open = ImGui::TreeNodeEx(joint.name.c_str(), flags);
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select(i);
-    if (ImGui::IsItemHovered()) state.hovered = i;
+    if (ImGui::IsItemHovered()) context.view.hovered = i;
     if (open) {
-      for (int p = 0; p < joint.paramCount(); ++p) dofSlider(state, joint.firstParam + p, false);
+      for (int p = 0; p < joint.paramCount(); ++p) dofSlider(context, joint.firstParam + p);
       ImGui::TreePop();
     }
   }

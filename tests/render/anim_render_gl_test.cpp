@@ -6,7 +6,7 @@
 
 #include <doctest/doctest.h>
 
-#include "render/image.hpp"
+#include "scene/image.hpp"
 #include "support/cli_run.hpp"
 #include "support/image_compare.hpp"
 
@@ -36,7 +36,7 @@ TEST_CASE("anim render: --frames A:B writes one PNG per frame through the %d pat
   for (int frame = 10; frame <= 13; ++frame) {
     const fs::path file = dir / ("f00" + std::to_string(frame) + ".png");
     CAPTURE(file);
-    const auto image = posekit::render::readPng(file);
+    const auto image = posekit::scene::readPng(file);
     REQUIRE(image.has_value());
     CHECK(image->width == 96);
     CHECK(image->height == 64);
@@ -44,7 +44,7 @@ TEST_CASE("anim render: --frames A:B writes one PNG per frame through the %d pat
   CHECK(!fs::exists(dir / "f0009.png"));
   CHECK(!fs::exists(dir / "f0014.png"));
   // The arm rises between frame 10 and 13, so the frames differ.
-  CHECK(*posekit::render::readPng(dir / "f0010.png") != *posekit::render::readPng(dir / "f0013.png"));
+  CHECK(*posekit::scene::readPng(dir / "f0010.png") != *posekit::scene::readPng(dir / "f0013.png"));
 }
 
 TEST_CASE("anim render: a rendered frame equals the render of the pose sampled at that frame") {
@@ -56,8 +56,8 @@ TEST_CASE("anim render: a rendered frame equals the render of the pose sampled a
               .code == kExitOk);
   REQUIRE(test::runCli({"render", kHuman, "--pose", pose, "--size", "160x120", "--out", (dir / "pose.png").string()})
               .code == kExitOk);
-  const auto a = posekit::render::readPng(dir / "anim-20.png");
-  const auto b = posekit::render::readPng(dir / "pose.png");
+  const auto a = posekit::scene::readPng(dir / "anim-20.png");
+  const auto b = posekit::scene::readPng(dir / "pose.png");
   REQUIRE(a.has_value());
   REQUIRE(b.has_value());
   CHECK(*a == *b);  // same pose, same framing, deterministic renderer: identical bytes

@@ -2,9 +2,8 @@
 // scripts/update-goldens), and the properties of a frame that need no golden: repeatable output,
 // an empty pose file drawing the default pose, and a moved box failing the comparison.
 //
-// Each case makes its own OffscreenRenderer, and never two at once: a renderer makes its OSMesa
-// context current only when it is created, so once another one has come and gone (the CLI cases
-// make their own) an older renderer draws into no context at all and reads back garbage.
+// Each case makes its own OffscreenRenderer; every call makes the renderer's own OSMesa context
+// current first, so cases that run the CLI (which makes renderers of its own) can come between.
 
 #include <cstdint>
 #include <string>
@@ -13,7 +12,7 @@
 #include <doctest/doctest.h>
 #include <glm/vec3.hpp>
 
-#include "platform/offscreen_renderer.hpp"
+#include "offscreen/offscreen_renderer.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "render/box_renderer.hpp"
@@ -21,7 +20,7 @@
 #include "support/render_scene.hpp"
 
 using namespace posekit;
-using render::CameraPreset;
+using scene::CameraPreset;
 
 namespace {
 
@@ -29,8 +28,8 @@ constexpr float kDegree = 3.14159265358979323846f / 180.0f;
 
 // Renders the scene and checks it against its golden, with the GL renderer in any failure.
 void checkSceneAgainstGolden(const std::string& caseName, const test::Scene& scene) {
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image image = scene.render(renderer);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image image = scene.render(renderer);
   REQUIRE(image.width == test::kImageSize);
   REQUIRE(image.height == test::kImageSize);
   const test::GoldenCheck check = test::checkGolden(caseName, image, test::GoldenMode::FromEnvironment, {},
@@ -93,9 +92,9 @@ TEST_CASE("render: only the selected joint's box takes the selection colour") {
   const auto forearm = scene.skeleton.findJoint("forearm_twist_l");
   REQUIRE(elbow.has_value());
   REQUIRE(forearm.has_value());
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image ids = scene.renderIds(renderer);
-  const auto orangeShare = [&](const render::Image& shaded, JointIndex joint) {
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image ids = scene.renderIds(renderer);
+  const auto orangeShare = [&](const scene::Image& shaded, JointIndex joint) {
     int pixels = 0, orange = 0;
     for (int y = 0; y < ids.height; ++y) {
       for (int x = 0; x < ids.width; ++x) {
@@ -109,9 +108,9 @@ TEST_CASE("render: only the selected joint's box takes the selection colour") {
     REQUIRE(pixels > 20);
     return double(orange) / pixels;
   };
-  const render::Image plain = scene.render(renderer);
+  const scene::Image plain = scene.render(renderer);
   scene.options.selected = *elbow;
-  const render::Image selected = scene.render(renderer);
+  const scene::Image selected = scene.render(renderer);
   CHECK(orangeShare(plain, *elbow) < 0.05);
   CHECK(orangeShare(selected, *elbow) > 0.8);  // edge pixels blend with the neighbours
   CHECK(orangeShare(selected, *forearm) < 0.05);
@@ -122,11 +121,11 @@ TEST_CASE("render: moving a box makes the T-pose golden comparison fail") {
   test::Scene scene = humanTPoseFront();
   test::setParam(scene.skeleton, scene.pose, "elbow_l", "angle", 90.0f * kDegree);
   scene.update();
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image moved = scene.render(renderer);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image moved = scene.render(renderer);
 
   std::string error;
-  const auto golden = render::readPng(test::goldenPath("human-tpose-front"), &error);
+  const auto golden = scene::readPng(test::goldenPath("human-tpose-front"), &error);
   REQUIRE_MESSAGE(golden.has_value(), error << " (run scripts/update-goldens to create it)");
   const test::ImageComparison comparison = test::compareImages(moved, *golden);
   INFO(comparison.summary());
@@ -143,7 +142,7 @@ TEST_CASE("render: moving a box makes the T-pose golden comparison fail") {
   const auto diffPath = test::outputPath("human-tpose-front.elbow-l-bent.diff.png");
   CHECK(check.message.find(actualPath.string()) != std::string::npos);
   CHECK(check.message.find(diffPath.string()) != std::string::npos);
-  const auto diff = render::readPng(diffPath);
+  const auto diff = scene::readPng(diffPath);
   REQUIRE(diff.has_value());
   // Red marks exactly the differing pixels: count them back.
   int red = 0;
@@ -160,16 +159,16 @@ TEST_CASE("render: the shaded frame is byte-identical across two runs") {
   Skeleton human = test::loadRig("human");
   Pose pose = test::loadPose(human, "walk-contact");
   test::Scene scene(std::move(human), std::move(pose), CameraPreset::ThreeQuarter);
-  render::Image first, second, third;
+  scene::Image first, second, third;
   {
-    platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+    offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
     first = scene.render(renderer);
     second = scene.render(renderer);
   }
   CHECK(first == second);
   // A fresh renderer (a new context, shaders and buffers) draws the same bytes as well.
   {
-    platform::OffscreenRenderer fresh(test::kImageSize, test::kImageSize);
+    offscreen::OffscreenRenderer fresh(test::kImageSize, test::kImageSize);
     third = scene.render(fresh);
   }
   CHECK(first == third);
@@ -184,7 +183,7 @@ TEST_CASE("render: an empty pose file renders identically to the default pose") 
 
   const test::Scene fromFile(human, empty.value(), CameraPreset::ThreeQuarter);
   const test::Scene fromDefaults(human, defaults, CameraPreset::ThreeQuarter);
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
   CHECK(fromFile.render(renderer) == fromDefaults.render(renderer));
   CHECK(fromFile.renderIds(renderer) == fromDefaults.renderIds(renderer));
 }
@@ -192,11 +191,11 @@ TEST_CASE("render: an empty pose file renders identically to the default pose") 
 TEST_CASE("image compare: the per-pixel, fraction and mean limits each decide as documented") {
   // No GL here: the arithmetic every golden case above relies on.
   const auto filled = [](int width, int height, std::uint8_t value) {
-    return render::Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, value)};
+    return scene::Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, value)};
   };
-  const render::Image base = filled(100, 100, 100);
+  const scene::Image base = filled(100, 100, 100);
 
-  render::Image edge = base;  // 8/255 off everywhere: no pixel differs, but the mean (8) is too high
+  scene::Image edge = base;  // 8/255 off everywhere: no pixel differs, but the mean (8) is too high
   for (auto& byte : edge.rgba) byte = 108;
   test::ImageComparison c = test::compareImages(edge, base);
   CHECK(c.differingPixels == 0);
@@ -204,11 +203,11 @@ TEST_CASE("image compare: the per-pixel, fraction and mean limits each decide as
   CHECK(c.meanDifference == doctest::Approx(8.0));
   CHECK_FALSE(c.withinTolerance);
 
-  render::Image slight = base;  // 2/255 off everywhere: within both limits
+  scene::Image slight = base;  // 2/255 off everywhere: within both limits
   for (auto& byte : slight.rgba) byte = 102;
   CHECK(test::compareImages(slight, base).withinTolerance);
 
-  render::Image few = base;  // 50 pixels (0.5%) with one channel 9 off: exactly at the limit
+  scene::Image few = base;  // 50 pixels (0.5%) with one channel 9 off: exactly at the limit
   for (int i = 0; i < 50; ++i) few.rgba[std::size_t(i) * 4 + 1] = 109;
   c = test::compareImages(few, base);
   CHECK(c.differingPixels == 50);
@@ -218,7 +217,7 @@ TEST_CASE("image compare: the per-pixel, fraction and mean limits each decide as
   CHECK(c.differingPixels == 51);
   CHECK_FALSE(c.withinTolerance);
 
-  const render::Image diff = test::diffImage(few, base, 8);
+  const scene::Image diff = test::diffImage(few, base, 8);
   CHECK(diff.pixel(0, 0)[0] == 255);
   CHECK(diff.pixel(0, 0)[1] == 0);
   CHECK(diff.pixel(99, 99)[0] == diff.pixel(99, 99)[1]);  // a dimmed grey where nothing differs

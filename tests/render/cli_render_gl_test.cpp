@@ -12,8 +12,8 @@
 #include "support/cli_run.hpp"
 
 #include "cli/cli.hpp"
-#include "platform/offscreen_renderer.hpp"
-#include "render/image.hpp"
+#include "offscreen/offscreen_renderer.hpp"
+#include "scene/image.hpp"
 #include "support/image_compare.hpp"
 #include "support/render_scene.hpp"
 
@@ -55,7 +55,7 @@ TEST_CASE("cli render: writes a PNG of the requested --size that readPng reads b
     REQUIRE(r.code == cli::kExitOk);
     CHECK(r.err.empty());
     std::string error;
-    const auto image = render::readPng(out, &error);
+    const auto image = scene::readPng(out, &error);
     REQUIRE_MESSAGE(image.has_value(), error);
     CHECK(image->width == row.width);
     CHECK(image->height == row.height);
@@ -82,14 +82,14 @@ TEST_CASE("cli render: the PNG holds the same pixels as the in-process renderer"
   const Run r = run({"render", kHumanRig, "--camera", "front", "--size", size, "--out", out});
   INFO(r.err);
   REQUIRE(r.code == cli::kExitOk);
-  const auto written = render::readPng(out);
+  const auto written = scene::readPng(out);
   REQUIRE(written.has_value());
 
   Skeleton human = test::loadRig("human");
   Pose pose = defaultPose(human);
-  const test::Scene scene(std::move(human), std::move(pose), render::CameraPreset::Front);
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image direct = scene.render(renderer);
+  const test::Scene scene(std::move(human), std::move(pose), scene::CameraPreset::Front);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image direct = scene.render(renderer);
   CHECK(*written == direct);
 }
 

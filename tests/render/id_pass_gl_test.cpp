@@ -10,18 +10,18 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-#include "platform/offscreen_renderer.hpp"
+#include "offscreen/offscreen_renderer.hpp"
 #include "render/box_renderer.hpp"
 #include "support/render_scene.hpp"
 
 using namespace posekit;
-using render::CameraPreset;
+using scene::CameraPreset;
 
 namespace {
 
 constexpr float kDegree = 3.14159265358979323846f / 180.0f;
 
-unsigned idAt(const render::Image& ids, int x, int y) {
+unsigned idAt(const scene::Image& ids, int x, int y) {
   const std::uint8_t* p = ids.pixel(x, y);
   return render::decodePickId(p[0], p[1], p[2]);
 }
@@ -31,7 +31,7 @@ struct Centroid {
   glm::vec2 position{0.0f};  // pixels, y down from the top row
 };
 
-Centroid centroidOf(const render::Image& ids, JointIndex joint) {
+Centroid centroidOf(const scene::Image& ids, JointIndex joint) {
   Centroid result;
   glm::dvec2 sum(0.0);
   for (int y = 0; y < ids.height; ++y) {
@@ -48,7 +48,7 @@ Centroid centroidOf(const render::Image& ids, JointIndex joint) {
 
 // Where a world point lands in a width x height image, y down from the top row, as the renderer
 // maps it: clipFromWorld, the perspective divide, then the viewport.
-glm::vec2 project(const render::OrbitCamera& camera, const glm::vec3& world, int width, int height) {
+glm::vec2 project(const scene::OrbitCamera& camera, const glm::vec3& world, int width, int height) {
   const glm::vec4 clip = camera.clipFromWorld(float(width) / float(height)) * glm::vec4(world, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
   return {(0.5f * ndc.x + 0.5f) * width, (0.5f - 0.5f * ndc.y) * height};
@@ -68,9 +68,9 @@ TEST_CASE("id pass: raising the left upper arm moves its pixels up on screen") {
   const auto elbow = scene.skeleton.findJoint("elbow_l");
   REQUIRE(arm.has_value());
   REQUIRE(elbow.has_value());
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
 
-  const render::Image before = scene.renderIds(renderer);
+  const scene::Image before = scene.renderIds(renderer);
   const float elbowHeightBefore = scene.fk.world[*elbow][3].y;
   // In T-pose the arm lies along +x; rz turns +x towards +y, so +rz lifts it (the rig allows
   // -95..100 degrees, and the A-pose lowers the arm with rz -45).
@@ -78,7 +78,7 @@ TEST_CASE("id pass: raising the left upper arm moves its pixels up on screen") {
   scene.update();
   const float elbowHeightAfter = scene.fk.world[*elbow][3].y;
   REQUIRE_MESSAGE(elbowHeightAfter > elbowHeightBefore + 0.2f, "FK: the elbow should rise when the arm is raised");
-  const render::Image after = scene.renderIds(renderer);
+  const scene::Image after = scene.renderIds(renderer);
 
   const Centroid down = centroidOf(before, *arm);
   const Centroid up = centroidOf(after, *arm);
@@ -94,8 +94,8 @@ TEST_CASE("id pass: raising the left upper arm moves its pixels up on screen") {
 
 TEST_CASE("id pass: each box centre in the front T-pose picks its own joint") {
   test::Scene scene = humanTPoseFront();
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image ids = scene.renderIds(renderer);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image ids = scene.renderIds(renderer);
 
   // Boxes that another box legitimately covers from the front, so the pixel over their centre
   // belongs to the box in front:
@@ -143,8 +143,8 @@ TEST_CASE("id pass: each box centre in the front T-pose picks its own joint") {
 
 TEST_CASE("id pass: every pixel is the background or a joint with a box") {
   test::Scene scene = humanTPoseFront();
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image ids = scene.renderIds(renderer);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image ids = scene.renderIds(renderer);
   std::set<unsigned> seen;
   for (int y = 0; y < ids.height; ++y) {
     for (int x = 0; x < ids.width; ++x) seen.insert(idAt(ids, x, y));
@@ -166,8 +166,8 @@ TEST_CASE("id pass: output is byte-identical across two runs") {
   Skeleton human = test::loadRig("human");
   Pose pose = test::loadPose(human, "reaching");
   test::Scene scene(std::move(human), std::move(pose), CameraPreset::ThreeQuarter);
-  platform::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
-  const render::Image first = scene.renderIds(renderer);
-  const render::Image second = scene.renderIds(renderer);
+  offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
+  const scene::Image first = scene.renderIds(renderer);
+  const scene::Image second = scene.renderIds(renderer);
   CHECK(first == second);
 }

@@ -15,7 +15,7 @@
 
 namespace test {
 
-using posekit::render::Image;
+using posekit::scene::Image;
 
 std::string ImageComparison::summary() const {
   std::ostringstream text;
@@ -102,7 +102,7 @@ std::string writeOutput(const std::string& fileName, const Image& image) {
   const std::filesystem::path path = outputPath(fileName);
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
-  if (const auto error = posekit::render::writePng(path, image)) return "(could not write: " + *error + ")";
+  if (const auto error = posekit::scene::writePng(path, image)) return "(could not write: " + *error + ")";
   return path.string();
 }
 
@@ -118,7 +118,7 @@ GoldenCheck checkGolden(const std::string& caseName, const Image& actual, Golden
   if (mode == GoldenMode::FromEnvironment && updatingGoldens()) {
     std::error_code ec;
     std::filesystem::create_directories(golden.parent_path(), ec);
-    if (const auto error = posekit::render::writePng(golden, actual)) {
+    if (const auto error = posekit::scene::writePng(golden, actual)) {
       check.message = "could not update the golden: " + *error;
       return check;
     }
@@ -135,7 +135,7 @@ GoldenCheck checkGolden(const std::string& caseName, const Image& actual, Golden
     return check;
   }
   std::string readError;
-  const auto expected = posekit::render::readPng(golden, &readError);
+  const auto expected = posekit::scene::readPng(golden, &readError);
   if (!expected) {
     check.message = "cannot read the golden: " + readError + suffix;
     return check;

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "render/image.hpp"
+#include "scene/image.hpp"
 
 namespace test {
 
@@ -41,12 +41,12 @@ struct ImageComparison {
 };
 
 // Compares `actual` with `expected` channel by channel. Images of different sizes never match.
-ImageComparison compareImages(const posekit::render::Image& actual, const posekit::render::Image& expected,
+ImageComparison compareImages(const posekit::scene::Image& actual, const posekit::scene::Image& expected,
                               const ImageTolerance& tolerance = {});
 
 // `expected` dimmed to a third of its grey level, with every pixel that differs by more than
 // `channelTolerance` in pure red. Needs images of the same size.
-posekit::render::Image diffImage(const posekit::render::Image& actual, const posekit::render::Image& expected,
+posekit::scene::Image diffImage(const posekit::scene::Image& actual, const posekit::scene::Image& expected,
                                  int channelTolerance);
 
 // Where goldens live and where failures go: POSEKIT_GOLDEN_DIR and POSEKIT_TEST_OUTPUT_DIR.
@@ -68,7 +68,7 @@ struct GoldenCheck {
 // <outputName>.actual.png and <outputName>.diff.png (outputName defaults to caseName) into
 // POSEKIT_TEST_OUTPUT_DIR. When updating goldens (and mode is FromEnvironment) writes the golden
 // instead and passes. `context` (e.g. the GL renderer string) is appended to failure messages.
-GoldenCheck checkGolden(const std::string& caseName, const posekit::render::Image& actual,
+GoldenCheck checkGolden(const std::string& caseName, const posekit::scene::Image& actual,
                         GoldenMode mode = GoldenMode::FromEnvironment, const std::string& outputName = {},
                         const std::string& context = {}, const ImageTolerance& tolerance = {});
 

@@ -7,15 +7,15 @@
 #include <doctest/doctest.h>
 #include <glad/gl.h>
 
-#include "platform/offscreen_renderer.hpp"
+#include "offscreen/offscreen_renderer.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/pose/pose.hpp"
-#include "render/camera.hpp"
-#include "render/image.hpp"
-#include "render/scene_style.hpp"
+#include "scene/camera.hpp"
+#include "scene/image.hpp"
+#include "scene/scene_style.hpp"
 
 #ifndef POSEKIT_SOURCE_DIR
 #error "POSEKIT_SOURCE_DIR must name the source tree"
@@ -51,9 +51,9 @@ inline void setParam(const posekit::Skeleton& skeleton, posekit::Pose& pose, con
 }
 
 // The camera `posekit render --camera PRESET` would use for this posed figure.
-inline posekit::render::OrbitCamera framedCamera(posekit::render::CameraPreset preset, const posekit::Skeleton& skeleton,
+inline posekit::scene::OrbitCamera framedCamera(posekit::scene::CameraPreset preset, const posekit::Skeleton& skeleton,
                                                  const posekit::FkBuffers& fk, float aspect = 1.0f) {
-  posekit::render::OrbitCamera camera;
+  posekit::scene::OrbitCamera camera;
   camera.applyPreset(preset);
   camera.frame(posekit::proxyBounds(skeleton, fk.world), aspect);
   return camera;
@@ -64,10 +64,10 @@ struct Scene {
   posekit::Skeleton skeleton;
   posekit::Pose pose;
   posekit::FkBuffers fk;
-  posekit::render::OrbitCamera camera;
-  posekit::render::SceneOptions options;
+  posekit::scene::OrbitCamera camera;
+  posekit::scene::SceneOptions options;
 
-  Scene(posekit::Skeleton s, posekit::Pose p, posekit::render::CameraPreset preset)
+  Scene(posekit::Skeleton s, posekit::Pose p, posekit::scene::CameraPreset preset)
       : skeleton(std::move(s)), pose(std::move(p)), fk(skeleton) {
     posekit::computeForwardKinematics(skeleton, pose, fk);
     camera = framedCamera(preset, skeleton, fk);
@@ -76,13 +76,13 @@ struct Scene {
   // Re-runs FK after `pose` changed, keeping the camera where it is.
   void update() { posekit::computeForwardKinematics(skeleton, pose, fk); }
 
-  posekit::render::Image render(posekit::platform::OffscreenRenderer& renderer) const {
-    posekit::render::Image image;
+  posekit::scene::Image render(posekit::offscreen::OffscreenRenderer& renderer) const {
+    posekit::scene::Image image;
     renderer.render(skeleton, fk.world, camera, options, image);
     return image;
   }
-  posekit::render::Image renderIds(posekit::platform::OffscreenRenderer& renderer) const {
-    posekit::render::Image image;
+  posekit::scene::Image renderIds(posekit::offscreen::OffscreenRenderer& renderer) const {
+    posekit::scene::Image image;
     renderer.renderIds(skeleton, fk.world, camera, image);
     return image;
   }

@@ -13,6 +13,7 @@ namespace posekit::io {
 namespace {
 
 using detail::Cursor;
+using detail::listNames;
 using detail::FieldError;
 using detail::Json;
 using detail::OrderedJson;
@@ -21,13 +22,6 @@ std::string formatFileValue(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-template <typename T, std::size_t N>
-std::string listNames(const std::array<T, N>& values) {
-  std::string out;
-  for (const T& v : values) out += (out.empty() ? "" : ", ") + std::string(toString(v));
-  return out;
 }
 
 Handle readHandle(const Cursor& c, ParamKind kind) {

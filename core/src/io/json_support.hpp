@@ -2,6 +2,7 @@
 // Private helpers shared by the JSON readers and writers: a cursor that knows its field path and
 // fails with it, a locator that finds a field's line and column in the text, and a compact printer.
 
+#include <array>
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
@@ -16,6 +17,14 @@
 #include "posekit/io/load_error.hpp"
 
 namespace posekit::io::detail {
+
+// "a, b, c": the names of every value in a kAll... table, for "expected one of ..." messages.
+template <typename T, std::size_t N>
+std::string listNames(const std::array<T, N>& values) {
+  std::string out;
+  for (const T& v : values) out += (out.empty() ? "" : ", ") + std::string(toString(v));
+  return out;
+}
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;  // for writing: keys stay in the order written

@@ -12,6 +12,7 @@ namespace posekit::io {
 namespace {
 
 using detail::Cursor;
+using detail::listNames;
 using detail::FieldError;
 using detail::Json;
 using detail::OrderedJson;
@@ -34,13 +35,6 @@ glm::vec3 toLengths(const Cursor& c, const Units& u) {
 glm::vec3 toAngles(const Cursor& c, const Units& u) {
   c.vec3();
   return {toAngle(c.at(0), u), toAngle(c.at(1), u), toAngle(c.at(2), u)};
-}
-
-template <typename T, std::size_t N>
-std::string listNames(const std::array<T, N>& values) {
-  std::string out;
-  for (const T& v : values) out += (out.empty() ? "" : ", ") + std::string(toString(v));
-  return out;
 }
 
 EulerOrder readOrder(const Cursor& c) {

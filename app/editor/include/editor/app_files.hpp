@@ -1,0 +1,55 @@
+#pragma once
+// Where the app keeps its own files, and what is in them: settings (window size, theme, recent
+// files) in an ini file under the user's config directory, and a recovery file with the unsaved
+// pose, written while editing and removed on a clean exit.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor/editor.hpp"
+#include "posekit/io/bvh.hpp"
+
+namespace posekit::editor {
+
+// $POSEKIT_CONFIG_DIR, else $XDG_CONFIG_HOME/posekit, else ~/.config/posekit.
+std::filesystem::path configDirectory();
+
+// Puts `path` (made absolute) first in a recent-files list, newest first, at most
+// Settings::kMaxRecent long.
+void addRecentFile(std::vector<std::string>& files, const std::filesystem::path& path);
+
+struct Settings {
+  int windowWidth = 1600;
+  int windowHeight = 900;
+  bool lightTheme = false;
+  bool grid = true;
+  bool bones = false;
+  bool localAxes = true;
+  std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
+
+  static constexpr std::size_t kMaxRecent = 10;
+  void addRecent(const std::filesystem::path& path) { addRecentFile(recentFiles, path); }
+};
+
+// Reads settings.ini; missing or unreadable entries keep their defaults.
+Settings loadSettings(const std::filesystem::path& file);
+std::optional<std::string> saveSettings(const std::filesystem::path& file, const Settings& settings);
+
+// What a recovery file holds: enough to reopen the rig and restore the pose and the animation.
+struct Recovery {
+  std::filesystem::path rigPath;
+  std::optional<io::BvhReadOptions> bvh;  // how the rig was imported, when it is a BVH clip
+  std::filesystem::path posePath;  // may be empty
+  std::string poseJson;            // a posekit-pose document
+  std::filesystem::path animPath;  // may be empty
+  std::string animJson;            // a posekit-anim document; empty when the animation was saved
+};
+
+// `bvh`: the options the rig was imported with, when the rig path is a BVH clip.
+std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
+                                         const io::BvhReadOptions* bvh = nullptr);
+std::optional<Recovery> readRecovery(const std::filesystem::path& file);
+
+}  // namespace posekit::editor

@@ -1,0 +1,152 @@
+#pragma once
+// The session: what the posing window works on, with no UI in it. It owns the editor (document,
+// selection, undo history), the world transforms of the current pose, the files the document came
+// from and goes to, the "unsaved changes" flow before quit or open, the playback clock and the
+// recovery file. The ImGui panels and the script runner call these commands and read this state,
+// so every flow a user can start is testable here without a window.
+//
+// Commands that can fail report it in status() and return false, leaving the document as it was.
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "editor/app_files.hpp"
+#include "editor/editor.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/interchange.hpp"
+
+namespace posekit::editor {
+
+using Clock = std::chrono::steady_clock;
+
+// The document for a figure opened from `path`: at rest, or at an imported animation's first
+// frame. The animation counts as saved: its file still holds it.
+Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path);
+
+// A file action that waits for the user to answer "unsaved changes: save / discard / cancel".
+enum class PendingAction { None, Quit, OpenRig, OpenPose, OpenAnimation };
+
+// Where a "save, then go on" stands: every file is written and the action ran (Done), a save
+// failed or was cancelled (Stopped: the action did not run), or the pose or animation has no file
+// name yet and the UI must ask for one (NeedPosePath, NeedAnimationPath), then call saveAs().
+enum class SaveStep { Done, Stopped, NeedPosePath, NeedAnimationPath };
+
+struct Status {
+  std::string message;
+  bool error = false;
+};
+
+class Session {
+ public:
+  // `recoveryPath` empty: no recovery file (scripts, tests that do not want one).
+  Session(Document document, std::filesystem::path recoveryPath = {});
+
+  Editor& editor() { return editor_; }
+  const Editor& editor() const { return editor_; }
+  const Skeleton& skeleton() const { return editor_.skeleton(); }
+  const Document& document() const { return editor_.document(); }
+  // World transforms of the current pose, as of the last refresh().
+  const FkBuffers& fk() const { return fk_; }
+  // Runs FK when the pose changed since the last call; true when it did.
+  bool refresh();
+
+  // --- files; each reports in status() ---
+  // A posekit rig, or a file to import with importOptions() (BVH: the rig and its motion; URDF:
+  // a robot). Replaces the whole document.
+  bool openRig(const std::filesystem::path& path);
+  bool openPose(const std::filesystem::path& path);       // one undo step
+  bool savePose(const std::filesystem::path& path);       // atomic; marks saved
+  bool openAnimation(const std::filesystem::path& path);  // one undo step
+  bool saveAnimation(const std::filesystem::path& path);
+  bool saveRig(const std::filesystem::path& path);  // as a posekit rig file (an imported one, say)
+  // The animation (when it has keys; else the pose) in the format the extension names
+  // (io::exportFigure). PNG is the window's business.
+  bool exportFile(const std::filesystem::path& path);
+  // What File > Import applies to BVH files next; and what the open rig was imported with.
+  io::ImportOptions& importOptions() { return importOptions_; }
+  const io::ImportOptions& rigImportOptions() const { return rigImportOptions_; }
+  // True once after a rig opened (the view frames the new figure).
+  bool consumeRigOpened();
+  const std::vector<std::string>& recentFiles() const { return recentFiles_; }
+  void setRecentFiles(std::vector<std::string> files) { recentFiles_ = std::move(files); }
+
+  // --- edits by name, as the script and the command line say them ---
+  bool selectJoint(std::string_view name);  // false (and a message) when there is no such joint
+  // Sets JOINT.DOF (split at the last dot) to `value` in degrees or metres, as one undo step.
+  bool setDof(std::string_view jointDotDof, double value);
+
+  // --- unsaved changes before quit or open ---
+  bool unsaved() const { return editor_.dirty() || editor_.animationDirty(); }
+  // Quits now, or asks first (pending() becomes Quit) when something is unsaved.
+  void requestQuit();
+  void quitNow() { quit_ = true; }
+  bool quitting() const { return quit_; }
+  // Opens `path` now, or asks first when what it replaces has unsaved changes: a rig replaces the
+  // pose and the animation, a pose the pose, an animation the animation.
+  void requestOpen(PendingAction action, const std::filesystem::path& path);
+  // A recent file may be a rig, a pose or an animation: its format field says which.
+  void requestOpenRecent(const std::filesystem::path& path);
+  PendingAction pending() const { return pending_; }
+  const std::filesystem::path& pendingPath() const { return pendingPath_; }
+  void discardAndContinue();  // runs the pending action, dropping the unsaved changes
+  void cancelPending();
+  // Saves the pose, then the animation, where they have unsaved changes and a file name; then
+  // runs the pending action. Asks for a name through the returned step where one is missing.
+  SaveStep saveThenContinue();
+  // The name the UI asked for (after NeedPosePath / NeedAnimationPath); goes on saving.
+  SaveStep saveAs(const std::filesystem::path& path);
+
+  // --- playback: whole frames at the animation's rate, taken from the clock, so a slow frame
+  // skips frames instead of slowing down; with loop on it wraps to the start ---
+  bool playing() const { return playing_; }
+  bool loop() const { return loop_; }
+  void setLoop(bool loop) { loop_ = loop; }
+  void play(Clock::time_point now);  // from the playhead (from the start when at the end)
+  void stop();                       // rests on a whole frame
+  void togglePlay(Clock::time_point now) { playing_ ? stop() : play(now); }
+  // Moves the playhead to where the clock says; true while playing.
+  bool advancePlayback(Clock::time_point now);
+  void goToFrame(double frame);  // stops playback, then moves the playhead
+
+  // --- crash recovery ---
+  // Writes the recovery file when there are edits it lacks and `interval` has passed since the
+  // last write (or since the session began).
+  void maybeWriteRecovery(Clock::time_point now, std::chrono::duration<double> interval);
+  void removeRecovery();  // after a save or a clean exit
+  // Restores rig, pose and animation from a recovery file together, or changes nothing and says
+  // why in status().
+  bool restoreRecovery(const Recovery& recovery);
+
+  const Status& status() const { return status_; }
+  void setStatus(std::string message, bool error = false) { status_ = {std::move(message), error}; }
+
+ private:
+  void runPending();
+  void noteOpened(const std::filesystem::path& path);
+
+  Editor editor_;
+  FkBuffers fk_;
+  std::filesystem::path recoveryPath_;
+  Clock::time_point lastRecoveryWrite_ = Clock::now();
+  bool recoveryStale_ = false;  // edits since the recovery file was last written
+  io::ImportOptions importOptions_;
+  io::ImportOptions rigImportOptions_;
+  std::vector<std::string> recentFiles_;
+  bool rigOpened_ = true;
+  PendingAction pending_ = PendingAction::None;
+  std::filesystem::path pendingPath_;
+  PendingAction saving_ = PendingAction::None;  // the action a save-then-continue will run
+  std::filesystem::path savingPath_;
+  bool quit_ = false;
+  bool playing_ = false;
+  bool loop_ = true;
+  Clock::time_point playStartTime_;
+  double playStartFrame_ = 0.0;
+  Status status_;
+};
+
+}  // namespace posekit::editor

@@ -1,0 +1,349 @@
+#include "editor/session.hpp"
+
+#include <cmath>
+
+#include "posekit/io/anim_json.hpp"
+#include "posekit/io/file.hpp"
+#include "posekit/io/file_format.hpp"
+#include "posekit/io/pose_json.hpp"
+#include "posekit/io/rig_json.hpp"
+
+namespace posekit::editor {
+namespace {
+
+// "warning: FIRST (and N more)" for a file's warnings.
+std::string warningSummary(const std::vector<std::string>& warnings) {
+  return "warning: " + warnings.front() +
+         (warnings.size() > 1 ? " (and " + std::to_string(warnings.size() - 1) + " more)" : "");
+}
+
+}  // namespace
+
+Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path) {
+  auto skeleton = std::make_shared<const Skeleton>(std::move(figure.skeleton));
+  Pose pose = defaultPose(*skeleton);
+  if (figure.animation) {
+    sampleAnimation(*skeleton, *figure.animation, figure.animation->start(), pose.params);
+    clampToLimits(*skeleton, pose);
+  }
+  return Document{skeleton, path, std::move(pose), {}, std::move(figure.animation), {}};
+}
+
+Session::Session(Document document, std::filesystem::path recoveryPath)
+    : editor_(std::move(document)), fk_(editor_.skeleton()), recoveryPath_(std::move(recoveryPath)) {
+  refresh();
+}
+
+bool Session::refresh() {
+  if (!editor_.consumeChanged()) return false;
+  computeForwardKinematics(editor_.skeleton(), editor_.pose(), fk_);
+  recoveryStale_ = unsaved();
+  return true;
+}
+
+void Session::noteOpened(const std::filesystem::path& path) { addRecentFile(recentFiles_, path); }
+
+bool Session::consumeRigOpened() {
+  const bool opened = rigOpened_;
+  rigOpened_ = false;
+  return opened;
+}
+
+bool Session::openRig(const std::filesystem::path& path) {
+  auto figure = io::openFigureFile(path, importOptions_);
+  if (!figure) {
+    setStatus(figure.error().toString(), true);
+    return false;
+  }
+  const std::vector<std::string> warnings = figure.warnings();
+  stop();
+  rigImportOptions_ = importOptions_;
+  editor_.replaceDocument(makeDocument(std::move(figure).value(), path));
+  fk_ = FkBuffers(editor_.skeleton());
+  noteOpened(path);
+  rigOpened_ = true;
+  if (!warnings.empty()) {
+    setStatus(warningSummary(warnings), true);
+  } else {
+    setStatus((io::importFormatOf(path) ? "Imported " : "Opened ") + path.string() + ": " +
+              std::to_string(editor_.skeleton().jointCount()) + " joints");
+  }
+  refresh();
+  return true;
+}
+
+bool Session::openPose(const std::filesystem::path& path) {
+  auto pose = io::loadPoseFile(path, editor_.skeleton());
+  if (!pose) {
+    setStatus(pose.error().toString(), true);
+    return false;
+  }
+  editor_.applyPose(pose.value(), "Open " + path.filename().string());
+  editor_.markSaved(path);
+  noteOpened(path);
+  if (pose.warnings().empty()) setStatus("Opened " + path.string());
+  else setStatus("warning: " + pose.warnings().front(), true);
+  return true;
+}
+
+bool Session::savePose(const std::filesystem::path& path) {
+  if (const auto error = io::savePoseFile(path, editor_.skeleton(), editor_.pose())) {
+    setStatus(*error, true);
+    return false;
+  }
+  editor_.markSaved(path);
+  noteOpened(path);
+  if (!editor_.animationDirty()) removeRecovery();  // nothing left that only the recovery file holds
+  setStatus("Saved " + path.string());
+  return true;
+}
+
+bool Session::openAnimation(const std::filesystem::path& path) {
+  auto animation = io::loadAnimationFile(path, editor_.skeleton());
+  if (!animation) {
+    setStatus(animation.error().toString(), true);
+    return false;
+  }
+  const std::vector<std::string> warnings = animation.warnings();
+  stop();
+  editor_.replaceAnimation(std::move(animation).value(), path, "Open " + path.filename().string());
+  editor_.setFrame(editor_.animation().start());
+  noteOpened(path);
+  if (warnings.empty()) setStatus("Opened " + path.string());
+  else setStatus("warning: " + warnings.front(), true);
+  return true;
+}
+
+bool Session::saveAnimation(const std::filesystem::path& path) {
+  if (const auto error = io::saveAnimationFile(path, editor_.skeleton(), editor_.animation())) {
+    setStatus(*error, true);
+    return false;
+  }
+  editor_.markAnimationSaved(path);
+  noteOpened(path);
+  if (!editor_.dirty()) removeRecovery();
+  setStatus("Saved " + path.string());
+  return true;
+}
+
+bool Session::saveRig(const std::filesystem::path& path) {
+  if (const auto error = io::saveRigFile(path, editor_.skeleton())) {
+    setStatus(*error, true);
+    return false;
+  }
+  setStatus("Saved the rig to " + path.string());
+  return true;
+}
+
+bool Session::exportFile(const std::filesystem::path& path) {
+  const bool animated = !editor_.animation().channels().empty();
+  if (const auto error = io::exportFigure(path, editor_.skeleton(), editor_.pose(), animated ? &editor_.animation() : nullptr)) {
+    setStatus(*error, true);
+    return false;
+  }
+  setStatus("Exported " + std::string(animated ? "the animation" : "the pose") + " to " + path.string());
+  return true;
+}
+
+bool Session::selectJoint(std::string_view name) {
+  const auto joint = editor_.skeleton().findJoint(name);
+  if (!joint) {
+    setStatus("no joint named \"" + std::string(name) + "\"", true);
+    return false;
+  }
+  editor_.select(*joint);
+  return true;
+}
+
+bool Session::setDof(std::string_view jointDotDof, double value) {
+  const std::size_t dot = jointDotDof.rfind('.');
+  const Skeleton& skeleton = editor_.skeleton();
+  const auto joint = dot == std::string_view::npos ? std::nullopt : skeleton.findJoint(jointDotDof.substr(0, dot));
+  if (!joint) {
+    setStatus("no joint for \"" + std::string(jointDotDof) + "\" (expected JOINT.DOF)", true);
+    return false;
+  }
+  const auto param = skeleton.findParam(*joint, jointDotDof.substr(dot + 1));
+  if (!param) {
+    setStatus("joint \"" + skeleton.joint(*joint).name + "\" has no DOF \"" + std::string(jointDotDof.substr(dot + 1)) + "\"",
+              true);
+    return false;
+  }
+  const JointDesc& desc = skeleton.joint(*joint);
+  editor_.setParam(*param, io::paramFromFileUnits(desc.paramKind(*param - desc.firstParam), value));
+  return true;
+}
+
+void Session::requestQuit() {
+  if (unsaved()) pending_ = PendingAction::Quit;
+  else quit_ = true;
+}
+
+void Session::requestOpen(PendingAction action, const std::filesystem::path& path) {
+  const bool losesWork = action == PendingAction::OpenRig    ? unsaved()
+                         : action == PendingAction::OpenPose ? editor_.dirty()
+                                                             : editor_.animationDirty();
+  pending_ = action;
+  pendingPath_ = path;
+  if (!losesWork) runPending();
+}
+
+void Session::requestOpenRecent(const std::filesystem::path& path) {
+  const auto text = io::readTextFile(path);
+  if (!text) {
+    setStatus(text.error().toString(), true);
+    return;
+  }
+  const std::string format = io::sniffFormat(text.value()).format;
+  requestOpen(format == "posekit-pose"   ? PendingAction::OpenPose
+              : format == "posekit-anim" ? PendingAction::OpenAnimation
+                                         : PendingAction::OpenRig,
+              path);
+}
+
+void Session::runPending() {
+  const PendingAction action = pending_;
+  pending_ = PendingAction::None;
+  switch (action) {
+    case PendingAction::None: break;
+    case PendingAction::Quit: quit_ = true; break;
+    case PendingAction::OpenRig: openRig(pendingPath_); break;
+    case PendingAction::OpenPose: openPose(pendingPath_); break;
+    case PendingAction::OpenAnimation: openAnimation(pendingPath_); break;
+  }
+}
+
+void Session::discardAndContinue() { runPending(); }
+
+void Session::cancelPending() {
+  pending_ = PendingAction::None;
+  saving_ = PendingAction::None;
+}
+
+SaveStep Session::saveThenContinue() {
+  saving_ = pending_;
+  savingPath_ = pendingPath_;
+  pending_ = PendingAction::None;
+  const auto stopped = [this] {
+    saving_ = PendingAction::None;
+    return SaveStep::Stopped;
+  };
+  if (editor_.dirty()) {
+    if (document().posePath.empty()) return SaveStep::NeedPosePath;
+    if (!savePose(document().posePath)) return stopped();
+  }
+  if (editor_.animationDirty()) {
+    if (document().animPath.empty()) return SaveStep::NeedAnimationPath;
+    if (!saveAnimation(document().animPath)) return stopped();
+  }
+  pending_ = saving_;
+  pendingPath_ = savingPath_;
+  saving_ = PendingAction::None;
+  runPending();
+  return SaveStep::Done;
+}
+
+SaveStep Session::saveAs(const std::filesystem::path& path) {
+  const bool saved = editor_.dirty() ? savePose(path) : saveAnimation(path);
+  if (!saved) {
+    saving_ = PendingAction::None;
+    return SaveStep::Stopped;
+  }
+  // Go on with what is still unsaved, then the action.
+  pending_ = saving_;
+  pendingPath_ = savingPath_;
+  return saveThenContinue();
+}
+
+void Session::play(Clock::time_point now) {
+  const Animation& animation = editor_.animation();
+  if (editor_.frame() >= animation.end()) editor_.setFrame(animation.start());
+  playing_ = true;
+  playStartTime_ = now;
+  playStartFrame_ = editor_.frame();
+}
+
+void Session::stop() {
+  if (!playing_) return;
+  playing_ = false;
+  editor_.setFrame(std::round(editor_.frame()));
+}
+
+bool Session::advancePlayback(Clock::time_point now) {
+  if (!playing_) return false;
+  const Animation& animation = editor_.animation();
+  const double elapsed = std::chrono::duration<double>(now - playStartTime_).count();
+  double frame = playStartFrame_ + std::floor(elapsed * animation.fps());
+  const double length = animation.end() - animation.start();
+  if (frame > animation.end()) {
+    if (loop_ && length > 0) {
+      frame = animation.start() + std::fmod(frame - animation.start(), length + 1.0);
+    } else {
+      frame = animation.end();
+      playing_ = false;
+    }
+  }
+  if (frame != editor_.frame()) editor_.setFrame(frame);
+  return playing_;
+}
+
+void Session::goToFrame(double frame) {
+  stop();
+  editor_.setFrame(frame);
+}
+
+void Session::maybeWriteRecovery(Clock::time_point now, std::chrono::duration<double> interval) {
+  if (!recoveryStale_ || recoveryPath_.empty()) return;
+  if (now - lastRecoveryWrite_ < interval) return;
+  lastRecoveryWrite_ = now;
+  recoveryStale_ = false;
+  const bool bvhRig = io::importFormatOf(document().rigPath) == io::ImportFormat::Bvh;
+  if (const auto error = writeRecovery(recoveryPath_, editor_, bvhRig ? &rigImportOptions_.bvh : nullptr)) {
+    setStatus(*error, true);
+  }
+}
+
+void Session::removeRecovery() {
+  std::error_code ec;
+  if (!recoveryPath_.empty()) std::filesystem::remove(recoveryPath_, ec);
+  recoveryStale_ = false;
+}
+
+bool Session::restoreRecovery(const Recovery& recovery) {
+  // Read everything first; the document changes only when all of it read.
+  io::ImportOptions options = importOptions_;
+  if (recovery.bvh) options.bvh = *recovery.bvh;  // the clip is read as it was imported
+  const auto fail = [this](const std::string& why) {
+    setStatus("Could not restore the unsaved work: " + why, true);
+    return false;
+  };
+  auto figure = io::openFigureFile(recovery.rigPath, options);
+  if (!figure) return fail(figure.error().toString());
+  Document document = makeDocument(std::move(figure).value(), recovery.rigPath);
+  auto pose = io::readPose(recovery.poseJson, "recovered pose", *document.skeleton);
+  if (!pose) return fail(pose.error().toString());
+  std::optional<Animation> animation;
+  if (!recovery.animJson.empty()) {
+    auto read = io::readAnimation(recovery.animJson, "recovered animation", *document.skeleton);
+    if (!read) return fail(read.error().toString());
+    animation = std::move(read).value();
+  }
+
+  stop();
+  rigImportOptions_ = options;
+  editor_.replaceDocument(std::move(document));
+  fk_ = FkBuffers(editor_.skeleton());
+  rigOpened_ = true;
+  if (!recovery.posePath.empty()) editor_.markSaved(recovery.posePath);  // keeps the file name for Save
+  editor_.applyPose(pose.value(), "Recover pose");
+  if (animation) {
+    editor_.replaceAnimation(std::move(*animation), recovery.animPath, "Recover animation", false);
+    editor_.setFrame(editor_.animation().start());
+  }
+  setStatus(animation ? "Restored the unsaved pose and animation; save them to keep them"
+                      : "Restored the unsaved pose; save it to keep it");
+  refresh();
+  return true;
+}
+
+}  // namespace posekit::editor

@@ -1,0 +1,42 @@
+#pragma once
+// What the renderer draws besides the boxes, and in which colours.
+
+#include <optional>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit::scene {
+
+struct Palette {
+  glm::vec3 backgroundTop;
+  glm::vec3 backgroundBottom;
+  glm::vec4 gridMinor;
+  glm::vec4 gridMajor;
+  glm::vec4 axisX;
+  glm::vec4 axisZ;
+  glm::vec3 boxCenter;    // joints on neither side
+  glm::vec3 boxLeft;      // joints named _l, .L, Left...
+  glm::vec3 boxRight;
+  glm::vec3 selected;
+  glm::vec4 bones;
+
+  bool operator==(const Palette&) const = default;
+};
+
+Palette darkPalette();
+Palette lightPalette();
+
+struct SceneOptions {
+  bool grid = true;
+  bool bones = false;        // lines from each joint to its children
+  bool jointDots = false;
+  std::optional<JointIndex> selected;
+  std::optional<JointIndex> hovered;
+  std::optional<JointIndex> axesJoint;  // draw this joint's local axes (x red, y green, z blue)
+  Palette palette = darkPalette();
+};
+
+}  // namespace posekit::scene

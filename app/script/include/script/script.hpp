@@ -1,0 +1,67 @@
+#pragma once
+// Scripted mode: `posekit --script FILE` runs one command a frame in the real window, through the
+// same commands the UI issues. Lines:
+//   open RIG | open-pose POSE | save-pose POSE | select JOINT | select-none
+//   set JOINT.DOF VALUE (degrees or metres) | reset | reset-joint | undo | redo
+//   mirror left-to-right|right-to-left|flip | camera PRESET|YAW,PITCH,DIST | frame
+//   screenshot PNG | screenshot-viewport PNG | id-pass PNG | wait FRAMES | quit
+//   frame N (the playhead; "frame" alone frames the camera) | key | key-all | delete-key FRAME
+//   auto-key on|off | dope-sheet on|off | play | stop | open-anim ANIM | save-anim ANIM
+//   export FILE.{bvh,gltf,glb,json,csv,png} (File > Export) | save-rig RIG
+// "open" takes a BVH file too (File > Import).
+// Blank lines and lines starting with # are skipped. Relative paths are relative to the
+// working directory.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "editor/session.hpp"
+#include "editor/view.hpp"
+
+namespace posekit::script {
+
+struct Line {
+  int number = 0;
+  std::string command;
+  std::vector<std::string> args;
+};
+
+struct Script {
+  std::string path;
+  std::vector<Line> lines;
+};
+
+// The script, or "FILE:LINE: message" for the first line that is not a known command with the
+// right number of arguments.
+std::variant<Script, std::string> parseScript(std::string_view text, std::string_view displayName);
+
+// What only the window can do: read its framebuffer, render the view to a PNG. Each returns an
+// error message, or nullopt.
+struct Host {
+  using FileAction = std::function<std::optional<std::string>(const std::string& path)>;
+  FileAction screenshot;          // whole window
+  FileAction screenshotViewport;  // the 3D view
+  FileAction idPass;              // pick ids
+  FileAction exportPng;           // File > Export > PNG
+};
+
+class Runner {
+ public:
+  explicit Runner(Script script) : script_(std::move(script)) {}
+
+  bool done() const { return next_ >= script_.lines.size() && waitFrames_ == 0; }
+  // Runs the next line (or waits a frame). Returns "FILE:LINE: message" when the line failed.
+  std::optional<std::string> step(editor::Session& session, editor::View& view, const Host& host);
+  void waitFrames(int frames) { waitFrames_ = frames; }
+
+ private:
+  Script script_;
+  std::size_t next_ = 0;
+  int waitFrames_ = 0;
+};
+
+}  // namespace posekit::script

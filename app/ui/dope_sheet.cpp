@@ -1,0 +1,178 @@
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "panels.hpp"
+#include "theme.hpp"
+
+namespace posekit::ui {
+namespace {
+
+// A row of the dope sheet: the summary (no joint), a joint, or one DOF of a joint.
+struct Row {
+  std::optional<JointIndex> joint;
+  std::optional<int> param;
+};
+
+// The summary row, then each animated joint, opened into its animated DOFs when expanded.
+std::vector<Row> dopeSheetRows(const editor::Editor& editor, const std::vector<JointIndex>& expanded) {
+  const Skeleton& skeleton = editor.skeleton();
+  std::vector<Row> rows{{std::nullopt, std::nullopt}};
+  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+    if (editor.keyFrames(j).empty()) continue;
+    rows.push_back({j, std::nullopt});
+    if (std::find(expanded.begin(), expanded.end(), j) == expanded.end()) continue;
+    const JointDesc& desc = skeleton.joint(j);
+    for (int p = 0; p < desc.paramCount(); ++p) {
+      if (editor.animation().curve(desc.firstParam + p)) rows.push_back({j, desc.firstParam + p});
+    }
+  }
+  return rows;
+}
+
+// The frame axis of the key tracks: frame <-> screen x.
+struct Track {
+  float left = 0, width = 1;
+  double start = 0, end = 1;
+  float x(double frame) const { return left + static_cast<float>((frame - start) / (end - start)) * width; }
+  double frame(float screenX) const { return std::round(start + (screenX - left) / width * (end - start)); }
+};
+
+// The row's name at the left; a joint row gets a button that opens or closes its DOF rows.
+void drawRowName(Context& context, const Row& row) {
+  const editor::Editor& editor = context.session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+  if (row.joint && !row.param) {
+    auto& open = context.ui.dopeSheet.expanded;
+    const auto at = std::find(open.begin(), open.end(), *row.joint);
+    ImGui::PushID(*row.joint);
+    if (ImGui::SmallButton(at == open.end() ? "+" : "-")) {
+      if (at == open.end()) open.push_back(*row.joint);
+      else open.erase(at);
+    }
+    ImGui::PopID();
+    ImGui::SameLine();
+  }
+  const std::string name = row.param   ? "    " + std::string(skeleton.joint(*row.joint).paramName(*row.param - skeleton.joint(*row.joint).firstParam))
+                           : row.joint ? skeleton.joint(*row.joint).name
+                                       : "all keys";
+  const bool rowSelected = row.joint && !row.param && editor.selected() == row.joint;
+  ImGui::TextColored(rowSelected ? theme::kRowSelected : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s", name.c_str());
+}
+
+// The row's diamonds, one per key column; a click selects (and starts a drag), right-click opens
+// the key menu.
+void drawRowKeys(Context& context, const Row& row, const Track& track, float y, float rowHeight) {
+  editor::Editor& editor = context.session.editor();
+  DopeSheetState& dope = context.ui.dopeSheet;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddLine(ImVec2(track.left, y), ImVec2(track.left + track.width, y), theme::kGuideLine);
+  for (double frame : editor.keyFrames(row.joint, row.param)) {
+    if (frame < track.start || frame > track.end) continue;
+    const bool selected = dope.selection && dope.selection->joint == row.joint && dope.selection->param == row.param &&
+                          dope.selection->frame == frame;
+    const float x = selected && dope.dragging ? track.x(track.frame(io.MousePos.x)) : track.x(frame);
+    const float r = (row.param ? 0.22f : 0.3f) * rowHeight;
+    draw->AddQuadFilled(ImVec2(x, y - r), ImVec2(x + r, y), ImVec2(x, y + r), ImVec2(x - r, y),
+                        selected ? theme::kKeySelected : theme::kKey);
+    // Hit test: the diamond's square, for clicks that start on it.
+    const bool over = std::abs(io.MousePos.x - x) <= r + 2 && std::abs(io.MousePos.y - y) <= r + 2 && ImGui::IsWindowHovered();
+    if (over && ImGui::IsMouseClicked(0)) {
+      dope.selection = DopeSheetState::Column{row.joint, row.param, frame};
+      dope.dragging = true;
+      if (row.joint) editor.select(*row.joint);
+    }
+    if (over && ImGui::IsMouseClicked(1)) {
+      dope.selection = DopeSheetState::Column{row.joint, row.param, frame};
+      ImGui::OpenPopup("key");
+    }
+  }
+}
+
+// A drag released moves the column; Delete removes it.
+void handleColumnEdits(Context& context, const Track& track) {
+  editor::Editor& editor = context.session.editor();
+  DopeSheetState& dope = context.ui.dopeSheet;
+  if (dope.dragging && ImGui::IsMouseReleased(0)) {
+    dope.dragging = false;
+    const double to = track.frame(ImGui::GetIO().MousePos.x);
+    if (dope.selection && to != dope.selection->frame) {
+      if (editor.moveKeys(dope.selection->joint, dope.selection->frame, to, dope.selection->param)) {
+        dope.selection->frame = to;
+      } else {
+        context.session.setStatus("Cannot move the keys onto frame " + std::to_string(static_cast<int>(to)) + ": keys are there",
+                                  true);
+      }
+    }
+  }
+  if (dope.selection && ImGui::IsWindowFocused() &&
+      (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false))) {
+    editor.deleteKeys(dope.selection->joint, dope.selection->frame, dope.selection->param);
+    dope.selection.reset();
+  }
+}
+
+// The right-click menu of a key column: interpolation, copy, go to, delete.
+void drawKeyMenu(Context& context) {
+  if (!ImGui::BeginPopup("key")) return;
+  editor::Editor& editor = context.session.editor();
+  DopeSheetState& dope = context.ui.dopeSheet;
+  if (dope.selection) {
+    const auto [joint, param, frame] = *dope.selection;
+    const Skeleton& skeleton = editor.skeleton();
+    const std::string what = param ? editor::paramLabel(skeleton, *param) : joint ? skeleton.joint(*joint).name : "all keys";
+    ImGui::TextDisabled("%s at frame %g", what.c_str(), frame);
+    for (Interpolation interp : kAllInterpolations) {
+      if (ImGui::MenuItem(std::string(toString(interp)).c_str())) editor.setKeyInterpolation(joint, frame, interp, param);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Copy")) editor.copyKeys(joint, frame, param);
+    if (ImGui::MenuItem("Go to frame")) context.session.goToFrame(frame);
+    if (ImGui::MenuItem("Delete")) {
+      editor.deleteKeys(joint, frame, param);
+      dope.selection.reset();
+    }
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+// The dope sheet: a summary row and one row per animated joint, a diamond per key column. Click
+// selects a column, dragging moves it (whole frames), right-click edits it, Delete removes it.
+void drawDopeSheet(Context& context) {
+  const editor::Editor& editor = context.session.editor();
+  const Animation& animation = editor.animation();
+  const std::vector<Row> rows = dopeSheetRows(editor, context.ui.dopeSheet.expanded);
+  const float nameWidth = ImGui::GetFontSize() * 9.0f;
+  const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
+  ImGui::BeginChild("dopesheet", ImVec2(0, 0), true);
+  Track track;
+  track.left = ImGui::GetCursorScreenPos().x + nameWidth;
+  track.width = std::max(10.0f, ImGui::GetContentRegionAvail().x - nameWidth - 8.0f);
+  track.start = animation.start();
+  track.end = std::max(animation.end(), animation.start() + 1.0);
+
+  // The playhead across every row.
+  const float top = ImGui::GetCursorScreenPos().y;
+  const float bottom = top + rowHeight * static_cast<float>(rows.size());
+  ImGui::GetWindowDrawList()->AddLine(ImVec2(track.x(editor.frame()), top), ImVec2(track.x(editor.frame()), bottom),
+                                      theme::kPlayhead, 2.0f);
+  for (const Row& row : rows) {
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    drawRowName(context, row);
+    drawRowKeys(context, row, track, origin.y + 0.5f * rowHeight, rowHeight);
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + rowHeight));
+  }
+  ImGui::Dummy(ImVec2(1, 1));
+  handleColumnEdits(context, track);
+  drawKeyMenu(context);
+  ImGui::EndChild();
+}
+
+}  // namespace posekit::ui

@@ -1,0 +1,29 @@
+#pragma once
+// The window's colours and the camera's speeds, named once.
+
+#include <imgui.h>
+
+namespace posekit::ui::theme {
+
+// Curves, keys and the playhead in the timeline, dope sheet and curve view.
+inline const ImU32 kPlayhead = IM_COL32(90, 160, 255, 200);
+inline const ImU32 kKeyMarker = IM_COL32(255, 200, 60, 255);  // ticks on the scrubber
+inline const ImU32 kKey = IM_COL32(220, 220, 220, 255);
+inline const ImU32 kKeySelected = IM_COL32(255, 170, 40, 255);
+inline const ImU32 kCurve = IM_COL32(240, 200, 80, 255);
+inline const ImU32 kHandle = IM_COL32(200, 200, 255, 255);
+inline const ImU32 kHandleLine = IM_COL32(200, 200, 200, 160);
+inline const ImU32 kGuideLine = IM_COL32(128, 128, 128, 60);  // a dope sheet row, the curve's zero
+inline const ImU32 kDragMarker = IM_COL32(255, 255, 255, 255);
+// Text.
+inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
+inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);
+inline const ImVec4 kWarning(1.0f, 0.75f, 0.2f, 1.0f);
+inline const ImVec4 kRowSelected(1.0f, 0.7f, 0.3f, 1.0f);
+
+// The camera under the mouse.
+inline constexpr float kOrbitRadiansPerPixel = 0.008f;
+inline constexpr float kZoomPerWheelStep = 0.88f;    // distance factor per wheel notch
+inline constexpr float kClickSlopPixels = 3.0f;      // a press that moves less is a click
+
+}  // namespace posekit::ui::theme

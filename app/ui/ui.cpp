@@ -1,0 +1,34 @@
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "panels.hpp"
+
+namespace posekit::ui {
+
+void drawUi(Context& context, float contentScale, float pixelRatio) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const Layout layout = computeLayout(io.DisplaySize.x, io.DisplaySize.y, contentScale, context.view.showKeys);
+  // What the panels leave of the window is the 3D view, in framebuffer pixels.
+  context.view.viewport = {
+      static_cast<int>(layout.leftWidth * pixelRatio), static_cast<int>(layout.menuHeight * pixelRatio),
+      std::max(1, static_cast<int>((io.DisplaySize.x - layout.leftWidth - layout.rightWidth) * pixelRatio)),
+      std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight - layout.timelineHeight) * pixelRatio))};
+  context.view.hovered.reset();  // set again below by the viewport or a panel row under the mouse
+  handleViewportInput(context, pixelRatio);
+  drawMainMenu(context);
+  drawHierarchyPanel(context, layout);
+  drawJointPanel(context, layout);
+  drawStatusBar(context, layout);
+  drawTimelinePanel(context, layout);
+  drawDialogs(context);
+  handleShortcuts(context);
+  if (!context.ui.dialog.isOpen()) handleTimelineShortcuts(context);
+}
+
+void applyImGuiTheme(bool light) {
+  if (light) ImGui::StyleColorsLight();
+  else ImGui::StyleColorsDark();
+}
+
+}  // namespace posekit::ui
