@@ -73,24 +73,29 @@ bool isFramePattern(std::string_view pattern) {
   return conversions == 1;
 }
 
-}  // namespace
-
-int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-  FigureArgs figureArgs;
-  std::optional<std::string> outPath;
+// What `posekit render` was asked for.
+struct RenderArgs {
+  FigureArgs figure;
+  std::string outPath;
   std::pair<int, int> size{1280, 720};
   scene::CameraView camera{scene::CameraPreset::ThreeQuarter};
   std::optional<std::string> select;
   scene::SceneOptions options;
   bool ids = false;
   std::optional<std::pair<int, int>> frames;
+};
+
+// The command line, or nullopt after printing the help; throws UsageError.
+std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args, std::ostream& out) {
+  RenderArgs r;
+  std::optional<std::string> outPath;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
       out << kRenderUsage << kRenderHelp;
-      return kExitOk;
+      return std::nullopt;
     }
-    if (figureArgs.take(args, i, kRenderUsage)) continue;
+    if (r.figure.take(args, i, kRenderUsage)) continue;
     const auto value = [&]() -> std::string_view {
       if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", kRenderUsage};
       return args[++i];
@@ -101,88 +106,88 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
       const std::string_view text = value();
       const auto parsed = parseSize(text);
       if (!parsed) throw UsageError{"--size " + std::string(text) + ": expected WIDTHxHEIGHT, e.g. 1280x720", kRenderUsage};
-      size = *parsed;
+      r.size = *parsed;
     } else if (arg == "--camera") {
       const std::string_view text = value();
       const auto parsed = scene::parseCameraView(text);
       if (!parsed) throw UsageError{"--camera " + std::string(text) + ": expected " + std::string(scene::kCameraViewHelp), kRenderUsage};
-      camera = *parsed;
+      r.camera = *parsed;
     } else if (arg == "--select") {
-      select = std::string(value());
+      r.select = std::string(value());
     } else if (arg == "--no-grid") {
-      options.grid = false;
+      r.options.grid = false;
     } else if (arg == "--bones") {
-      options.bones = options.jointDots = true;
+      r.options.bones = r.options.jointDots = true;
     } else if (arg == "--frames") {
       const std::string_view text = value();
-      frames = parseFrameRange(text);
-      if (!frames) throw UsageError{"--frames " + std::string(text) + ": expected A:B, whole frames with A <= B", kRenderUsage};
+      r.frames = parseFrameRange(text);
+      if (!r.frames) throw UsageError{"--frames " + std::string(text) + ": expected A:B, whole frames with A <= B", kRenderUsage};
     } else if (arg == "--ids") {
-      ids = true;
+      r.ids = true;
     } else if (arg == "--light") {
-      options.palette = scene::lightPalette();
+      r.options.palette = scene::lightPalette();
     } else if (arg.starts_with("--")) {
       throw UsageError{"unknown option " + std::string(arg), kRenderUsage};
-    } else if (figureArgs.rigPath) {
+    } else if (r.figure.rigPath) {
       throw UsageError{"unexpected argument " + std::string(arg), kRenderUsage};
     } else {
-      figureArgs.rigPath = std::string(arg);
+      r.figure.rigPath = std::string(arg);
     }
   }
   if (!outPath) throw UsageError{"missing --out OUT.png", kRenderUsage};
-  if (frames && !figureArgs.animPath) throw UsageError{"--frames needs --anim", kRenderUsage};
-  if (frames && (figureArgs.frame || figureArgs.time)) throw UsageError{"--frames cannot be combined with --frame or --time", kRenderUsage};
-  if (frames && !isFramePattern(*outPath)) {
-    throw UsageError{"--out " + *outPath + ": with --frames, give a pattern with one %d, e.g. 'frames/%04d.png'", kRenderUsage};
+  r.outPath = *outPath;
+  if (r.frames && !r.figure.animPath) throw UsageError{"--frames needs --anim", kRenderUsage};
+  if (r.frames && (r.figure.frame || r.figure.time)) throw UsageError{"--frames cannot be combined with --frame or --time", kRenderUsage};
+  if (r.frames && !isFramePattern(r.outPath)) {
+    throw UsageError{"--out " + r.outPath + ": with --frames, give a pattern with one %d, e.g. 'frames/%04d.png'", kRenderUsage};
+  }
+  return r;
+}
+
+// The figure at each frame to draw: one (the pose), or A..B of the animation.
+class FrameWalk {
+ public:
+  FrameWalk(Figure& figure, const std::optional<std::pair<int, int>>& frames)
+      : figure_(figure), animated_(frames.has_value()), first_(frames ? frames->first : 0),
+        last_(frames ? frames->second : 0), fk_(figure.skeleton) {}
+  int first() const { return first_; }
+  int last() const { return last_; }
+  std::span<const glm::mat4> at(int frame) {
+    if (animated_) figure_.sampleAt(frame);
+    computeForwardKinematics(figure_.skeleton, figure_.pose, fk_);
+    return fk_.world;
+  }
+  // Every frame's boxes together: one camera framed on them does not jump.
+  Bounds bounds() {
+    Bounds all;
+    for (int frame = first_; frame <= last_; ++frame) {
+      const Bounds b = proxyBounds(figure_.skeleton, at(frame));
+      all = frame == first_ ? b : Bounds{glm::min(all.min, b.min), glm::max(all.max, b.max)};
+    }
+    return all;
   }
 
-  auto figure = loadFigure(figureArgs, kRenderUsage, err, !frames);
-  if (!figure) return kExitBadFile;
-  const Skeleton& skeleton = figure->skeleton;
-  if (select) {
-    const auto joint = skeleton.findJoint(*select);
-    if (!joint) throw UsageError{"--select: unknown joint \"" + *select + "\"", kRenderUsage};
-    options.selected = options.axesJoint = *joint;
-  }
+ private:
+  Figure& figure_;
+  bool animated_;
+  int first_, last_;
+  FkBuffers fk_;
+};
 
-  // The frames to draw: one (the pose), or A..B of the animation.
-  const int first = frames ? frames->first : 0;
-  const int last = frames ? frames->second : 0;
-  FkBuffers fk(skeleton);
-  const auto poseAt = [&](int frame) {
-    if (frames) figure->sampleAt(frame);
-    computeForwardKinematics(skeleton, figure->pose, fk);
-  };
-
-  // One camera for the whole sequence, framed on every frame's figure, so it does not jump.
-  Bounds bounds;
-  for (int frame = first; frame <= last; ++frame) {
-    poseAt(frame);
-    const Bounds b = proxyBounds(skeleton, fk.world);
-    bounds = frame == first ? b : Bounds{glm::min(bounds.min, b.min), glm::max(bounds.max, b.max)};
-  }
-  scene::OrbitCamera view;
-  const float aspect = static_cast<float>(size.first) / static_cast<float>(size.second);
-  if (camera.preset) {
-    view.applyPreset(*camera.preset);
-  } else {
-    view.yaw = degreesToRadians(camera.yawDegrees);
-    view.pitch = degreesToRadians(camera.pitchDegrees);
-  }
-  view.frame(bounds, aspect);
-  if (!camera.preset) view.distance = camera.distance;
-
+// Draws every frame into its PNG (the pattern's %d is the frame number).
+int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton, const scene::OrbitCamera& camera,
+                 std::ostream& err) {
   try {
-    offscreen::OffscreenRenderer renderer(size.first, size.second);
+    offscreen::OffscreenRenderer renderer(r.size.first, r.size.second);
     scene::Image image;
-    std::vector<char> name(outPath->size() + 32);
-    for (int frame = first; frame <= last; ++frame) {
-      poseAt(frame);
-      if (ids) renderer.renderIds(skeleton, fk.world, view, image);
-      else renderer.render(skeleton, fk.world, view, options, image);
-      std::string path = *outPath;
-      if (frames) {
-        std::snprintf(name.data(), name.size(), outPath->c_str(), frame);
+    std::vector<char> name(r.outPath.size() + 32);
+    for (int frame = walk.first(); frame <= walk.last(); ++frame) {
+      const auto world = walk.at(frame);
+      if (r.ids) renderer.renderIds(skeleton, world, camera, image);
+      else renderer.render(skeleton, world, camera, r.options, image);
+      std::string path = r.outPath;
+      if (r.frames) {
+        std::snprintf(name.data(), name.size(), r.outPath.c_str(), frame);
         path = name.data();
       }
       if (const auto error = scene::writePng(path, image)) {
@@ -195,6 +200,25 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     return kExitBadFile;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int runRender(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  auto r = parseRenderArgs(args, out);
+  if (!r) return kExitOk;
+  auto figure = loadFigure(r->figure, kRenderUsage, err, !r->frames);
+  if (!figure) return kExitBadFile;
+  const Skeleton& skeleton = figure->skeleton;
+  if (r->select) {
+    const auto joint = skeleton.findJoint(*r->select);
+    if (!joint) throw UsageError{"--select: unknown joint \"" + *r->select + "\"", kRenderUsage};
+    r->options.selected = r->options.axesJoint = *joint;
+  }
+  FrameWalk walk(*figure, r->frames);
+  scene::OrbitCamera camera;
+  camera.look(r->camera, walk.bounds(), static_cast<float>(r->size.first) / static_cast<float>(r->size.second));
+  return renderFrames(*r, walk, skeleton, camera, err);
 }
 
 }  // namespace posekit::cli

@@ -3,7 +3,6 @@
 #include "editor/editor.hpp"
 #include "editor/session.hpp"
 #include "posekit/geometry/bounds.hpp"
-#include "posekit/math/conventions.hpp"
 
 namespace posekit::editor {
 
@@ -33,15 +32,12 @@ void frameSelected(View& view, Session& session) {
 }
 
 void applyPreset(View& view, Session& session, scene::CameraPreset preset) {
-  view.camera.applyPreset(preset);
-  frameAll(view, session);
+  look(view, session, scene::CameraView{preset});
 }
 
-void look(View& view, Session& session, float yawDegrees, float pitchDegrees, float distance) {
-  view.camera.yaw = degreesToRadians(yawDegrees);
-  view.camera.pitch = degreesToRadians(pitchDegrees);
-  frameAll(view, session);
-  view.camera.distance = distance;
+void look(View& view, Session& session, const scene::CameraView& camera) {
+  session.refresh();
+  view.camera.look(camera, proxyBounds(session.skeleton(), session.fk().world), view.viewport.aspect());
 }
 
 }  // namespace posekit::editor

@@ -44,6 +44,17 @@ std::optional<CameraView> parseCameraView(std::string_view text) {
   return view;
 }
 
+void OrbitCamera::look(const CameraView& view, const Bounds& bounds, float aspect) {
+  if (view.preset) {
+    applyPreset(*view.preset);
+  } else {
+    yaw = degreesToRadians(view.yawDegrees);
+    pitch = degreesToRadians(view.pitchDegrees);
+  }
+  frame(bounds, aspect);
+  if (!view.preset) distance = view.distance;
+}
+
 glm::vec3 OrbitCamera::eye() const {
   const glm::vec3 back(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
   return target + distance * back;

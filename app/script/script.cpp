@@ -72,8 +72,7 @@ Result mirror(Env& env) {
 Result camera(Env& env) {
   const auto view = scene::parseCameraView(env.arg(0));
   if (!view) return "camera: expected " + std::string(scene::kCameraViewHelp);
-  if (view->preset) editor::applyPreset(env.view, env.session, *view->preset);
-  else editor::look(env.view, env.session, view->yawDegrees, view->pitchDegrees, view->distance);
+  editor::look(env.view, env.session, *view);
   return std::nullopt;
 }
 

@@ -124,7 +124,7 @@ TEST_CASE("editor: setParam clamps to the limits and is one undo step named Set 
   Editor human(makeDocument(loadHuman()));
   const int humanElbow = param(human.skeleton(), "elbow_l", "angle");
   human.setParam(humanElbow, 3.0f);
-  CHECK(human.pose().params[humanElbow] == doctest::Approx(150.0 * kPi / 180.0).epsilon(1e-6));
+  CHECK(human.pose().params[humanElbow] == doctest::Approx(degreesToRadians(150.0)).epsilon(1e-6));
   CHECK(human.undoLabel() == "Set elbow_l.angle");
   CHECK(human.undoDepth() == 1);
 }

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -13,14 +12,14 @@
 #include <vector>
 
 #include <doctest/doctest.h>
-
-#include "support/cli_run.hpp"
-#include "support/temp_dir.hpp"
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
+#include "posekit/math/conventions.hpp"
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace posekit;
 namespace fs = std::filesystem;
@@ -187,7 +186,7 @@ TEST_CASE("cli: fk --set outside the limits clamps, with a warning on err") {
   const Run high = run({"fk", kHumanRig, "--set", "elbow_l.angle=200"});
   CHECK(high.err == "warning: --set elbow_l.angle=200: outside the limits, clamped to 150\n");
   // At 150 deg about -y, +x turns to (cos 150, 0, sin 150).
-  const double a = 150.0 * std::numbers::pi / 180.0;
+  const double a = degreesToRadians(150.0);
   checkNear(outputPosition(fkJson(high), "wrist_l"),
             elbow + forearm * glm::vec3(static_cast<float>(std::cos(a)), 0.0f, static_cast<float>(std::sin(a))));
 
@@ -228,7 +227,7 @@ TEST_CASE("cli: fk --set applies after --pose") {
   const glm::vec3 restElbowL = restPosition(rig, "elbow_l");
   const glm::vec3 restElbowR = restPosition(rig, "elbow_r");
   // The upper arm is 0.28 long; turned 45 deg about z its end moves by 0.28 * sqrt(2 - 2 cos 45).
-  const float moved = 0.28f * std::sqrt(2.0f - 2.0f * std::cos(static_cast<float>(std::numbers::pi / 4)));
+  const float moved = 0.28f * std::sqrt(2.0f - 2.0f * std::cos(degreesToRadians(45.0f)));
   REQUIRE(fileTranslation(rig, "elbow_l") == glm::vec3(0.28f, 0, 0));
   CHECK(glm::length(outputPosition(posed, "elbow_l") - restElbowL) == doctest::Approx(moved).epsilon(1e-4));
   CHECK(glm::length(outputPosition(posed, "elbow_r") - restElbowR) == doctest::Approx(moved).epsilon(1e-4));

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "offscreen/offscreen_renderer.hpp"
+#include "posekit/math/conventions.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "render/box_renderer.hpp"
@@ -24,7 +25,6 @@ using scene::CameraPreset;
 
 namespace {
 
-constexpr float kDegree = 3.14159265358979323846f / 180.0f;
 
 // Renders the scene and checks it against its golden, with the GL renderer in any failure.
 void checkSceneAgainstGolden(const std::string& caseName, const test::Scene& scene) {
@@ -70,7 +70,7 @@ TEST_CASE("render: selected elbow_l close up shows its highlight and local axes 
   // the 0.5% allowed, so they could vanish unnoticed.
   Skeleton human = test::loadRig("human");
   Pose pose = defaultPose(human);
-  test::setParam(human, pose, "elbow_l", "angle", 45.0f * kDegree);  // axes off the world axes
+  test::setParam(human, pose, "elbow_l", "angle", degreesToRadians(45.0f));  // axes off the world axes
   test::Scene scene(std::move(human), std::move(pose), CameraPreset::ThreeQuarter);
   const auto elbow = scene.skeleton.findJoint("elbow_l");
   REQUIRE(elbow.has_value());
@@ -119,7 +119,7 @@ TEST_CASE("render: only the selected joint's box takes the selection colour") {
 TEST_CASE("render: moving a box makes the T-pose golden comparison fail") {
   // The image tests are only worth having if a box that moves shows up as a failure.
   test::Scene scene = humanTPoseFront();
-  test::setParam(scene.skeleton, scene.pose, "elbow_l", "angle", 90.0f * kDegree);
+  test::setParam(scene.skeleton, scene.pose, "elbow_l", "angle", degreesToRadians(90.0f));
   scene.update();
   offscreen::OffscreenRenderer renderer(test::kImageSize, test::kImageSize);
   const scene::Image moved = scene.render(renderer);

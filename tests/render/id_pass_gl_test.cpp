@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "offscreen/offscreen_renderer.hpp"
+#include "posekit/math/conventions.hpp"
 #include "render/box_renderer.hpp"
 #include "support/render_scene.hpp"
 
@@ -19,7 +20,6 @@ using scene::CameraPreset;
 
 namespace {
 
-constexpr float kDegree = 3.14159265358979323846f / 180.0f;
 
 unsigned idAt(const scene::Image& ids, int x, int y) {
   const std::uint8_t* p = ids.pixel(x, y);
@@ -74,7 +74,7 @@ TEST_CASE("id pass: raising the left upper arm moves its pixels up on screen") {
   const float elbowHeightBefore = scene.fk.world[*elbow][3].y;
   // In T-pose the arm lies along +x; rz turns +x towards +y, so +rz lifts it (the rig allows
   // -95..100 degrees, and the A-pose lowers the arm with rz -45).
-  test::setParam(scene.skeleton, scene.pose, "upper_arm_l", "rz", 60.0f * kDegree);
+  test::setParam(scene.skeleton, scene.pose, "upper_arm_l", "rz", degreesToRadians(60.0f));
   scene.update();
   const float elbowHeightAfter = scene.fk.world[*elbow][3].y;
   REQUIRE_MESSAGE(elbowHeightAfter > elbowHeightBefore + 0.2f, "FK: the elbow should rise when the arm is raised");

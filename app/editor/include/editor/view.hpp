@@ -47,7 +47,7 @@ struct View {
 void frameAll(View& view, Session& session);
 void frameSelected(View& view, Session& session);
 void applyPreset(View& view, Session& session, scene::CameraPreset preset);
-// Looks at the figure's centre from yaw and pitch (degrees), `distance` metres away.
-void look(View& view, Session& session, float yawDegrees, float pitchDegrees, float distance);
+// Looks at the figure as `camera` says (a preset, or yaw, pitch and distance).
+void look(View& view, Session& session, const scene::CameraView& camera);
 
 }  // namespace posekit::editor

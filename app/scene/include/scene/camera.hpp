@@ -54,6 +54,9 @@ struct OrbitCamera {
   // Looks at `bounds` so all of it fits in view with a small margin, keeping yaw and pitch.
   void frame(const Bounds& bounds, float aspect);
   void applyPreset(CameraPreset preset);
+  // Looks at `bounds` as `view` says: a preset framed on them, or yaw and pitch framed on them
+  // from the view's distance.
+  void look(const CameraView& view, const Bounds& bounds, float aspect);
 };
 
 }  // namespace posekit::scene
