@@ -1,6 +1,5 @@
 find_package(OpenGL REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
@@ -47,10 +46,15 @@ add_library(posekit::render ALIAS posekit_render)
 target_include_directories(posekit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
 target_link_libraries(posekit_render PUBLIC posekit_scene posekit_glad PRIVATE posekit_warnings)
 
-# posekit_offscreen: headless GL contexts for the CLI, the image tests and the benchmarks.
-add_library(posekit_offscreen offscreen/osmesa_context.cpp offscreen/offscreen_renderer.cpp)
-target_include_directories(posekit_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/include)
-target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE PkgConfig::OSMESA posekit_warnings)
+# posekit_offscreen: headless GL contexts for the CLI, the image tests and the benchmarks. EGL
+# and OSMesa are opened at run time (dlopen), so no binary needs either to start; EGL's headers
+# come from libegl-dev.
+find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+add_library(posekit_offscreen offscreen/gl_context.cpp offscreen/egl_context.cpp offscreen/osmesa_context.cpp
+  offscreen/offscreen_renderer.cpp)
+target_include_directories(posekit_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/include
+  PRIVATE ${EGL_INCLUDE_DIR})
+target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL_LIBS} posekit_warnings)
 
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.

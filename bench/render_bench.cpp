@@ -1,4 +1,5 @@
-// render_bench: whole frames through OSMesa (llvmpipe) at 1280x720.
+// render_bench: whole frames headless at 1280x720, through EGL and through OSMesa side by side
+// (each name ends in /EGL or /OSMesa; on this machine both are Mesa's llvmpipe).
 //
 //   ClearOnly          bind the target, clear, glFinish: the floor every frame pays
 //   BareBoxes/N        N boxes in one instanced draw with the flat ID shader, no grid or
@@ -23,7 +24,7 @@
 #include <glad/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "offscreen/osmesa_context.hpp"
+#include "offscreen/gl_context.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -43,9 +44,11 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// One GL context, renderer, target and rig for the whole run.
+using offscreen::GlBackend;
+
+// One GL context, renderer, target and rig per backend for the whole run.
 struct Fixture {
-  offscreen::OsMesaContext context;
+  std::unique_ptr<offscreen::GlContext> context;
   render::BoxRenderer renderer;
   render::OffscreenTarget target{kWidth, kHeight, 0};
   Skeleton skeleton;
@@ -59,12 +62,17 @@ struct Fixture {
     }
     return std::move(rig).value();
   }
-  Fixture() : skeleton(loadHuman()) {}
+  explicit Fixture(GlBackend backend)
+      : context(backend == GlBackend::Egl ? offscreen::makeEglContext() : offscreen::makeOsMesaContext()), skeleton(loadHuman()) {}
 };
 
-Fixture& fixture() {
-  static Fixture f;
-  return f;
+// The backend's fixture, its context current (the GL functions are loaded for it).
+Fixture& fixture(GlBackend backend) {
+  static Fixture* fixtures[2] = {};
+  Fixture*& f = fixtures[backend == GlBackend::Egl ? 0 : 1];
+  if (!f) f = new Fixture(backend);  // lives until exit, like the process's GL
+  f->context->makeCurrent();
+  return *f;
 }
 
 std::vector<float> randomPoses(const Skeleton& skeleton, int count) {
@@ -84,8 +92,8 @@ std::vector<float> randomPoses(const Skeleton& skeleton, int count) {
   return params;
 }
 
-void ClearOnly(benchmark::State& state) {
-  Fixture& f = fixture();
+void ClearOnly(benchmark::State& state, GlBackend backend) {
+  Fixture& f = fixture(backend);
   for (auto _ : state) {
     f.target.bind();
     glClearColor(0.2f, 0.2f, 0.2f, 1.0f);
@@ -94,8 +102,8 @@ void ClearOnly(benchmark::State& state) {
   }
 }
 
-void BareBoxes(benchmark::State& state) {
-  Fixture& f = fixture();
+void BareBoxes(benchmark::State& state, GlBackend backend) {
+  Fixture& f = fixture(backend);
   const int count = static_cast<int>(state.range(0));
   // A square wall of boxes facing the camera, filling the view as the crowd does.
   scene::DrawList list;
@@ -117,8 +125,8 @@ void BareBoxes(benchmark::State& state) {
 }
 
 // A whole frame for `figures` posed humans, with the stages timed separately.
-void Frame(benchmark::State& state, int figures) {
-  Fixture& f = fixture();
+void Frame(benchmark::State& state, GlBackend backend, int figures) {
+  Fixture& f = fixture(backend);
   const Skeleton& skeleton = f.skeleton;
   const std::vector<float> poses = randomPoses(skeleton, figures);
   std::vector<glm::mat4> world(static_cast<std::size_t>(figures) * skeleton.jointCount());
@@ -179,14 +187,18 @@ void Frame(benchmark::State& state, int figures) {
   state.counters["boxes"] = static_cast<double>(list.boxes.boxes().size());
 }
 
-void FrameHuman(benchmark::State& state) { Frame(state, 1); }
-void FrameCrowd(benchmark::State& state) { Frame(state, kCrowd); }
+void FrameHuman(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1); }
+void FrameCrowd(benchmark::State& state, GlBackend backend) { Frame(state, backend, kCrowd); }
 
 }  // namespace
 
-BENCHMARK(ClearOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BareBoxes)->Arg(20)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(FrameHuman)->Name("Frame/Human")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(FrameCrowd)->Name("Frame/Crowd1000")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(ClearOnly, EGL, GlBackend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(ClearOnly, OSMesa, GlBackend::OsMesa)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BareBoxes, EGL, GlBackend::Egl)->Arg(20)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BareBoxes, OSMesa, GlBackend::OsMesa)->Arg(20)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHuman, EGL, GlBackend::Egl)->Name("Frame/Human/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHuman, OSMesa, GlBackend::OsMesa)->Name("Frame/Human/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameCrowd, EGL, GlBackend::Egl)->Name("Frame/Crowd1000/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameCrowd, OSMesa, GlBackend::OsMesa)->Name("Frame/Crowd1000/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

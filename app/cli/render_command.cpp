@@ -26,11 +26,13 @@ namespace {
 constexpr std::string_view kRenderUsage =
     "usage: posekit render RIG [--pose POSE | --anim ANIM (--frame N | --time S | --frames A:B)] [--set JOINT.DOF=VALUE ...]\n"
     "                      --out OUT.png [--size 1280x720]\n"
-    "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT] [--no-grid] [--ids]\n";
+    "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT] [--no-grid] [--ids]\n"
+    "                      [--verbose]\n";
 constexpr std::string_view kRenderHelp =
     "\n"
-    "Draws the posed figure's proxy boxes through OSMesa (no display or window system needed)\n"
-    "and writes a PNG.\n"
+    "Draws the posed figure's proxy boxes headless (EGL, else OSMesa; no display or window system\n"
+    "needed) and writes a PNG. POSEKIT_GL=egl|osmesa picks the backend, POSEKIT_GL_DEVICE=software\n"
+    "keeps EGL off a GPU.\n"
     "  --out OUT.png      the image to write (required); with --frames a pattern such as\n"
     "                     'frames/%04d.png' that takes the frame number\n"
     "  --anim ANIM        a posekit-anim file, drawn at --frame N, --time SECONDS, or every whole\n"
@@ -43,7 +45,8 @@ constexpr std::string_view kRenderHelp =
     "  --no-grid          leave out the ground grid\n"
     "  --light            the light theme\n"
     "  --ids              write the ID pass instead: each joint's box in the colour of its index + 1\n"
-    "                     (red + 256 green + 65536 blue), the background black\n";
+    "                     (red + 256 green + 65536 blue), the background black\n"
+    "  --verbose          print the GL backend, version, renderer and vendor used\n";
 
 // "A:B", whole frames, A <= B.
 std::optional<std::pair<int, int>> parseFrameRange(std::string_view text) {
@@ -82,6 +85,7 @@ struct RenderArgs {
   std::optional<std::string> select;
   scene::SceneOptions options;
   bool ids = false;
+  bool verbose = false;
   std::optional<std::pair<int, int>> frames;
 };
 
@@ -126,6 +130,8 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
       r.ids = true;
     } else if (arg == "--light") {
       r.options.palette = scene::lightPalette();
+    } else if (arg == "--verbose") {
+      r.verbose = true;
     } else if (arg.starts_with("--")) {
       throw UsageError{"unknown option " + std::string(arg), kRenderUsage};
     } else if (r.figure.rigPath) {
@@ -176,9 +182,10 @@ class FrameWalk {
 
 // Draws every frame into its PNG (the pattern's %d is the frame number).
 int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton, const scene::OrbitCamera& camera,
-                 std::ostream& err) {
+                 std::ostream& out, std::ostream& err) {
   try {
     offscreen::OffscreenRenderer renderer(r.size.first, r.size.second);
+    if (r.verbose) out << "GL " << renderer.description() << '\n';
     scene::Image image;
     std::vector<char> name(r.outPath.size() + 32);
     for (int frame = walk.first(); frame <= walk.last(); ++frame) {
@@ -218,7 +225,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
   FrameWalk walk(*figure, r->frames);
   scene::OrbitCamera camera;
   camera.look(r->camera, walk.bounds(), static_cast<float>(r->size.first) / static_cast<float>(r->size.second));
-  return renderFrames(*r, walk, skeleton, camera, err);
+  return renderFrames(*r, walk, skeleton, camera, out, err);
 }
 
 }  // namespace posekit::cli

@@ -19,7 +19,7 @@ std::string glDescription() {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
     return std::string(s ? s : "?");
   };
-  return text(GL_VERSION) + ", " + text(GL_RENDERER);
+  return text(GL_VERSION) + ", " + text(GL_RENDERER) + " (" + text(GL_VENDOR) + ")";
 }
 
 }  // namespace posekit::render

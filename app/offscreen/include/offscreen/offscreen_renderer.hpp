@@ -1,17 +1,20 @@
 #pragma once
-// Headless rendering of a posed figure to an image: an OSMesa context, the renderer, and
-// framebuffers of one size, kept together so many frames reuse them. Each call makes its own
-// context current first, so several renderers may live side by side.
+// Headless rendering of a posed figure to an image: a headless GL context (EGL or OSMesa, see
+// gl_context.hpp), the renderer, and framebuffers of one size, kept together so many frames
+// reuse them. Each call makes its own context current first, so several renderers may live side
+// by side.
 
+#include <memory>
 #include <span>
+#include <string>
 
 #include <glm/mat4x4.hpp>
 
-#include "offscreen/osmesa_context.hpp"
+#include "offscreen/gl_context.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "render/box_renderer.hpp"
-#include "scene/image.hpp"
 #include "render/offscreen_target.hpp"
+#include "scene/image.hpp"
 
 namespace posekit::offscreen {
 
@@ -32,14 +35,13 @@ class OffscreenRenderer {
   void render(const scene::DrawList& list, const scene::OrbitCamera& camera, const render::FrameSettings& frame,
               scene::Image& out);
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  render::BoxRenderer& renderer() { return renderer_; }
-  render::OffscreenTarget& colorTarget() { return color_; }
+  GlBackend backend() const { return context_->backend(); }
+  // The backend, GL version and renderer: "EGL: 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)".
+  std::string description();
 
  private:
   int width_, height_;
-  OsMesaContext context_;  // first: everything below needs it current
+  std::unique_ptr<GlContext> context_;  // first: everything below needs it current
   render::BoxRenderer renderer_;
   render::OffscreenTarget color_;
   render::OffscreenTarget ids_;
