@@ -429,6 +429,15 @@ void Editor::endDrag() {
   pushStep(std::move(step));
 }
 
+void Editor::cancelDrag() {
+  if (!dragBefore_) return;
+  if (document_.pose != *dragBefore_) {
+    document_.pose = std::move(*dragBefore_);
+    changed_ = true;
+  }
+  dragBefore_.reset();
+}
+
 void Editor::copyJoint(JointIndex joint) {
   const JointDesc& desc = skeleton().joint(joint);
   const auto values = document_.pose.jointParams(desc);

@@ -127,6 +127,8 @@ class Editor {
   void beginDrag(std::string label);
   void dragParam(int param, float value);
   void endDrag();
+  // Ends the drag by putting back the values it started from (Esc during a drag): no undo step.
+  void cancelDrag();
   bool dragging() const { return dragBefore_.has_value(); }
 
   // --- locks ---
