@@ -51,6 +51,42 @@ TEST_CASE("mimic: followers take multiplier x leader + offset, leaders first, th
   CHECK(pose.params[static_cast<std::size_t>(knuckle)] == doctest::Approx(2 * -0.02 + 0.1));  // from the new finger
 }
 
+TEST_CASE("mimic: clampToLimits clamps each leader, sets its followers from it, then clamps the followers") {
+  // slide in [0, 0.02] m; finger = -slide + 0.01, in [-0.015, 0.005] m; knuckle = 2 x finger + 0.1,
+  // in [0.09, 0.115] rad (default 0.1). Expected values worked by hand from those numbers.
+  JointSpec slide = spec("slide", "palm", JointType::Prismatic);
+  slide.limits[0] = ParamLimit{0.0f, 0.02f, 0.0f};
+  JointSpec finger = follower("finger", "palm", JointType::Prismatic, "slide", -1.0f, 0.01f);
+  finger.limits[0] = ParamLimit{-0.015f, 0.005f, 0.0f};
+  JointSpec knuckle = follower("knuckle", "palm", JointType::Revolute, "finger", 2.0f, 0.1f);
+  knuckle.limits[0] = ParamLimit{0.09f, 0.115f, 0.1f};
+  const Skeleton s = test::build({spec("palm", std::nullopt, JointType::Fixed), knuckle, finger, slide}, "gripper");
+  const auto at = [&](const char* name) { return static_cast<std::size_t>(s.joint(*s.findJoint(name)).firstParam); };
+
+  const struct { const char* name; float slide, slideOut, fingerOut, knuckleOut; } kRows[] = {
+      // slide clamped to 0.02; finger -0.01 (in range); knuckle 0.08, raised to its min 0.09
+      {"leader above its max", 0.05f, 0.02f, -0.01f, 0.09f},
+      // slide clamped to 0; finger 0.01, lowered to its max 0.005; knuckle from that: 0.11 (in range)
+      {"leader below its min", -0.01f, 0.0f, 0.005f, 0.11f},
+      // slide in range; finger -0.005; knuckle 0.09
+      {"leader in range", 0.015f, 0.015f, -0.005f, 0.09f},
+      // a NaN leader takes its default 0, then as "below its min"
+      {"leader NaN", NAN, 0.0f, 0.005f, 0.11f},
+  };
+  for (const auto& row : kRows) {
+    INFO(row.name);
+    Pose pose = defaultPose(s);
+    pose.params[at("slide")] = row.slide;
+    pose.params[at("finger")] = 1.0f;    // whatever the followers were set to
+    pose.params[at("knuckle")] = -3.0f;
+    clampToLimits(s, pose);
+    CHECK(pose.params[at("slide")] == doctest::Approx(row.slideOut));
+    CHECK(pose.params[at("finger")] == doctest::Approx(row.fingerOut));
+    CHECK(pose.params[at("knuckle")] == doctest::Approx(row.knuckleOut));
+    CHECK(withinLimits(s, pose));
+  }
+}
+
 TEST_CASE("mimic: the builder refuses unknown leaders, multi-DOF joints on either side, loops and NaN") {
   const auto refuses = [](std::vector<JointSpec> specs, const std::string& detail) {
     SkeletonBuilder builder("bad");

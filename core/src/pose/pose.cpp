@@ -35,11 +35,18 @@ void applyMimic(const Skeleton& skeleton, std::span<float> params) {
 
 void clampToLimits(const Skeleton& skeleton, Pose& pose) {
   checkSize("clampToLimits", skeleton, pose);
-  applyMimic(skeleton, pose.params);
-  for (int p = 0; p < skeleton.paramCount(); ++p) {
+  const auto clampParam = [&](int p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
-    float& value = pose.params[p];
+    float& value = pose.params[static_cast<std::size_t>(p)];
     value = std::isnan(value) ? limit.defaultValue : std::clamp(value, limit.min, limit.max);
+  };
+  for (int p = 0; p < skeleton.paramCount(); ++p) clampParam(p);
+  // Leaders come before their followers, so each follower is set from a leader already clamped
+  // (a follower of a follower from its clamped leader), then clamped itself.
+  for (const ParamCoupling& c : skeleton.couplings()) {
+    pose.params[static_cast<std::size_t>(c.param)] =
+        c.multiplier * pose.params[static_cast<std::size_t>(c.leaderParam)] + c.offset;
+    clampParam(c.param);
   }
 }
 

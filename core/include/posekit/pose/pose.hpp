@@ -23,9 +23,9 @@ Pose defaultPose(const Skeleton& skeleton);
 
 // Sets every mimic joint from its leader (multiplier * leader + offset), leaders first.
 void applyMimic(const Skeleton& skeleton, std::span<float> params);
-// Sets the mimic joints from their leaders, then clamps every parameter into [min, max]; a NaN
-// becomes the default. What every edit, sampled frame and loaded pose goes through. Throws
-// std::invalid_argument on a size mismatch.
+// Clamps every parameter into [min, max] (a NaN becomes the default), then sets each mimic joint
+// from its clamped leader, leaders first, and clamps it too. What every edit, sampled frame and
+// loaded pose goes through. Throws std::invalid_argument on a size mismatch.
 void clampToLimits(const Skeleton& skeleton, Pose& pose);
 
 // True when every parameter lies within its limits.
