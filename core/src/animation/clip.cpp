@@ -10,14 +10,12 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
 
 namespace posekit {
 namespace {
 
 constexpr std::array<std::string_view, 2> kRotationNames = {"euler", "quaternion"};
-constexpr double kTwoPi = 2.0 * kPi;
 
 std::string formatNumber(double value) {
   std::ostringstream out;
@@ -49,20 +47,6 @@ glm::quat slerpShortest(const glm::quat& q0, glm::quat q1, float u) {
   const float angle = std::acos(cosine);
   const float sine = std::sin(angle);
   return q0 * (std::sin((1.0f - u) * angle) / sine) + q1 * (std::sin(u * angle) / sine);
-}
-
-// `angles` with each angle moved by whole turns to lie within half a turn of `reference`.
-glm::vec3 unwrapToward(glm::vec3 angles, const glm::vec3& reference) {
-  for (int i = 0; i < 3; ++i) {
-    const double turns = std::round((static_cast<double>(reference[i]) - angles[i]) / kTwoPi);
-    angles[i] = static_cast<float>(angles[i] + turns * kTwoPi);
-  }
-  return angles;
-}
-
-float squaredDistance(const glm::vec3& a, const glm::vec3& b) {
-  const glm::vec3 d = a - b;
-  return glm::dot(d, d);
 }
 
 // One quaternion joint: its three rotation curves (null when an angle is unanimated) and hints.
@@ -154,10 +138,7 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
   const glm::quat q1 = glm::quat_cast(eulerToMatrix(order, e1));
   const glm::mat3 rotation = glm::mat3_cast(slerpShortest(q0, q1, w));
   const glm::vec3 reference = e0 + (e1 - e0) * w;
-  const std::array<glm::vec3, 2> both = matrixToEulerBoth(order, rotation);
-  const glm::vec3 first = unwrapToward(both[0], reference);
-  const glm::vec3 second = unwrapToward(both[1], reference);
-  write(squaredDistance(second, reference) < squaredDistance(first, reference) ? second : first);
+  write(nearestEuler(order, rotation, reference));
 }
 
 void sample(const Skeleton& skeleton, const Animation& animation, double frame, std::span<float> params,

@@ -194,12 +194,6 @@ float degreesFor(float radians) {
   return best;
 }
 
-// The angle among angle + 2*pi*k nearest `previous`, so curves do not jump by a turn.
-float nearestTurn(float angle, float previous) {
-  constexpr double kTurn = 2.0 * std::numbers::pi;
-  return static_cast<float>(angle + kTurn * std::round((static_cast<double>(previous) - angle) / kTurn));
-}
-
 // Writes the MOTION rows: the animation's frames when there is one, else the pose at `fps`.
 void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans, const Pose& pose,
                  const Animation* animation, double fps) {
@@ -233,23 +227,9 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
       } else if (plan.directAngles) {
         for (int k = 0; k < 3; ++k) angles[k] = params[static_cast<std::size_t>(plan.angleParam + k)];
       } else {
-        // Of the two decompositions, the one nearer the last frame's angles.
+        // The decomposition nearest the last frame's angles, so curves do not jump by a turn.
         glm::vec3& last = previous[static_cast<std::size_t>(i)];
-        const auto both = matrixToEulerBoth(plan.order, glm::mat3(local));
-        angles = both[0];
-        if (f > 0) {
-          float best = INFINITY;
-          for (const glm::vec3& candidate : both) {
-            glm::vec3 shifted;
-            for (int k = 0; k < 3; ++k) shifted[k] = nearestTurn(candidate[k], last[k]);
-            const glm::vec3 d = shifted - last;
-            const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
-            if (distance < best) {
-              best = distance;
-              angles = shifted;
-            }
-          }
-        }
+        angles = f > 0 ? nearestEuler(plan.order, glm::mat3(local), last) : matrixToEuler(plan.order, glm::mat3(local));
         last = angles;
       }
       for (int step = 2; step >= 0; --step) {

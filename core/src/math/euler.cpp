@@ -105,4 +105,50 @@ float wrapAngle(float angle) {
   return wrapped;
 }
 
+float nearestTurn(float angle, float reference, float lo, float hi, bool* fits) {
+  constexpr double kTurn = 2.0 * kPi;
+  const double nearest = angle + kTurn * std::round((static_cast<double>(reference) - angle) / kTurn);
+  // Shifts further from `reference` only get further, so the nearest inside the range is the
+  // first one reached from `nearest` towards it.
+  double inRange = nearest;
+  if (nearest < lo) {
+    inRange += kTurn * std::ceil((lo - nearest) / kTurn);
+  } else if (nearest > hi) {
+    inRange -= kTurn * std::ceil((nearest - hi) / kTurn);
+  }
+  const float result = static_cast<float>(inRange);
+  const bool inside = result >= lo && result <= hi;
+  if (fits != nullptr) *fits = inside;
+  return inside ? result : static_cast<float>(nearest);
+}
+
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  return nearestEuler(order, rotation, reference, glm::vec3(-kInf), glm::vec3(kInf));
+}
+
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
+                       const glm::vec3& hi) {
+  glm::vec3 best(0.0f);
+  int bestOutside = 4;
+  float bestDistance = std::numeric_limits<float>::infinity();
+  for (const glm::vec3& solution : matrixToEulerBoth(order, rotation)) {
+    glm::vec3 shifted;
+    int outside = 0;
+    for (int a = 0; a < 3; ++a) {
+      bool fits = true;
+      shifted[a] = nearestTurn(solution[a], reference[a], lo[a], hi[a], &fits);
+      outside += fits ? 0 : 1;
+    }
+    const glm::vec3 d = shifted - reference;
+    const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
+    if (outside < bestOutside || (outside == bestOutside && distance < bestDistance)) {
+      best = shifted;
+      bestOutside = outside;
+      bestDistance = distance;
+    }
+  }
+  return best;
+}
+
 }  // namespace posekit

@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <utility>
 
 #include <glm/geometric.hpp>
 
 #include "posekit/joint/joint_motion.hpp"
-#include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
 
 namespace posekit {
@@ -23,42 +20,10 @@ Transform reflectX(const Transform& t) {
   return r;
 }
 
-// `angle` moved by whole turns into [lo, hi] if it fits there, choosing the turn nearest `hint`;
-// the second value says whether it fits.
-std::pair<float, bool> fitAngle(float angle, float hint, const ParamLimit& limit) {
-  constexpr float kTurn = static_cast<float>(2.0 * kPi);
-  float best = hint + wrapAngle(angle - hint);
-  bool bestFits = best >= limit.min && best <= limit.max;
-  for (int k = -2; k <= 2; ++k) {
-    const float candidate = wrapAngle(angle) + k * kTurn;
-    const bool fits = candidate >= limit.min && candidate <= limit.max;
-    if ((fits && !bestFits) || (fits == bestFits && std::abs(candidate - hint) < std::abs(best - hint))) {
-      best = candidate;
-      bestFits = fits;
-    }
-  }
-  return {best, bestFits};
-}
-
-// The Euler triple for `rotation` that fits the limits, nearest `hint` among those that do: of
-// the two solutions, each angle shifted by whole turns.
+// The Euler triple for `rotation` nearest `hint` among those that fit the three limits.
 glm::vec3 eulerNear(EulerOrder order, const glm::mat3& rotation, const glm::vec3& hint, const ParamLimit* limits) {
-  glm::vec3 best(0.0f);
-  float bestCost = std::numeric_limits<float>::infinity();
-  for (const glm::vec3& candidate : matrixToEulerBoth(order, rotation)) {
-    glm::vec3 fitted;
-    float cost = 0.0f;
-    for (int a = 0; a < 3; ++a) {
-      const auto [value, fits] = fitAngle(candidate[a], hint[a], limits[a]);
-      fitted[a] = value;
-      cost += std::abs(value - hint[a]) + (fits ? 0.0f : 1000.0f);  // any fitting triple beats any other
-    }
-    if (cost < bestCost) {
-      bestCost = cost;
-      best = fitted;
-    }
-  }
-  return best;
+  return nearestEuler(order, rotation, hint, {limits[0].min, limits[1].min, limits[2].min},
+                      {limits[0].max, limits[1].max, limits[2].max});
 }
 
 // Writes into `target` the parameters of joint `dst` that give it local transform `wanted`.
@@ -76,7 +41,7 @@ void solveParams(const JointDesc& src, const JointDesc& dst, const Transform& wa
       // S R(a, t) S = R(S a, -t): the angle keeps its sign when the axes mirror with a flip.
       const glm::vec3 mirroredAxis(-src.axis.x, src.axis.y, src.axis.z);
       const float hint = glm::dot(mirroredAxis, dst.axis) > 0.0f ? -source[0] : source[0];
-      target[0] = fitAngle(std::atan2(s, c), hint, dst.limits[0]).first;
+      target[0] = nearestTurn(std::atan2(s, c), hint, dst.limits[0].min, dst.limits[0].max);
       break;
     }
     case JointType::Prismatic:

@@ -6,6 +6,7 @@
 // (x, y, z) whatever the order; the order only says how they compose.
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -50,5 +51,19 @@ float gimbalLockDistance(EulerOrder order, const glm::vec3& angles);
 
 // `angle` wrapped to (-pi, pi].
 float wrapAngle(float angle);
+
+// `angle` shifted by whole turns (2 pi) to lie nearest `reference`. Given a range [lo, hi], the
+// shift nearest `reference` among those inside it when there is one (else the nearest overall);
+// `fits` is then set to whether the result lies inside.
+float nearestTurn(float angle, float reference, float lo = -std::numeric_limits<float>::infinity(),
+                  float hi = std::numeric_limits<float>::infinity(), bool* fits = nullptr);
+
+// Of the triples giving `rotation` in `order` (both solutions of matrixToEulerBoth, each angle
+// shifted by whole turns with nearestTurn), the one nearest `reference` by squared distance; so
+// a curve through successive rotations does not jump by a turn or flip solution. Given ranges
+// [lo, hi] per angle, a triple with more angles inside beats any with fewer.
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference);
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
+                       const glm::vec3& hi);
 
 }  // namespace posekit
