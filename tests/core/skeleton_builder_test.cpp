@@ -357,3 +357,17 @@ TEST_CASE("skeleton builder: a leaf without a proxy has zero size; an explicit p
   // A child sitting on the joint leaves no bone to draw.
   CHECK(skeleton.joint(*skeleton.findJoint("onTop")).proxy.size == glm::vec3(0.0f));
 }
+
+TEST_CASE("skeleton builder: eulerParam is where a joint's rx is in the pose, -1 without Euler angles") {
+  // Params laid out in skeleton order: root free 0..5 (rx at 3), hinge 6, ball 7..9 (rx at 7), slide 10.
+  const Skeleton s = test::build({spec("root", std::nullopt, JointType::Free), spec("hinge", "root", JointType::Revolute),
+                                  spec("ball", "hinge", JointType::Spherical), spec("slide", "ball", JointType::Prismatic),
+                                  spec("tip", "slide", JointType::Fixed)});
+  const auto euler = [&](const char* name) { return s.joint(*s.findJoint(name)).eulerParam(); };
+  CHECK(euler("root") == 3);
+  CHECK(euler("hinge") == -1);
+  CHECK(euler("ball") == 7);
+  CHECK(euler("slide") == -1);
+  CHECK(euler("tip") == -1);
+  CHECK(s.joint(*s.findJoint("ball")).paramName(0) == "rx");
+}

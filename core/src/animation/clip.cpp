@@ -204,8 +204,7 @@ Animation::Animation(const Skeleton& skeleton, double fps, double start, double 
   checkRange(start, end);
   for (const JointDesc& joint : skeleton.joints()) {
     const JointIndex i = static_cast<JointIndex>(&joint - skeleton.joints().data());
-    if (joint.type == JointType::Spherical) rotationParam_[i] = joint.firstParam;
-    if (joint.type == JointType::Free) rotationParam_[i] = joint.firstParam + 3;
+    rotationParam_[i] = joint.eulerParam();
   }
 }
 

@@ -63,12 +63,9 @@ std::vector<JointPlan> planJoints(const Skeleton& skeleton) {
                      hasRestRotation(joint);
     if (traits(joint.type).hasOrder) plan.order = joint.order;
     if (!hasRestRotation(joint)) {
-      if (joint.type == JointType::Spherical) {
+      if (traits(joint.type).hasOrder) {
         plan.directAngles = true;
-        plan.angleParam = joint.firstParam;
-      } else if (joint.type == JointType::Free) {
-        plan.directAngles = true;
-        plan.angleParam = joint.firstParam + 3;
+        plan.angleParam = joint.eulerParam();
       } else if (joint.type == JointType::Revolute && onCoordinateAxis(joint.axis)) {
         plan.directAngles = true;
         plan.angleParam = joint.firstParam;

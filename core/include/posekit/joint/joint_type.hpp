@@ -27,18 +27,29 @@ struct JointTraits {
   std::array<ParamKind, kMaxParamsPerJoint> paramKinds;
   bool hasAxis;   // revolute and prismatic move about or along an axis
   bool hasOrder;  // spherical and free compose three Euler angles
+  int eulerStart;  // where the three Euler angles (rx, ry, rz) start among the joint's parameters; -1 without
 };
 
 inline constexpr std::array<JointTraits, 5> kJointTraits = {{
-    {"fixed", 0, {}, {}, false, false},
-    {"revolute", 1, {"angle"}, {ParamKind::Angle}, true, false},
-    {"prismatic", 1, {"distance"}, {ParamKind::Length}, true, false},
+    {"fixed", 0, {}, {}, false, false, -1},
+    {"revolute", 1, {"angle"}, {ParamKind::Angle}, true, false, -1},
+    {"prismatic", 1, {"distance"}, {ParamKind::Length}, true, false, -1},
     {"spherical", 3, {"rx", "ry", "rz"},
-     {ParamKind::Angle, ParamKind::Angle, ParamKind::Angle}, false, true},
+     {ParamKind::Angle, ParamKind::Angle, ParamKind::Angle}, false, true, 0},
     {"free", 6, {"tx", "ty", "tz", "rx", "ry", "rz"},
      {ParamKind::Length, ParamKind::Length, ParamKind::Length,
-      ParamKind::Angle, ParamKind::Angle, ParamKind::Angle}, false, true},
+      ParamKind::Angle, ParamKind::Angle, ParamKind::Angle}, false, true, 3},
 }};
+
+// Every type with an Euler order has its three angles, and only those.
+static_assert([] {
+  for (const JointTraits& t : kJointTraits) {
+    if (t.hasOrder != (t.eulerStart >= 0)) return false;
+    if (t.hasOrder && (t.eulerStart + 3 > t.paramCount || t.paramNames[static_cast<std::size_t>(t.eulerStart)] != "rx"))
+      return false;
+  }
+  return true;
+}());
 
 constexpr const JointTraits& traits(JointType type) {
   return kJointTraits[static_cast<std::size_t>(type)];

@@ -87,6 +87,8 @@ struct JointDesc {
   std::optional<Mimic> mimic;        // a revolute or prismatic joint following another one
 
   int paramCount() const { return posekit::paramCount(type); }
+  // The pose index of the joint's first Euler angle (rx), or -1 for a type without Euler angles.
+  int eulerParam() const { return traits(type).eulerStart < 0 ? -1 : firstParam + traits(type).eulerStart; }
   std::string_view paramName(int i) const { return traits(type).paramNames[i]; }
   ParamKind paramKind(int i) const { return traits(type).paramKinds[i]; }
 };
