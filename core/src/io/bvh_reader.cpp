@@ -18,6 +18,7 @@
 
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/math/conventions.hpp"
 #include "posekit/skeleton/skeleton_builder.hpp"
 
 namespace posekit::io {
@@ -469,7 +470,7 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
     const int firstParam = skeleton.joint(index).firstParam;
     for (std::size_t c = 0; c < joint.channels.size(); ++c, ++column) {
       const bool angle = joint.channels[c].rotation;
-      const double unit = angle ? glm::radians(1.0) : options.scale;
+      const double unit = angle ? kRadiansPerDegree : options.scale;
       const std::vector<float>& values = motion.columns[column];
       std::vector<Key> keys;
       keys.reserve(rows);

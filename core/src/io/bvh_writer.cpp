@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cstddef>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/math/conventions.hpp"
 #include "export_frames.hpp"
 
 namespace posekit::io {
@@ -166,8 +166,7 @@ void writeHierarchy(std::string& out, const Skeleton& skeleton, const std::vecto
 // the reader turns back into exactly `radians` (it reads a float and multiplies by pi / 180 in
 // double), the one with the shortest text; so an imported file exports with its own numbers.
 float degreesFor(float radians) {
-  constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-  const float nearest = static_cast<float>(static_cast<double>(radians) / kRadiansPerDegree);
+  const float nearest = static_cast<float>(radiansToDegrees(static_cast<double>(radians)));
   if (!std::isfinite(nearest)) return nearest;
   // Usually exactly one candidate reads back right; only a tie needs the texts compared.
   std::array<float, 5> passing{};
@@ -175,7 +174,7 @@ float degreesFor(float radians) {
   float candidate = nearest;
   for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
   for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
-    if (static_cast<float>(static_cast<double>(candidate) * kRadiansPerDegree) == radians) passing[count++] = candidate;
+    if (static_cast<float>(degreesToRadians(static_cast<double>(candidate))) == radians) passing[count++] = candidate;
   }
   if (count == 0) return nearest;
   float best = passing[0];

@@ -15,7 +15,6 @@ using detail::FieldError;
 using detail::Json;
 using detail::OrderedJson;
 
-constexpr double kDegrees = kPi / 180.0;
 
 std::string formatFileValue(double value) {
   std::ostringstream out;
@@ -26,11 +25,11 @@ std::string formatFileValue(double value) {
 }  // namespace
 
 double paramToFileUnits(ParamKind kind, float value) {
-  return detail::shortestForFloat(value, kind == ParamKind::Angle ? kDegrees : 1.0);
+  return detail::shortestForFloat(value, kind == ParamKind::Angle ? kRadiansPerDegree : 1.0);
 }
 
 float paramFromFileUnits(ParamKind kind, double value) {
-  return static_cast<float>(kind == ParamKind::Angle ? value * kDegrees : value);
+  return static_cast<float>(kind == ParamKind::Angle ? value * kRadiansPerDegree : value);
 }
 
 LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, const Skeleton& skeleton) {

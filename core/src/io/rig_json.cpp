@@ -17,12 +17,11 @@ using detail::Json;
 using detail::OrderedJson;
 using detail::PathStep;
 
-constexpr double kDegrees = kPi / 180.0;  // file angle unit -> radians
 
 // The file's units: multiply a file number by these to get metres and radians.
 struct Units {
   double length = 1.0;
-  double angle = kDegrees;
+  double angle = kRadiansPerDegree;
 };
 
 float toLength(const Cursor& c, const Units& u) { return static_cast<float>(c.number() * u.length); }
@@ -64,7 +63,7 @@ Units readUnits(const Cursor& root) {
   }
   if (const auto angle = c->optionalField("angle")) {
     const std::string name = angle->string();
-    if (name == "deg") units.angle = kDegrees;
+    if (name == "deg") units.angle = kRadiansPerDegree;
     else if (name == "rad") units.angle = 1.0;
     else angle->fail("unknown angle unit \"" + name + "\"; expected deg or rad");
   }
@@ -196,11 +195,11 @@ OrderedJson lengthsJson(const glm::vec3& v) {
                              detail::shortestForFloat(v.z)});
 }
 OrderedJson anglesJson(const glm::vec3& v) {
-  return OrderedJson::array({detail::shortestForFloat(v.x, kDegrees), detail::shortestForFloat(v.y, kDegrees),
-                             detail::shortestForFloat(v.z, kDegrees)});
+  return OrderedJson::array({detail::shortestForFloat(v.x, kRadiansPerDegree), detail::shortestForFloat(v.y, kRadiansPerDegree),
+                             detail::shortestForFloat(v.z, kRadiansPerDegree)});
 }
 double paramJson(ParamKind kind, float value) {
-  return detail::shortestForFloat(value, kind == ParamKind::Angle ? kDegrees : 1.0);
+  return detail::shortestForFloat(value, kind == ParamKind::Angle ? kRadiansPerDegree : 1.0);
 }
 
 }  // namespace

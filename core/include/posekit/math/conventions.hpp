@@ -13,10 +13,13 @@
 namespace posekit {
 
 inline constexpr double kPi = std::numbers::pi;
+// The size of a file's angle unit in radians, for code that scales by a unit (degrees here; a
+// rig file may choose radians, whose unit is 1).
+inline constexpr double kRadiansPerDegree = kPi / 180.0;
 
-constexpr float degreesToRadians(float degrees) { return degrees * static_cast<float>(kPi / 180.0); }
+constexpr float degreesToRadians(float degrees) { return degrees * static_cast<float>(kRadiansPerDegree); }
 constexpr float radiansToDegrees(float radians) { return radians * static_cast<float>(180.0 / kPi); }
-constexpr double degreesToRadians(double degrees) { return degrees * (kPi / 180.0); }
+constexpr double degreesToRadians(double degrees) { return degrees * kRadiansPerDegree; }
 constexpr double radiansToDegrees(double radians) { return radians * (180.0 / kPi); }
 
 }  // namespace posekit
