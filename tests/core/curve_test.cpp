@@ -258,3 +258,17 @@ TEST_CASE("curve: interpolation and extrapolation names read back") {
   CHECK_FALSE(parseInterpolation("Cubic").has_value());
   CHECK_FALSE(parseExtrapolation("loop").has_value());
 }
+
+TEST_CASE("curve: cycleFrame moves a frame by whole periods between the first and last keys") {
+  const struct { double frame, first, last, expected; } kRows[] = {
+      {12.0, 0.0, 10.0, 2.0},   // one period past
+      {-3.0, 0.0, 10.0, 7.0},   // before the first key: from the end back
+      {25.0, 5.0, 10.0, 5.0},   // three periods past the first key: the first key
+      {7.5, 5.0, 10.0, 7.5},    // inside: unchanged
+      {-14.5, 2.0, 4.0, 3.5},   // -16.5 from the first key, nine periods back is 1.5
+  };
+  for (const auto& row : kRows) {
+    CAPTURE(row.frame);
+    CHECK(cycleFrame(row.frame, row.first, row.last) == doctest::Approx(row.expected));
+  }
+}

@@ -81,13 +81,7 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
   if (!(lo <= hi)) return;  // no rotation curve: the defaults stay
 
   double f = frame;
-  if (cycles && hi > lo && std::isfinite(f) && (f < lo || f > hi)) {
-    const double period = hi - lo;
-    double offset = std::fmod(f - lo, period);
-    if (offset < 0.0) offset += period;
-    if (!(offset < period)) offset = 0.0;
-    f = std::min(lo + offset, hi);
-  }
+  if (cycles && hi > lo && std::isfinite(f) && (f < lo || f > hi)) f = cycleFrame(f, lo, hi);
   const auto write = [&](const glm::vec3& v) {
     angles[0] = v[0];
     angles[1] = v[1];

@@ -122,6 +122,14 @@ int Curve::keyAtOrBefore(double frame, int& hint) const {
   return hint = static_cast<int>(after - frames_.begin()) - 1;
 }
 
+double cycleFrame(double frame, double first, double last) {
+  const double period = last - first;
+  double offset = std::fmod(frame - first, period);
+  if (offset < 0.0) offset += period;
+  if (!(offset < period)) offset = 0.0;  // -tiny + period rounded up to period
+  return std::min(first + offset, last);
+}
+
 float Curve::evaluate(double frame) const {
   int hint = 0;
   return evaluate(frame, hint);
@@ -132,11 +140,7 @@ float Curve::evaluate(double frame, int& hint) const {
   const double last = frames_.back();
   if (frame >= first && frame <= last) return evaluateInRange(frame, hint);
   if (extrapolation_ == Extrapolation::Cycle && keys_.size() > 1 && std::isfinite(frame)) {
-    const double period = last - first;
-    double offset = std::fmod(frame - first, period);
-    if (offset < 0.0) offset += period;
-    if (!(offset < period)) offset = 0.0;  // -tiny + period rounded up to period
-    return evaluateInRange(std::min(first + offset, last), hint);
+    return evaluateInRange(cycleFrame(frame, first, last), hint);
   }
   return frame >= last ? keys_.back().value : keys_.front().value;  // NaN reads the first key
 }

@@ -25,6 +25,9 @@
 
 namespace posekit {
 
+// Two frames closer than this are the same frame (a key "at" a frame, the current frame).
+inline constexpr double kFrameTolerance = 1e-6;
+
 enum class Interpolation : std::uint8_t { Step, Linear, Cubic, Bezier };
 
 inline constexpr std::array<Interpolation, 4> kAllInterpolations = {
@@ -40,6 +43,10 @@ enum class Extrapolation : std::uint8_t { Hold, Cycle };
 
 inline constexpr std::array<Extrapolation, 2> kAllExtrapolations = {Extrapolation::Hold,
                                                                     Extrapolation::Cycle};
+
+// `frame` moved by whole periods (last - first) into [first, last]: what Cycle reads at a frame
+// outside its keys. Needs first < last and a finite frame.
+double cycleFrame(double frame, double first, double last);
 
 std::string_view toString(Extrapolation extrapolation);  // "hold", "cycle"
 std::optional<Extrapolation> parseExtrapolation(std::string_view text);
