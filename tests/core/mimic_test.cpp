@@ -39,7 +39,7 @@ Skeleton gripper() {
 
 TEST_CASE("mimic: followers take multiplier x leader + offset, leaders first, then their own limits") {
   const Skeleton s = gripper();
-  REQUIRE(s.couplings().size() == 2);
+  REQUIRE(s.mimicOrder().size() == 2);
   const int slide = s.joint(*s.findJoint("slide")).firstParam;
   const int finger = s.joint(*s.findJoint("finger")).firstParam;
   const int knuckle = s.joint(*s.findJoint("knuckle")).firstParam;

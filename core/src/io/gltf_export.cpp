@@ -258,8 +258,11 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
   // The DOFs that move: animated ones, and mimic joints following one that moves.
   std::vector<bool> moves(static_cast<std::size_t>(skeleton.paramCount()));
   for (int p = 0; p < skeleton.paramCount(); ++p) moves[static_cast<std::size_t>(p)] = animation.channelOf(p) >= 0;
-  for (const ParamCoupling& c : skeleton.couplings()) {  // leaders first
-    if (moves[static_cast<std::size_t>(c.leaderParam)]) moves[static_cast<std::size_t>(c.param)] = true;
+  for (const JointIndex follower : skeleton.mimicOrder()) {  // leaders first
+    const JointDesc& joint = skeleton.joint(follower);
+    if (moves[static_cast<std::size_t>(skeleton.joint(joint.mimic->leader).firstParam)]) {
+      moves[static_cast<std::size_t>(joint.firstParam)] = true;
+    }
   }
   std::vector<Track> tracks;
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {

@@ -16,6 +16,12 @@ void checkSize(const char* function, const Skeleton& skeleton, const Pose& pose)
   }
 }
 
+// A mimic joint's value from its leader's current one.
+float mimicValue(const Skeleton& skeleton, const JointDesc& follower, std::span<const float> params) {
+  const Mimic& mimic = *follower.mimic;
+  return mimic.multiplier * params[static_cast<std::size_t>(skeleton.joint(mimic.leader).firstParam)] + mimic.offset;
+}
+
 }  // namespace
 
 Pose defaultPose(const Skeleton& skeleton) {
@@ -28,8 +34,9 @@ Pose defaultPose(const Skeleton& skeleton) {
 }
 
 void applyMimic(const Skeleton& skeleton, std::span<float> params) {
-  for (const ParamCoupling& c : skeleton.couplings()) {
-    params[static_cast<std::size_t>(c.param)] = c.multiplier * params[static_cast<std::size_t>(c.leaderParam)] + c.offset;
+  for (const JointIndex follower : skeleton.mimicOrder()) {
+    const JointDesc& joint = skeleton.joint(follower);
+    params[static_cast<std::size_t>(joint.firstParam)] = mimicValue(skeleton, joint, params);
   }
 }
 
@@ -43,10 +50,10 @@ void clampToLimits(const Skeleton& skeleton, Pose& pose) {
   for (int p = 0; p < skeleton.paramCount(); ++p) clampParam(p);
   // Leaders come before their followers, so each follower is set from a leader already clamped
   // (a follower of a follower from its clamped leader), then clamped itself.
-  for (const ParamCoupling& c : skeleton.couplings()) {
-    pose.params[static_cast<std::size_t>(c.param)] =
-        c.multiplier * pose.params[static_cast<std::size_t>(c.leaderParam)] + c.offset;
-    clampParam(c.param);
+  for (const JointIndex follower : skeleton.mimicOrder()) {
+    const JointDesc& joint = skeleton.joint(follower);
+    pose.params[static_cast<std::size_t>(joint.firstParam)] = mimicValue(skeleton, joint, pose.params);
+    clampParam(joint.firstParam);
   }
 }
 

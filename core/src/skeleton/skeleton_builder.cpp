@@ -223,7 +223,7 @@ Skeleton SkeletonBuilder::build() const {
     skeleton.parents_[i] = desc.parent;
   }
   skeleton.paramCount_ = nextParam;
-  // Couplings leaders first: a follower after every joint up its chain of leaders.
+  // Mimic joints leaders first: a follower after every joint up its chain of leaders.
   const auto mimicDepth = [&](int i) {
     int depth = 0;
     for (int at = i; skeleton.joints_[at].mimic; at = skeleton.joints_[at].mimic->leader) ++depth;
@@ -234,11 +234,7 @@ Skeleton SkeletonBuilder::build() const {
     if (skeleton.joints_[i].mimic) followers.emplace_back(mimicDepth(i), i);
   }
   std::stable_sort(followers.begin(), followers.end());
-  for (const auto& [depth, i] : followers) {
-    const JointDesc& desc = skeleton.joints_[i];
-    skeleton.couplings_.push_back(ParamCoupling{desc.firstParam, skeleton.joints_[desc.mimic->leader].firstParam,
-                                                desc.mimic->multiplier, desc.mimic->offset});
-  }
+  for (const auto& [depth, i] : followers) skeleton.mimicOrder_.push_back(i);
 
   skeleton.childStart_.assign(count + 1, 0);
   for (int i = 1; i < count; ++i) ++skeleton.childStart_[skeleton.parents_[i] + 1];

@@ -57,19 +57,14 @@ struct ProxyBox {
   bool operator==(const ProxyBox&) const = default;
 };
 
-// A follower's value from its leader: param = multiplier * leaderParam + offset.
+// A built mimic joint's coupling to its leader: value = multiplier * leader's value + offset (both
+// one-DOF). The leader is a joint index here; MimicSpec (skeleton_builder.hpp) is the same
+// coupling as a caller writes it, with the leader named, before the builder resolves it.
 struct Mimic {
   JointIndex leader = kNoParent;
   float multiplier = 1.0f;
   float offset = 0.0f;
   bool operator==(const Mimic&) const = default;
-};
-
-struct ParamCoupling {
-  int param;        // the follower's parameter
-  int leaderParam;
-  float multiplier;
-  float offset;
 };
 
 struct JointDesc {
@@ -129,8 +124,9 @@ class Skeleton {
   // The joint owning pose parameter `param`.
   JointIndex jointOfParam(int param) const { return paramJoint_[param]; }
   const ParamLimit& paramLimit(int param) const;
-  // The mimic joints' parameters, leaders before their followers (see applyMimic in pose.hpp).
-  std::span<const ParamCoupling> couplings() const { return couplings_; }
+  // The mimic joints, each after every joint up its chain of leaders: the order applyMimic and
+  // clampToLimits (pose.hpp) set them in.
+  std::span<const JointIndex> mimicOrder() const { return mimicOrder_; }
 
   // The joint on the other side (`arm_l` <-> `arm_r`, `arm.L` <-> `arm.R`, `LeftArm` <->
   // `RightArm`), or the joint itself when it has no counterpart.
@@ -151,7 +147,7 @@ class Skeleton {
   std::vector<JointIndex> paramJoint_;
   std::vector<JointIndex> mirror_;
   std::vector<Side> side_;
-  std::vector<ParamCoupling> couplings_;
+  std::vector<JointIndex> mimicOrder_;
   std::vector<std::pair<std::string, JointIndex>> byName_;  // sorted by name
   int paramCount_ = 0;
 };

@@ -11,8 +11,9 @@
 
 namespace posekit {
 
-// A one-DOF joint that follows another one-DOF joint (URDF's mimic): its value is
-// multiplier * leader + offset, in radians and metres, whatever it is set to.
+// A one-DOF joint that follows another one-DOF joint (URDF's mimic), as a caller describes it:
+// its value is multiplier * leader + offset, in radians and metres, whatever it is set to. The
+// leader is named; build() resolves it into the joint's Mimic (skeleton.hpp), which holds its index.
 struct MimicSpec {
   std::string leader;
   float multiplier = 1.0f;
