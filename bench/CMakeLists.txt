@@ -1,6 +1,11 @@
 # bench/fk_bench: forward kinematics against a naive glm baseline, with Google Benchmark.
 # Run it from a Release build; figures from other build types mean nothing.
-find_package(benchmark REQUIRED)
+# Google Benchmark is optional: without it a plain build skips the benchmarks rather than failing.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "bench: Google Benchmark (libbenchmark-dev) not found; the benchmarks are not built")
+  return()
+endif()
 
 add_executable(fk_bench
   fk_bench.cpp
