@@ -78,15 +78,15 @@ add_test(NAME "fk_check: bundled rigs and poses" COMMAND ${FK_CHECK}
   --tol 1e-5)
 add_test(NAME "fk_check: 200 random rigs" COMMAND ${FK_CHECK} --random 200 --seed 7 --random-tol 1e-4)
 
-# posekit import refuses each broken BVH in tests/data/bvh with exit 1, naming the file and line.
+# posekit import refuses each broken BVH in tests/data/bvh with exit 1, naming the file, line and column.
 # Both are checked in the shell: a PASS_REGULAR_EXPRESSION would make CTest ignore the exit code.
-foreach(case "truncated.bvh;11" "short_row.bvh;19" "nan.bvh;20" "bad_keyword.bvh;8" "frames_lie.bvh;20")
+foreach(case "truncated.bvh;11:1" "short_row.bvh;19:12" "nan.bvh;20:7" "bad_keyword.bvh;8:3" "frames_lie.bvh;20:16")
   list(GET case 0 file)
-  list(GET case 1 line)
+  list(GET case 1 where)  # line:column
   add_test(NAME "smoke: import refuses tests/data/bvh/${file} with exit 1"
            COMMAND sh -c "out=$(\"$0\" import \"$1\" --rig-out \"$2\" 2>&1); code=$?; echo \"$out\"; test $code -eq 1 && echo \"$out\" | grep -qF -- \"$3\""
                    ${POSEKIT_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/bvh/${file} ${CMAKE_CURRENT_BINARY_DIR}/refused_${file}.json
-                   "${file}:${line}: ")
+                   "${file}:${where}: ")
 endforeach()
 
 # The same for broken URDF files, and the real robots and our own import with exit 0 into rigs

@@ -130,7 +130,7 @@ TEST_CASE("cli import: --scale multiplies lengths; a broken file is exit 1 namin
   const std::string broken = dir.write("broken.bvh", "HIERARCHY\nROOT a\n{\n CHANNELS 0\n}\n");
   const test::CliRun bad = test::runCli({"import", broken, "--rig-out", (dir / "x.json").string()});
   CHECK(bad.code == kExitBadFile);
-  CHECK(bad.err.find("broken.bvh:4: expected \"OFFSET\", found \"CHANNELS\"") != std::string::npos);
+  CHECK(bad.err.find("broken.bvh:4:2: expected \"OFFSET\", found \"CHANNELS\"") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "x.json"));  // nothing written
 
   CHECK(test::runCli({"import", good}).code == kExitUsage);                                  // no --rig-out
@@ -152,7 +152,7 @@ TEST_CASE("cli validate: BVH and URDF files are checked as import reads them") {
 
   const test::CliRun bad = test::runCli({"validate", data + "/bvh/nan.bvh"});
   CHECK(bad.code == kExitBadFile);
-  CHECK(bad.err.find("nan.bvh:20: ") != std::string::npos);
+  CHECK(bad.err.find("nan.bvh:20:7: ") != std::string::npos);
   CHECK(test::runCli({"validate", data + "/urdf/planar.urdf"}).code == kExitBadFile);
   CHECK(test::runCli({"validate", data + "/bvh/nan.bvh", "--rig", kHuman}).code == kExitUsage);
 }

@@ -1,9 +1,10 @@
 // libFuzzer target for the BVH reader (built with POSEKIT_FUZZ=ON and clang; run scripts/fuzz-bvh).
 //
 // Any input: readBvh must return, never crash, hang or allocate far beyond the input's size, and an
-// error must name a line of the input. An accepted input must survive writeBvh and readBvh again
+// error must name a line of the input and a column of that line. An accepted input must survive writeBvh and readBvh again
 // with the joint count the writer's rules give (it adds an End Site to every leaf that is not one).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -48,6 +49,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (char c : text) lines += c == '\n';
     const int line = first.error().line;
     if (line < 1 || static_cast<std::size_t>(line) > lines) fail("error without a line of the input", first.error().toString());
+    // Columns run from 1 to one past the line's last byte.
+    std::size_t start = 0;
+    for (int l = 1; l < line; ++l) start = text.find('\n', start) + 1;
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const int column = first.error().column;
+    if (column < 1 || static_cast<std::size_t>(column) > end - start + 1) {
+      fail("error without a column of its line", first.error().toString());
+    }
     return 0;
   }
   const io::BvhClip& clip = first.value();

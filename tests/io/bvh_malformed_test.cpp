@@ -1,5 +1,5 @@
-// BVH: broken files are refused with the line to look at and a message saying what is wrong, never
-// a crash or a half-loaded clip; a few oddities that real files have are accepted.
+// BVH: broken files are refused with the line and column to look at and a message saying what is
+// wrong, never a crash or a half-loaded clip; a few oddities that real files have are accepted.
 //
 // Most rows are one edit of a small valid file (kBase, numbered below), so each row says only what
 // it breaks and where.
@@ -87,113 +87,161 @@ std::string firstLines(int n) {
   return join(lines);
 }
 
+// Columns count bytes from 1, a tab as one, and were worked out by hand from the numbered lines.
 struct BadBvh {
   const char* name;
   std::string text;
-  int line;              // the line the error names
-  const char* fragment;  // part of the message
+  std::string message;  // the whole of error().toString()
 };
 
 const std::vector<BadBvh>& badFiles() {
   static const std::vector<BadBvh> rows = {
       // Truncated, or not a BVH file at all.
-      {"empty file", "", 1, "expected \"HIERARCHY\", found the end of the file"},
-      {"only blank lines", "\n\n", 3, "expected \"HIERARCHY\", found the end of the file"},
-      {"missing HIERARCHY", deleteLine(1), 1, "expected \"HIERARCHY\", found \"ROOT\""},
-      {"misspelt HIERARCHY", replaceLine(1, "HIERACHY"), 1, "expected \"HIERARCHY\", found \"HIERACHY\""},
-      {"lower-case keyword", replaceLine(6, "\tjoint knee"), 6, "expected \"JOINT\", \"End Site\" or \"}\", found \"joint\""},
-      {"binary junk", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), 1, "expected \"HIERARCHY\", found \""},
-      {"ROOT without a name", replaceLine(2, "ROOT"), 3, "expected the root joint's name, found \"{\""},
-      {"JOINT without a name", replaceLine(6, "\tJOINT"), 7, "expected a joint name, found \"{\""},
-      {"End without Site", replaceLine(10, "\t\tEnd"), 11, "expected \"Site\", found \"{\""},
-      {"missing opening brace", deleteLine(7), 7, "expected \"{\", found \"OFFSET\""},
+      {"empty file", "",
+       "walk.bvh:1:1: expected \"HIERARCHY\", found the end of the file"},
+      {"only blank lines", "\n\n",
+       "walk.bvh:3:1: expected \"HIERARCHY\", found the end of the file"},
+      {"missing HIERARCHY", deleteLine(1),
+       "walk.bvh:1:1: expected \"HIERARCHY\", found \"ROOT\""},
+      {"misspelt HIERARCHY", replaceLine(1, "HIERACHY"),
+       "walk.bvh:1:1: expected \"HIERARCHY\", found \"HIERACHY\""},
+      {"lower-case keyword", replaceLine(6, "\tjoint knee"),
+       "walk.bvh:6:2: expected \"JOINT\", \"End Site\" or \"}\", found \"joint\""},
+      {"binary junk", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10),
+       std::string("walk.bvh:1:1: expected \"HIERARCHY\", found \"\x7f" "ELF\x02\x01\x01\0\0\0\"", 54)},
+      {"ROOT without a name", replaceLine(2, "ROOT"),
+       "walk.bvh:3:1: expected the root joint's name, found \"{\""},
+      {"JOINT without a name", replaceLine(6, "\tJOINT"),
+       "walk.bvh:7:2: expected a joint name, found \"{\""},
+      {"End without Site", replaceLine(10, "\t\tEnd"),
+       "walk.bvh:11:3: expected \"Site\", found \"{\""},
+      {"missing opening brace", deleteLine(7),
+       "walk.bvh:7:3: expected \"{\", found \"OFFSET\""},
       // OFFSET.
-      {"OFFSET missing (the issue's example)", deleteLine(8), 8, "expected \"OFFSET\", found \"CHANNELS\""},
-      {"OFFSET with 2 numbers", replaceLine(8, "\t\tOFFSET 0 -2"), 9, "expected an OFFSET number, found \"CHANNELS\""},
-      {"OFFSET not a number", replaceLine(8, "\t\tOFFSET 0 -2 z"), 8, "expected an OFFSET number, found \"z\""},
-      {"OFFSET NaN", replaceLine(8, "\t\tOFFSET 0 nan 0"), 8, "expected an OFFSET number, found \"nan\""},
-      {"OFFSET inf", replaceLine(12, "\t\t\tOFFSET 0 0 -inf"), 12, "expected an OFFSET number, found \"-inf\""},
-      {"OFFSET 1e400 (overflows a double)", replaceLine(4, "\tOFFSET 1e400 0 0"), 4, "expected an OFFSET number, found \"1e400\""},
-      {"absurd OFFSET 1e12", replaceLine(8, "\t\tOFFSET 0 1e12 0"), 8, "OFFSET 1000000000000.000000 is too large"},
-      {"End Site OFFSET cut off by the brace", replaceLine(12, "\t\t\tOFFSET 0 0"), 13, "expected an OFFSET number, found \"}\""},
+      {"OFFSET missing (the issue's example)", deleteLine(8),
+       "walk.bvh:8:3: expected \"OFFSET\", found \"CHANNELS\""},
+      {"OFFSET with 2 numbers", replaceLine(8, "\t\tOFFSET 0 -2"),
+       "walk.bvh:9:3: expected an OFFSET number, found \"CHANNELS\""},
+      {"OFFSET not a number", replaceLine(8, "\t\tOFFSET 0 -2 z"),
+       "walk.bvh:8:15: expected an OFFSET number, found \"z\""},
+      {"OFFSET NaN", replaceLine(8, "\t\tOFFSET 0 nan 0"),
+       "walk.bvh:8:12: expected an OFFSET number, found \"nan\""},
+      {"OFFSET inf", replaceLine(12, "\t\t\tOFFSET 0 0 -inf"),
+       "walk.bvh:12:15: expected an OFFSET number, found \"-inf\""},
+      {"OFFSET 1e400 (overflows a double)", replaceLine(4, "\tOFFSET 1e400 0 0"),
+       "walk.bvh:4:9: expected an OFFSET number, found \"1e400\""},
+      {"absurd OFFSET 1e12", replaceLine(8, "\t\tOFFSET 0 1e12 0"),
+       "walk.bvh:8:12: OFFSET 1000000000000.000000 is too large"},
+      {"End Site OFFSET cut off by the brace", replaceLine(12, "\t\t\tOFFSET 0 0"),
+       "walk.bvh:13:3: expected an OFFSET number, found \"}\""},
       // CHANNELS.
-      {"CHANNELS missing", deleteLine(9), 9, "expected \"CHANNELS\", found \"End\""},
-      {"CHANNELS count 7", replaceLine(9, "\t\tCHANNELS 7 Xrotation"), 9, "expected a channel count from 0 to 6, found \"7\""},
-      {"CHANNELS count -1", replaceLine(9, "\t\tCHANNELS -1 Xrotation"), 9, "expected a channel count from 0 to 6, found \"-1\""},
-      {"CHANNELS count x", replaceLine(9, "\t\tCHANNELS x Xrotation"), 9, "expected a channel count from 0 to 6, found \"x\""},
-      {"CHANNELS count 1.5", replaceLine(9, "\t\tCHANNELS 1.5 Xrotation"), 9, "expected a channel count from 0 to 6, found \"1.5\""},
-      {"CHANNELS count larger than the names given", replaceLine(9, "\t\tCHANNELS 3 Xrotation Yrotation"), 10,
-       "expected channel 3 of 3 (Xposition ... Zrotation), found \"End\""},
-      {"unknown channel name", replaceLine(9, "\t\tCHANNELS 1 Wrotation"), 9, "found \"Wrotation\""},
-      {"channel name in lower case", replaceLine(9, "\t\tCHANNELS 1 xrotation"), 9, "found \"xrotation\""},
-      {"channel listed twice", replaceLine(5, "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Zrotation"), 5,
-       "channel \"Zrotation\" listed twice"},
-      {"position after rotation", replaceLine(5, "\tCHANNELS 6 Zrotation Xposition Yposition Zposition Xrotation Yrotation"), 5,
-       "position channel \"Xposition\" after a rotation channel is not supported"},
-      {"End Site with CHANNELS", insertBefore(13, "\t\t\tCHANNELS 0"), 13, "expected \"}\" to close the End Site, found \"CHANNELS\""},
-      {"End Site with a child", insertBefore(13, "\t\t\tJOINT toe"), 13, "expected \"}\" to close the End Site, found \"JOINT\""},
+      {"CHANNELS missing", deleteLine(9),
+       "walk.bvh:9:3: expected \"CHANNELS\", found \"End\""},
+      {"CHANNELS count 7", replaceLine(9, "\t\tCHANNELS 7 Xrotation"),
+       "walk.bvh:9:12: expected a channel count from 0 to 6, found \"7\""},
+      {"CHANNELS count -1", replaceLine(9, "\t\tCHANNELS -1 Xrotation"),
+       "walk.bvh:9:12: expected a channel count from 0 to 6, found \"-1\""},
+      {"CHANNELS count x", replaceLine(9, "\t\tCHANNELS x Xrotation"),
+       "walk.bvh:9:12: expected a channel count from 0 to 6, found \"x\""},
+      {"CHANNELS count 1.5", replaceLine(9, "\t\tCHANNELS 1.5 Xrotation"),
+       "walk.bvh:9:12: expected a channel count from 0 to 6, found \"1.5\""},
+      {"CHANNELS count larger than the names given", replaceLine(9, "\t\tCHANNELS 3 Xrotation Yrotation"),
+       "walk.bvh:10:3: expected channel 3 of 3 (Xposition ... Zrotation), found \"End\""},
+      {"unknown channel name", replaceLine(9, "\t\tCHANNELS 1 Wrotation"),
+       "walk.bvh:9:14: expected channel 1 of 1 (Xposition ... Zrotation), found \"Wrotation\""},
+      {"channel name in lower case", replaceLine(9, "\t\tCHANNELS 1 xrotation"),
+       "walk.bvh:9:14: expected channel 1 of 1 (Xposition ... Zrotation), found \"xrotation\""},
+      {"channel listed twice", replaceLine(5, "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Zrotation"),
+       "walk.bvh:5:63: channel \"Zrotation\" listed twice"},
+      {"position after rotation", replaceLine(5, "\tCHANNELS 6 Zrotation Xposition Yposition Zposition Xrotation Yrotation"),
+       "walk.bvh:5:23: position channel \"Xposition\" after a rotation channel is not supported"},
+      {"End Site with CHANNELS", insertBefore(13, "\t\t\tCHANNELS 0"),
+       "walk.bvh:13:4: expected \"}\" to close the End Site, found \"CHANNELS\""},
+      {"End Site with a child", insertBefore(13, "\t\t\tJOINT toe"),
+       "walk.bvh:13:4: expected \"}\" to close the End Site, found \"JOINT\""},
       // Structure.
-      {"missing closing brace (truncated hierarchy)", firstLines(14), 15,
-       "expected \"JOINT\", \"End Site\" or \"}\", found the end of the file"},
-      {"file cut inside OFFSET", firstLines(8).substr(0, firstLines(8).size() - 3), 8, "expected an OFFSET number, found the end of the file"},
-      {"missing MOTION", firstLines(15), 16, "expected \"MOTION\", found the end of the file"},
-      {"an extra closing brace", insertBefore(15, "}"), 16, "expected \"MOTION\", found \"}\""},
-      {"a second ROOT inside a joint", replaceLine(6, "\tROOT knee"), 6, "a second ROOT inside a joint"},
-      {"a second ROOT after the first", insertBefore(16, "ROOT other\n{\n\tOFFSET 0 0 0\n\tCHANNELS 0\n}"), 16,
-       "a second ROOT"},
-      {"duplicate joint names", replaceLine(6, "\tJOINT hips"), 6, "duplicate joint name \"hips\" (also on line 2)"},
+      {"missing closing brace (truncated hierarchy)", firstLines(14),
+       "walk.bvh:15:1: expected \"JOINT\", \"End Site\" or \"}\", found the end of the file"},
+      {"file cut inside OFFSET", firstLines(8).substr(0, firstLines(8).size() - 3),
+       "walk.bvh:8:14: expected an OFFSET number, found the end of the file"},
+      {"missing MOTION", firstLines(15),
+       "walk.bvh:16:1: expected \"MOTION\", found the end of the file"},
+      {"an extra closing brace", insertBefore(15, "}"),
+       "walk.bvh:16:1: expected \"MOTION\", found \"}\""},
+      {"a second ROOT inside a joint", replaceLine(6, "\tROOT knee"),
+       "walk.bvh:6:2: a second ROOT inside a joint: expected \"JOINT\", \"End Site\" or \"}\""},
+      {"a second ROOT after the first", insertBefore(16, "ROOT other\n{\n\tOFFSET 0 0 0\n\tCHANNELS 0\n}"),
+       "walk.bvh:16:1: a second ROOT: only one skeleton per file is supported; expected \"MOTION\""},
+      {"duplicate joint names", replaceLine(6, "\tJOINT hips"),
+       "walk.bvh:6:8: duplicate joint name \"hips\" (also on line 2)"},
       // MOTION header.
-      {"Frames: missing", deleteLine(17), 17, "expected \"Frames:\", found \"Frame\""},
-      {"Frames: not a number", replaceLine(17, "Frames: two"), 17, "expected a frame count, found \"two\""},
-      {"Frames: negative", replaceLine(17, "Frames: -2"), 17, "expected a frame count, found \"-2\""},
-      {"Frames: fractional", replaceLine(17, "Frames: 2.5"), 17, "expected a frame count, found \"2.5\""},
-      {"Frames: beyond 64 bits", replaceLine(17, "Frames: 99999999999999999999999"), 17,
-       "expected a frame count, found \"99999999999999999999999\""},
-      {"Frames: without its space", replaceLine(17, "Frames:2"), 17, "expected \"Frames:\", found \"Frames:2\""},
-      {"Frame Time missing", deleteLine(18), 18, "expected \"Frame\", found \"0\""},
-      {"Frame Time 0", replaceLine(18, "Frame Time: 0"), 18, "Frame Time must be above 0, found 0"},
-      {"Frame Time negative", replaceLine(18, "Frame Time: -0.04"), 18, "Frame Time must be above 0, found -0.04"},
-      {"Frame Time so small its rate is infinite", replaceLine(18, "Frame Time: 1e-320"), 18,
-       "Frame Time 1e-320 is too small"},
-      {"Frame Time NaN", replaceLine(18, "Frame Time: nan"), 18, "expected the frame time in seconds, found \"nan\""},
-      {"Frame Time inf", replaceLine(18, "Frame Time: inf"), 18, "expected the frame time in seconds, found \"inf\""},
-      {"Frame Time followed by a value on its line", replaceLine(18, "Frame Time: 0.04 0"), 18,
-       "expected the end of the line, found \"0\""},
+      {"Frames: missing", deleteLine(17),
+       "walk.bvh:17:1: expected \"Frames:\", found \"Frame\""},
+      {"Frames: not a number", replaceLine(17, "Frames: two"),
+       "walk.bvh:17:9: expected a frame count, found \"two\""},
+      {"Frames: negative", replaceLine(17, "Frames: -2"),
+       "walk.bvh:17:9: expected a frame count, found \"-2\""},
+      {"Frames: fractional", replaceLine(17, "Frames: 2.5"),
+       "walk.bvh:17:9: expected a frame count, found \"2.5\""},
+      {"Frames: beyond 64 bits", replaceLine(17, "Frames: 99999999999999999999999"),
+       "walk.bvh:17:9: expected a frame count, found \"99999999999999999999999\""},
+      {"Frames: without its space", replaceLine(17, "Frames:2"),
+       "walk.bvh:17:1: expected \"Frames:\", found \"Frames:2\""},
+      {"Frame Time missing", deleteLine(18),
+       "walk.bvh:18:1: expected \"Frame\", found \"0\""},
+      {"Frame Time 0", replaceLine(18, "Frame Time: 0"),
+       "walk.bvh:18:13: Frame Time must be above 0, found 0"},
+      {"Frame Time negative", replaceLine(18, "Frame Time: -0.04"),
+       "walk.bvh:18:13: Frame Time must be above 0, found -0.04"},
+      {"Frame Time so small its rate is infinite", replaceLine(18, "Frame Time: 1e-320"),
+       "walk.bvh:18:13: Frame Time 1e-320 is too small"},
+      {"Frame Time NaN", replaceLine(18, "Frame Time: nan"),
+       "walk.bvh:18:13: expected the frame time in seconds, found \"nan\""},
+      {"Frame Time inf", replaceLine(18, "Frame Time: inf"),
+       "walk.bvh:18:13: expected the frame time in seconds, found \"inf\""},
+      {"Frame Time followed by a value on its line", replaceLine(18, "Frame Time: 0.04 0"),
+       "walk.bvh:18:18: expected the end of the line, found \"0\""},
       // Frame rows.
-      {"a frame row too short", replaceLine(19, "0 0 0 0 0 0"), 19, "frame 0 has 6 values, expected 7"},
-      {"a frame row too long", replaceLine(20, "1 2 3 90 0 0 90 5"), 20, "frame 1 has more than the 7 values the channels need"},
-      {"a frame row split over two lines", replaceLine(19, "0 0 0 0\n0 0 0"), 19, "frame 0 has 4 values, expected 7"},
-      {"NaN in a frame", replaceLine(20, "1 2 3 nan 0 0 90"), 20, "frame 1: expected a number, found \"nan\""},
-      {"inf in a frame", replaceLine(20, "1 2 3 90 0 0 inf"), 20, "frame 1: expected a number, found \"inf\""},
-      {"1e400 in a frame", replaceLine(19, "0 0 1e400 0 0 0 0"), 19, "frame 0: expected a number, found \"1e400\""},
-      {"a word in a frame", replaceLine(19, "0 0 0 0 zero 0 0"), 19, "frame 0: expected a number, found \"zero\""},
-      {"a comma in a frame", replaceLine(19, "0,0 0 0 0 0 0 0"), 19, "frame 0: expected a number, found \"0,0\""},
-      {"absurd position 1e12", replaceLine(20, "1 1e12 3 90 0 0 90"), 20, "frame 1: value 1e12 is too large for channel 2"},
-      {"absurd angle 1e30", replaceLine(20, "1 2 3 90 0 0 1e30"), 20, "frame 1: value 1e30 is too large for channel 7"},
-      {"truncated motion (fewer rows than Frames:)", replaceLine(17, "Frames: 3"), 20,
-       "the file ends after 2 frames; \"Frames:\" says 3"},
-      {"Frames: 99999999999 with 2 rows", replaceLine(17, "Frames: 99999999999"), 20,
-       "the file ends after 2 frames; \"Frames:\" says 99999999999"},
-      {"a file cut in the middle of a row", firstLines(19) + "1 2 3", 20, "frame 1 has 3 values, expected 7"},
+      {"a frame row too short", replaceLine(19, "0 0 0 0 0 0"),
+       "walk.bvh:19:12: frame 0 has 6 values, expected 7"},
+      {"a frame row too long", replaceLine(20, "1 2 3 90 0 0 90 5"),
+       "walk.bvh:20:17: frame 1 has more than the 7 values the channels need"},
+      {"a frame row split over two lines", replaceLine(19, "0 0 0 0\n0 0 0"),
+       "walk.bvh:19:8: frame 0 has 4 values, expected 7"},
+      {"NaN in a frame", replaceLine(20, "1 2 3 nan 0 0 90"),
+       "walk.bvh:20:7: frame 1: expected a number, found \"nan\""},
+      {"inf in a frame", replaceLine(20, "1 2 3 90 0 0 inf"),
+       "walk.bvh:20:14: frame 1: expected a number, found \"inf\""},
+      {"1e400 in a frame", replaceLine(19, "0 0 1e400 0 0 0 0"),
+       "walk.bvh:19:5: frame 0: expected a number, found \"1e400\""},
+      {"a word in a frame", replaceLine(19, "0 0 0 0 zero 0 0"),
+       "walk.bvh:19:9: frame 0: expected a number, found \"zero\""},
+      {"a comma in a frame", replaceLine(19, "0,0 0 0 0 0 0 0"),
+       "walk.bvh:19:1: frame 0: expected a number, found \"0,0\""},
+      {"absurd position 1e12", replaceLine(20, "1 1e12 3 90 0 0 90"),
+       "walk.bvh:20:3: frame 1: value 1e12 is too large for channel 2"},
+      {"absurd angle 1e30", replaceLine(20, "1 2 3 90 0 0 1e30"),
+       "walk.bvh:20:14: frame 1: value 1e30 is too large for channel 7"},
+      {"truncated motion (fewer rows than Frames:)", replaceLine(17, "Frames: 3"),
+       "walk.bvh:20:16: the file ends after 2 frames; \"Frames:\" says 3"},
+      {"Frames: 99999999999 with 2 rows", replaceLine(17, "Frames: 99999999999"),
+       "walk.bvh:20:16: the file ends after 2 frames; \"Frames:\" says 99999999999"},
+      {"a file cut in the middle of a row", firstLines(19) + "1 2 3",
+       "walk.bvh:20:6: frame 1 has 3 values, expected 7"},
   };
   return rows;
 }
 
 }  // namespace
 
-TEST_CASE("bvh: each malformed file is refused with its line and what is wrong") {
+TEST_CASE("bvh: each malformed file is refused with its line, column and what is wrong") {
   for (const BadBvh& row : badFiles()) {
     const std::string name = row.name;
     CAPTURE(name);
     CAPTURE(row.text);
     const auto result = io::readBvh(row.text, "walk.bvh");
     REQUIRE_FALSE(result.ok());
-    const std::string message = result.error().toString();
-    CAPTURE(message);
-    CHECK(result.error().line == row.line);
-    const std::string prefix = "walk.bvh:" + std::to_string(row.line) + ": ";
-    CHECK(message.rfind(prefix, 0) == 0);
-    CHECK(message.find(row.fragment) != std::string::npos);
+    CHECK(result.error().toString() == row.message);
   }
 }
 
@@ -270,17 +318,17 @@ TEST_CASE("bvh: a file with zero frames gives the skeleton and a one-frame range
   CHECK(result.value().animation.fps() == doctest::Approx(25.0));
 }
 
-TEST_CASE("bvh: the broken files in tests/data/bvh are refused with their line (the CLI smoke tests use them)") {
+TEST_CASE("bvh: the broken files in tests/data/bvh are refused with their line and column (the CLI smoke tests use them)") {
   const struct {
     const char* file;
-    int line;
-    const char* fragment;
+    const char* where;    // line:column, by hand from the file
+    const char* message;
   } kFiles[] = {
-      {"truncated.bvh", 11, "expected \"{\", found the end of the file"},
-      {"short_row.bvh", 19, "frame 0 has 6 values, expected 7"},
-      {"nan.bvh", 20, "frame 1: expected a number, found \"nan\""},
-      {"bad_keyword.bvh", 8, "expected \"OFFSET\", found \"CHANNELS\""},
-      {"frames_lie.bvh", 20, "the file ends after 2 frames; \"Frames:\" says 99999999999"},
+      {"truncated.bvh", "11:1", "expected \"{\", found the end of the file"},  // ends after "End Site\n"
+      {"short_row.bvh", "19:12", "frame 0 has 6 values, expected 7"},        // just past "0 0 0 0 0 0"
+      {"nan.bvh", "20:7", "frame 1: expected a number, found \"nan\""},
+      {"bad_keyword.bvh", "8:3", "expected \"OFFSET\", found \"CHANNELS\""},  // after two tabs
+      {"frames_lie.bvh", "20:16", "the file ends after 2 frames; \"Frames:\" says 99999999999"},
   };
   for (const auto& row : kFiles) {
     const std::string file = row.file;
@@ -288,10 +336,6 @@ TEST_CASE("bvh: the broken files in tests/data/bvh are refused with their line (
     const std::string path = std::string(POSEKIT_TEST_DATA_DIR) + "/bvh/" + row.file;
     const auto result = io::loadBvhFile(path);
     REQUIRE_FALSE(result.ok());
-    const std::string message = result.error().toString();
-    CAPTURE(message);
-    CHECK(result.error().line == row.line);
-    CHECK(message.rfind(path + ":" + std::to_string(row.line) + ": ", 0) == 0);
-    CHECK(message.find(row.fragment) != std::string::npos);
+    CHECK(result.error().toString() == path + ":" + row.where + ": " + row.message);
   }
 }

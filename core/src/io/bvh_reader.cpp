@@ -24,20 +24,25 @@
 namespace posekit::io {
 namespace {
 
+// A place in the text: 1-based line and column (in bytes; a tab is one column).
+struct Location {
+  int line = 0;
+  int column = 0;
+};
+
 // Thrown inside the reader only; readBvh turns it into a LoadError.
 struct ParseError {
-  int line;
+  Location where;
   std::string message;
 };
 
 std::string inQuotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
 
-// Whitespace-separated tokens with their line numbers. CRLF and tabs are whitespace like any other.
+// Whitespace-separated tokens with their lines and columns. CRLF and tabs are whitespace like any other.
 class Scanner {
  public:
   explicit Scanner(std::string_view text) : text_(text) {}
 
-  int line() const { return line_; }
   std::size_t remaining() const { return text_.size() - pos_; }
   bool atEnd() {
     skipSpace();
@@ -47,13 +52,14 @@ class Scanner {
   // The next token, or an empty view at the end of the text.
   std::string_view next() {
     skipSpace();
-    tokenLine_ = line_;
+    markToken(pos_);
     const std::size_t begin = pos_;
     while (pos_ < text_.size() && !isSpace(text_[pos_])) ++pos_;
     token_ = text_.substr(begin, pos_ - begin);
     return token_;
   }
-  int tokenLine() const { return tokenLine_; }
+  // Where the last token (or row, after nextLine) starts.
+  Location tokenLocation() const { return tokenWhere_; }
   std::string_view lastToken() const { return token_; }
 
   void expect(std::string_view keyword) {
@@ -74,27 +80,30 @@ class Scanner {
     if (pos_ >= text_.size()) return false;
     const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
     lineText = text_.substr(pos_, end - pos_);
-    tokenLine_ = line_;
+    markToken(pos_);
     pos_ = end < text_.size() ? end + 1 : end;
     ++line_;
+    lineStart_ = pos_;
     return true;
   }
   // Skips to the start of the next line (what is left of the current one must be blank).
   void finishLine() {
     while (pos_ < text_.size() && text_[pos_] != '\n') {
-      if (!isSpace(text_[pos_])) {
-        tokenLine_ = line_;
-        fail("expected the end of the line, found " + inQuotes(next()));
-      }
+      if (!isSpace(text_[pos_])) fail("expected the end of the line, found " + inQuotes(next()));
       ++pos_;
     }
     if (pos_ < text_.size()) {
       ++pos_;
       ++line_;
+      lineStart_ = pos_;
     }
   }
 
-  [[noreturn]] void fail(std::string message) const { throw ParseError{tokenLine_, std::move(message)}; }
+  // Fails at the last token; failAt at a column of the last row read by nextLine.
+  [[noreturn]] void fail(std::string message) const { throw ParseError{tokenWhere_, std::move(message)}; }
+  [[noreturn]] void failAt(std::size_t columnInRow, std::string message) const {
+    throw ParseError{{tokenWhere_.line, static_cast<int>(columnInRow)}, std::move(message)};
+  }
 
   static std::string describe(std::string_view token) {
     return token.empty() ? "the end of the file" : inQuotes(token.substr(0, 40));
@@ -113,15 +122,20 @@ class Scanner {
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
   void skipSpace() {
     while (pos_ < text_.size() && isSpace(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
+      if (text_[pos_] == '\n') {
+        ++line_;
+        lineStart_ = pos_ + 1;
+      }
       ++pos_;
     }
   }
+  void markToken(std::size_t at) { tokenWhere_ = {line_, static_cast<int>(at - lineStart_) + 1}; }
 
   std::string_view text_;
   std::size_t pos_ = 0;
   int line_ = 1;
-  int tokenLine_ = 1;
+  std::size_t lineStart_ = 0;  // where line_ starts in text_
+  Location tokenWhere_{1, 1};
   std::string_view token_;
 };
 
@@ -143,8 +157,7 @@ std::optional<ChannelName> parseChannelName(std::string_view token) {
 struct BvhJoint {
   std::string name;
   int parent = -1;  // index into the parsed joints
-  int line = 0;     // where ROOT, JOINT or End Site is
-  int channelLine = 0;
+  Location where;   // its name after ROOT or JOINT, or the "End" of End Site
   glm::dvec3 offset{0.0};
   std::vector<ChannelName> channels;
   bool endSite = false;
@@ -166,11 +179,11 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
 
   // A joint's body: "{", OFFSET, CHANNELS (not in an End Site), then children and "}".
   std::vector<int> open;  // the joints whose "}" is still to come
-  const auto beginJoint = [&](std::string name, int line, bool endSite) {
+  const auto beginJoint = [&](std::string name, Location where, bool endSite) {
     BvhJoint joint;
     joint.name = std::move(name);
     joint.parent = open.empty() ? -1 : open.back();
-    joint.line = line;
+    joint.where = where;
     joint.endSite = endSite;
     in.expect("{");
     in.expect("OFFSET");
@@ -180,7 +193,6 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
     }
     if (!endSite) {
       in.expect("CHANNELS");
-      joint.channelLine = in.tokenLine();
       const std::string_view countText = in.next();
       int count = -1;
       const auto [ptr, ec] = std::from_chars(countText.data(), countText.data() + countText.size(), count);
@@ -210,11 +222,11 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
 
   const std::string_view rootName = in.next();
   if (rootName.empty() || rootName == "{") in.fail("expected the root joint's name, found " + Scanner::describe(rootName));
-  beginJoint(std::string(rootName), in.tokenLine(), false);
+  beginJoint(std::string(rootName), in.tokenLocation(), false);
 
   while (!open.empty()) {
     const std::string_view token = in.next();
-    const int line = in.tokenLine();
+    const Location where = in.tokenLocation();
     if (token == "}") {
       open.pop_back();
     } else if (out.joints[static_cast<std::size_t>(open.back())].endSite) {
@@ -222,10 +234,10 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
     } else if (token == "JOINT") {
       const std::string_view name = in.next();
       if (name.empty() || name == "{") in.fail("expected a joint name, found " + Scanner::describe(name));
-      beginJoint(std::string(name), line, false);
+      beginJoint(std::string(name), in.tokenLocation(), false);
     } else if (token == "End") {
       in.expect("Site");
-      beginJoint({}, line, true);
+      beginJoint({}, where, true);
     } else if (token == "ROOT") {
       in.fail("a second ROOT inside a joint: expected \"JOINT\", \"End Site\" or \"}\"");
     } else {
@@ -236,9 +248,9 @@ ParsedHierarchy parseHierarchy(Scanner& in) {
   std::map<std::string_view, int> lineOfName;
   for (const BvhJoint& joint : out.joints) {
     if (joint.endSite) continue;
-    const auto [it, inserted] = lineOfName.emplace(joint.name, joint.line);
+    const auto [it, inserted] = lineOfName.emplace(joint.name, joint.where.line);
     if (!inserted) {
-      throw ParseError{joint.line, "duplicate joint name " + inQuotes(joint.name) + " (also on line " +
+      throw ParseError{joint.where, "duplicate joint name " + inQuotes(joint.name) + " (also on line " +
                                        std::to_string(it->second) + ")"};
     }
   }
@@ -369,17 +381,23 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   motion.columns.resize(static_cast<std::size_t>(channelCount));
   for (auto& column : motion.columns) column.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), rowsThatFit));
 
+  // Row errors name the row's line and a column in it: the offending value's, or for a row (or
+  // the file) that ends too soon, the column just past its last value.
   long row = 0;
   std::string_view lineText;
+  std::size_t pastLastValue = 1;
   while (in.nextLine(lineText)) {
     std::size_t pos = 0;
     const auto skip = [&]() {
       while (pos < lineText.size() && (lineText[pos] == ' ' || lineText[pos] == '\t' || lineText[pos] == '\r')) ++pos;
     };
     skip();
-    if (pos == lineText.size()) continue;  // blank lines (the end of the file, mostly)
+    if (pos == lineText.size()) {  // blank lines (the end of the file, mostly)
+      pastLastValue = 1;
+      continue;
+    }
     if (row == motion.frameCount) {
-      warnings.push_back(std::string(displayName) + ":" + std::to_string(in.tokenLine()) +
+      warnings.push_back(std::string(displayName) + ":" + std::to_string(in.tokenLocation().line) +
                          ": rows after the " + std::to_string(motion.frameCount) + " frames of \"Frames:\" ignored");
       break;
     }
@@ -388,29 +406,33 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
       const std::size_t begin = pos;
       while (pos < lineText.size() && lineText[pos] != ' ' && lineText[pos] != '\t' && lineText[pos] != '\r') ++pos;
       const std::string_view token = lineText.substr(begin, pos - begin);
+      const std::size_t column = begin + 1;
+      pastLastValue = pos + 1;
       double value = 0.0;
       if (!Scanner::parseNumber(token, value)) {
-        in.fail("frame " + std::to_string(row) + ": expected a number, found " + Scanner::describe(token));
+        in.failAt(column, "frame " + std::to_string(row) + ": expected a number, found " + Scanner::describe(token));
       }
       if (count == channelCount) {
-        in.fail("frame " + std::to_string(row) + " has more than the " + std::to_string(channelCount) + " values the channels need");
+        in.failAt(column, "frame " + std::to_string(row) + " has more than the " + std::to_string(channelCount) +
+                              " values the channels need");
       }
       if (std::abs(value) > limits[static_cast<std::size_t>(count)]) {
-        in.fail("frame " + std::to_string(row) + ": value " + std::string(token) + " is too large for channel " +
-                std::to_string(count + 1));
+        in.failAt(column, "frame " + std::to_string(row) + ": value " + std::string(token) + " is too large for channel " +
+                              std::to_string(count + 1));
       }
       motion.columns[static_cast<std::size_t>(count)].push_back(static_cast<float>(value));
       ++count;
       skip();
     }
     if (count != channelCount) {
-      in.fail("frame " + std::to_string(row) + " has " + std::to_string(count) + " values, expected " +
-              std::to_string(channelCount));
+      in.failAt(pastLastValue, "frame " + std::to_string(row) + " has " + std::to_string(count) + " values, expected " +
+                                   std::to_string(channelCount));
     }
     ++row;
   }
   if (row < motion.frameCount) {
-    in.fail("the file ends after " + std::to_string(row) + " frames; \"Frames:\" says " + std::to_string(motion.frameCount));
+    in.failAt(pastLastValue,
+              "the file ends after " + std::to_string(row) + " frames; \"Frames:\" says " + std::to_string(motion.frameCount));
   }
   return motion;
 }
@@ -451,9 +473,9 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
     try {
       return builder.build();
     } catch (const SkeletonError& e) {
-      const int line = e.joint() >= 0 ? joints[static_cast<std::size_t>(e.joint())].line : 0;
+      const Location where = e.joint() >= 0 ? joints[static_cast<std::size_t>(e.joint())].where : Location{};
       const std::string who = e.joint() >= 0 ? "joint " + inQuotes(joints[static_cast<std::size_t>(e.joint())].name) + ": " : "";
-      throw ParseError{line, who + e.detail()};
+      throw ParseError{where, who + e.detail()};
     }
   }();
 
@@ -487,11 +509,11 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
 }  // namespace
 
 LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
-  const auto error = [&](int line, std::string message) {
-    return LoadResult<BvhClip>(LoadError{std::string(displayName), line, 0, {}, std::move(message)});
+  const auto error = [&](Location where, std::string message) {
+    return LoadResult<BvhClip>(LoadError{std::string(displayName), where.line, where.column, {}, std::move(message)});
   };
   if (!std::isfinite(options.scale) || !(options.scale > 0.0)) {
-    return error(0, "scale must be a finite number above 0, got " + std::to_string(options.scale));
+    return error({}, "scale must be a finite number above 0, got " + std::to_string(options.scale));
   }
   try {
     Scanner in(text);
@@ -505,11 +527,11 @@ LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
     BvhClip clip = buildClip(hierarchy.joints, motion, options, displayName);
     return LoadResult<BvhClip>(std::move(clip), std::move(warnings));
   } catch (const ParseError& e) {
-    return error(e.line, e.message);
+    return error(e.where, e.message);
   } catch (const std::bad_alloc&) {
-    return error(0, "not enough memory to load the file");
+    return error({}, "not enough memory to load the file");
   } catch (const std::exception& e) {  // a curve or animation refused a value: a bug, not a crash
-    return error(0, e.what());
+    return error({}, e.what());
   }
 }
 

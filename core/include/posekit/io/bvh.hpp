@@ -52,7 +52,8 @@ struct BvhClip {
   Animation animation;  // one key per frame; frames 0 .. Frames - 1
 };
 
-// Errors name the line: "walk.bvh:57: expected "OFFSET", found "CHANNELS"".
+// Errors name the line and column: "walk.bvh:57:3: expected "OFFSET", found "CHANNELS"". Frame-row
+// errors point at the offending value, or just past a row's last value when values are missing.
 LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
                             const BvhReadOptions& options = {});
 LoadResult<BvhClip> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {});
