@@ -14,6 +14,7 @@ add_library(posekit_core
   src/animation/clip.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
+  src/text/number_text.cpp
 )
 add_library(posekit::core ALIAS posekit_core)
 target_include_directories(posekit_core PUBLIC include PRIVATE src)

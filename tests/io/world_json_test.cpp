@@ -13,6 +13,7 @@
 
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
+#include "posekit/text/number_text.hpp"
 
 using namespace posekit;
 
@@ -28,7 +29,7 @@ glm::mat4 fromRows(const float (&rows)[4][4]) {
 
 }  // namespace
 
-TEST_CASE("io: formatFloat gives the shortest text that reads back exactly") {
+TEST_CASE("number text: formatFloat gives the shortest text that reads back exactly") {
   const struct {
     float value;
     const char* text;
@@ -51,11 +52,11 @@ TEST_CASE("io: formatFloat gives the shortest text that reads back exactly") {
   };
   for (const auto& row : rows) {
     CAPTURE(row.text);
-    CHECK(io::formatFloat(row.value) == row.text);
+    CHECK(formatFloat(row.value) == row.text);
   }
 }
 
-TEST_CASE("io: formatFloat round-trips random finite floats") {
+TEST_CASE("number text: formatFloat round-trips random finite floats") {
   std::mt19937 rng(1234);
   std::uniform_int_distribution<std::uint32_t> bits;
   int checked = 0;
@@ -65,7 +66,7 @@ TEST_CASE("io: formatFloat round-trips random finite floats") {
     std::memcpy(&value, &b, sizeof value);
     if (!std::isfinite(value)) continue;
     ++checked;
-    const std::string text = io::formatFloat(value);
+    const std::string text = formatFloat(value);
     const float back = std::strtof(text.c_str(), nullptr);
     if (back != value) {
       CAPTURE(text);

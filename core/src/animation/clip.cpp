@@ -4,35 +4,29 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "posekit/math/euler.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit {
 namespace {
 
 constexpr std::array<std::string_view, 2> kRotationNames = {"euler", "quaternion"};
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 void checkFps(double fps) {
   if (!std::isfinite(fps) || !(fps > 0.0)) {
-    throw std::invalid_argument("Animation: fps must be finite and above 0, got " + formatNumber(fps));
+    throw std::invalid_argument("Animation: fps must be finite and above 0, got " + formatForMessage(fps));
   }
 }
 
 void checkRange(double start, double end) {
   if (!std::isfinite(start) || !std::isfinite(end) || !(start <= end)) {
     throw std::invalid_argument("Animation: the range must be finite with start <= end, got start " +
-                                formatNumber(start) + ", end " + formatNumber(end));
+                                formatForMessage(start) + ", end " + formatForMessage(end));
   }
 }
 

@@ -2,21 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "posekit/text/number_text.hpp"
 
 namespace posekit {
 namespace {
 
 constexpr std::array<std::string_view, 4> kInterpolationNames = {"step", "linear", "cubic", "bezier"};
 constexpr std::array<std::string_view, 2> kExtrapolationNames = {"hold", "cycle"};
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 [[noreturn]] void badKey(std::size_t i, const std::string& what) {
   throw std::invalid_argument("Curve: keys[" + std::to_string(i) + "]" + what);
@@ -97,8 +92,8 @@ Curve::Curve(std::vector<Key> keys, Extrapolation extrapolation)
       badKey(i, ": a handle is not finite");
     }
     if (i > 0 && !(key.frame > keys_[i - 1].frame)) {
-      badKey(i, ".frame " + formatNumber(key.frame) + " is not after keys[" + std::to_string(i - 1) +
-                    "].frame " + formatNumber(keys_[i - 1].frame));
+      badKey(i, ".frame " + formatForMessage(key.frame) + " is not after keys[" + std::to_string(i - 1) +
+                    "].frame " + formatForMessage(keys_[i - 1].frame));
     }
   }
   frames_.reserve(keys_.size());

@@ -1,12 +1,12 @@
 #include "posekit/io/anim_json.hpp"
 
 #include <algorithm>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "json_support.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/text/number_text.hpp"
 #include "posekit/io/pose_json.hpp"
 
 namespace posekit::io {
@@ -16,12 +16,6 @@ using detail::Cursor;
 using detail::FieldError;
 using detail::Json;
 using detail::OrderedJson;
-
-std::string formatFileValue(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 template <typename T, std::size_t N>
 std::string listNames(const std::array<T, N>& values) {
@@ -67,7 +61,7 @@ std::vector<Key> readKeys(const Cursor& keysField, ParamKind kind) {
     const std::size_t earlier = std::min(keys[k - 1].second, keys[k].second);
     const std::size_t later = std::max(keys[k - 1].second, keys[k].second);
     keysField.at(later).field("frame").fail("keys[" + std::to_string(earlier) + "] and keys[" + std::to_string(later) +
-                                            "] are both on frame " + formatFileValue(keys[k].first.frame));
+                                            "] are both on frame " + formatForMessage(keys[k].first.frame));
   }
   std::vector<Key> sorted;
   sorted.reserve(keys.size());
@@ -132,11 +126,11 @@ LoadResult<Animation> readAnimation(std::string_view text, std::string_view disp
     }
     const Cursor fpsField = root.field("fps");
     const double fps = fpsField.number();
-    if (!(fps > 0.0)) fpsField.fail("must be above 0, found " + formatFileValue(fps));
+    if (!(fps > 0.0)) fpsField.fail("must be above 0, found " + formatForMessage(fps));
     const double start = root.field("start").number();
     const Cursor endField = root.field("end");
     const double end = endField.number();
-    if (end < start) endField.fail(formatFileValue(end) + " is before start " + formatFileValue(start));
+    if (end < start) endField.fail(formatForMessage(end) + " is before start " + formatForMessage(start));
     Animation animation(skeleton, fps, start, end);
 
     const auto rotationField = root.optionalField("rotation_interpolation");

@@ -2,7 +2,6 @@
 // so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
 
 #include <array>
-#include <charconv>
 #include <cstddef>
 #include <cmath>
 #include <string>
@@ -14,6 +13,7 @@
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/math/conventions.hpp"
+#include "posekit/text/number_text.hpp"
 #include "export_frames.hpp"
 
 namespace posekit::io {
@@ -82,16 +82,6 @@ std::string bvhName(std::string_view name) {
     if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') c = '_';
   }
   return out.empty() ? "_" : out;
-}
-
-void appendFloat(std::string& out, float value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (result.ptr - buffer == 2 && buffer[0] == '-' && buffer[1] == '0') {
-    out += '0';
-  } else {
-    out.append(buffer, result.ptr);
-  }
 }
 
 void appendVec(std::string& out, const glm::vec3& v) {
@@ -180,8 +170,7 @@ float degreesFor(float radians) {
   float best = passing[0];
   std::ptrdiff_t bestLength = 100;
   for (std::size_t i = 0; i < count && count > 1; ++i) {
-    char buffer[32];
-    const std::ptrdiff_t length = std::to_chars(buffer, buffer + sizeof buffer, passing[i]).ptr - buffer;
+    const auto length = static_cast<std::ptrdiff_t>(formatFloat(passing[i]).size());
     if (length < bestLength) {
       best = passing[i];
       bestLength = length;
@@ -195,9 +184,7 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
                  const Animation* animation, double fps) {
   if (animation) fps = animation->fps();
   out += "MOTION\nFrames: " + std::to_string(detail::exportFrameCount(animation)) + "\nFrame Time: ";
-  char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, 1.0 / fps);
-  out.append(buffer, result.ptr);
+  appendDouble(out, 1.0 / fps);
   out += '\n';
 
   std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));

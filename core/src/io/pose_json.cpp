@@ -1,10 +1,10 @@
 #include "posekit/io/pose_json.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "json_support.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/text/number_text.hpp"
 #include "posekit/math/conventions.hpp"
 
 namespace posekit::io {
@@ -15,12 +15,6 @@ using detail::FieldError;
 using detail::Json;
 using detail::OrderedJson;
 
-
-std::string formatFileValue(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 }  // namespace
 
@@ -74,8 +68,8 @@ LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, c
           const char* side = value < limit.min ? "below the minimum " : "above the maximum ";
           const std::string unit = kind == ParamKind::Angle ? " deg" : " m";
           warnings.push_back(
-              detail::toLoadError(FieldError{valueField.path(), formatFileValue(fileValue) + unit + " is " + side +
-                                                                    formatFileValue(paramToFileUnits(kind, clamped)) + unit + "; clamped"},
+              detail::toLoadError(FieldError{valueField.path(), formatForMessage(fileValue) + unit + " is " + side +
+                                                                    formatForMessage(paramToFileUnits(kind, clamped)) + unit + "; clamped"},
                                   text, displayName).toString());
         }
         pose.params[*param] = clamped;

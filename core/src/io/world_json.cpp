@@ -1,6 +1,5 @@
 #include "posekit/io/world_json.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/text/number_text.hpp"
 #include "export_frames.hpp"
 #include "json_support.hpp"
 
@@ -15,12 +15,6 @@ namespace posekit::io {
 namespace {
 
 using detail::forEachExportFrame;
-
-void appendDouble(std::string& out, double value) {
-  char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 // The joint entries of `posekit fk`, one per line after `indent`.
 void appendJoints(std::string& out, const Skeleton& skeleton, std::span<const glm::mat4> world,
@@ -57,14 +51,6 @@ std::string csvField(const std::string& text) {
 }
 
 }  // namespace
-
-std::string formatFloat(float value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  std::string text(buffer, result.ptr);
-  if (text == "-0") text = "0";
-  return text;
-}
 
 std::string writeWorldTransforms(const Skeleton& skeleton, std::span<const glm::mat4> world) {
   if (static_cast<int>(world.size()) != skeleton.jointCount()) {

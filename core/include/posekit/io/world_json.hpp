@@ -30,7 +30,4 @@ std::string writeWorldTransforms(const Skeleton& skeleton, std::span<const glm::
 std::string writeWorldFramesJson(const Skeleton& skeleton, const Pose& pose, const Animation* animation);
 std::string writeWorldFramesCsv(const Skeleton& skeleton, const Pose& pose, const Animation* animation);
 
-// The shortest decimal text that reads back as exactly `value`.
-std::string formatFloat(float value);
-
 }  // namespace posekit::io
