@@ -1,5 +1,6 @@
-# posekit_core: transforms, Euler angles, joints, skeletons, poses, FK, and the file formats.
-# GLM and the standard library only; no OpenGL, no windowing, no UI.
+# posekit_core: transforms, Euler angles, joints, skeletons, poses and mirroring, FK, animation
+# curves and clips, and ray/box geometry. GLM and the standard library only; no OpenGL, no
+# windowing, no UI. The file formats are posekit_io, below.
 add_library(posekit_core
   src/math/transform.cpp
   src/math/euler.cpp

@@ -24,7 +24,7 @@ float maxDifference(const glm::mat3& a, const glm::mat3& b) {
 
 }  // namespace
 
-TEST_CASE("euler: order XYZ is the chapter's equation 5, R = Rz Ry Rx") {
+TEST_CASE("euler: order XYZ is R = Rz(z) Ry(y) Rx(x)") {
   const glm::vec3 angles(0.3f, -0.7f, 1.1f);
   const glm::mat3 expected = glm::mat3(glm::rotate(glm::mat4(1), angles.z, glm::vec3(0, 0, 1))) *
                              glm::mat3(glm::rotate(glm::mat4(1), angles.y, glm::vec3(0, 1, 0))) *

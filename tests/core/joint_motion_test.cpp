@@ -33,15 +33,15 @@ std::vector<float> sampleParams(JointType type) {
 
 }  // namespace
 
-TEST_CASE("joint motion: revolute about x is the chapter's equation (4)") {
+TEST_CASE("joint motion: revolute about x has rows (1, 0, 0), (0, c, -s), (0, s, c)") {
   const Skeleton skeleton = single(test::withAxis(test::spec("knee", std::nullopt, JointType::Revolute), {1, 0, 0}));
   for (float theta : {0.0f, 0.4f, -1.3f, 2.5f, test::kPiF}) {
     CAPTURE(theta);
     const float c = std::cos(theta), s = std::sin(theta);
-    const glm::mat3 equation4 = fromRows({{{1, 0, 0}, {0, c, -s}, {0, s, c}}});
+    const glm::mat3 rx = fromRows({{{1, 0, 0}, {0, c, -s}, {0, s, c}}});
     const std::array<float, 1> q = {theta};
     const Transform m = jointMotion(skeleton.joint(0), q);
-    CHECK(test::maxDifference(m.rotation, equation4) < 1e-6f);
+    CHECK(test::maxDifference(m.rotation, rx) < 1e-6f);
     CHECK(m.translation == glm::vec3(0.0f));
   }
 }
@@ -56,7 +56,7 @@ TEST_CASE("joint motion: revolute about a skew axis turns about that axis, right
   CHECK(test::maxDifference(m.rotation * glm::vec3(0, 0, 1), {1, 0, 0}) < 1e-6f);
 }
 
-TEST_CASE("joint motion: spherical XYZ is the chapter's equation (5), Rz Ry Rx") {
+TEST_CASE("joint motion: spherical XYZ is R = Rz(z) Ry(y) Rx(x)") {
   JointSpec spec = test::spec("hip", std::nullopt, JointType::Spherical);
   spec.order = EulerOrder::XYZ;
   const Skeleton skeleton = single(spec);

@@ -172,20 +172,21 @@ TEST_CASE("transform: the tolerance decides how far from orthonormal still count
   CHECK(isRigid(glm::mat4(r), 1e-3f));
 }
 
-TEST_CASE("transform: the chapter's equation (3), the mean of I and a 90 degree z rotation, is not rigid") {
-  // Equation (3) as printed, row by row; glm stores m[column][row].
+TEST_CASE("transform: the mean (I + R) / 2 of I and a -90 degree z rotation R is not rigid") {
+  // R = rows (0 1 0 0), (-1 0 0 0), (0 0 1 0), (0 0 0 1), and (I + R) / 2 = rows (1/2 1/2 0 0),
+  // (-1/2 1/2 0 0), (0 0 1 0), (0 0 0 1): its 2x2 block has determinant 1/2. glm stores m[column][row].
   glm::mat4 rot90(1.0f);  // rows (0 1 0 0), (-1 0 0 0), (0 0 1 0), (0 0 0 1)
   rot90[0][0] = 0.0f;  rot90[1][0] = 1.0f;
   rot90[0][1] = -1.0f; rot90[1][1] = 0.0f;
   CHECK(isRigid(rot90));  // the rotation itself is rigid
   const glm::mat4 mean = 0.5f * glm::mat4(1.0f) + 0.5f * rot90;
-  glm::mat4 printed(1.0f);  // rows (1/2 1/2 0 0), (-1/2 1/2 0 0), (0 0 1 0), (0 0 0 1)
-  printed[0][0] = 0.5f;  printed[1][0] = 0.5f;
-  printed[0][1] = -0.5f; printed[1][1] = 0.5f;
-  CHECK(mean == printed);
+  glm::mat4 expected(1.0f);  // rows (1/2 1/2 0 0), (-1/2 1/2 0 0), (0 0 1 0), (0 0 0 1)
+  expected[0][0] = 0.5f;  expected[1][0] = 0.5f;
+  expected[0][1] = -0.5f; expected[1][1] = 0.5f;
+  CHECK(mean == expected);
   CHECK_FALSE(isRigid(mean));
   CHECK_FALSE(isRotation(glm::mat3(mean)));
-  // The same with the rotation built by glm::rotate (+90 degrees rather than the printed -90).
+  // The same with the rotation built by glm::rotate (+90 degrees rather than -90).
   CHECK_FALSE(isRigid(0.5f * glm::mat4(1.0f) + 0.5f * test::rotation(test::kPiF / 2, {0, 0, 1})));
 }
 

@@ -2,7 +2,7 @@
 // Euler angles in the six Tait-Bryan orders.
 //
 // An order names the axes in the order they act on a vector: "XYZ" rotates about x first, then y,
-// then z, so R = Rz(z) * Ry(y) * Rx(x) (the chapter's equation 5). Angles are always stored as
+// then z, so R = Rz(z) * Ry(y) * Rx(x). Angles are always stored as
 // (x, y, z) whatever the order; the order only says how they compose.
 
 #include <array>
@@ -27,7 +27,8 @@ std::optional<EulerOrder> parseEulerOrder(std::string_view text);
 // The axis index (0 = x, 1 = y, 2 = z) that acts `step`-th (0 = first, 2 = last) in `order`.
 int eulerAxis(EulerOrder order, int step);
 
-// Elementary right-handed rotation about axis 0, 1 or 2 (the chapter's equation 4 for axis 0).
+// Elementary right-handed rotation about axis 0, 1 or 2; about x, the rows are (1, 0, 0),
+// (0, cos a, -sin a), (0, sin a, cos a).
 glm::mat3 axisRotation(int axis, float angle);
 
 // R(order, angles): the product of the three elementary rotations, first axis rightmost.

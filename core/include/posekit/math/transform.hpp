@@ -27,7 +27,8 @@ Transform inverse(const Transform& t);
 glm::vec3 transformPoint(const Transform& t, const glm::vec3& point);
 glm::vec3 transformVector(const Transform& t, const glm::vec3& vector);
 
-// To and from the 4x4 homogeneous form of the chapter's equation (1); fromMat4 ignores the last row.
+// To and from the 4x4 homogeneous form M = [R t; 0 0 0 1], so M * (p, 1) = (R p + t, 1); fromMat4
+// ignores the last row.
 glm::mat4 toMat4(const Transform& t);
 Transform fromMat4(const glm::mat4& m);
 
