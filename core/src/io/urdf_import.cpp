@@ -443,15 +443,12 @@ struct Mapped {
   std::vector<std::pair<int, std::string>> specLines;  // the file line and name of each added spec
 };
 
-Mapped mapModel(const urdf::ModelInterface& model, const XmlIndex& index, const std::string& displayName,
-                const UrdfReadOptions& options, std::vector<std::string>& warnings) {
-  Mapped out{SkeletonBuilder(model.name_), {}};
-  const auto root = model.getRoot();
-  if (!root) throw Failure{0, "no root link"};
+using ParentJoints = std::map<std::string, std::string, std::less<>>;  // link -> the joint it is the child of
 
-  // Each link's parent joint, from the joints as the file lists them (urdfdom keeps only the last
-  // when a link is the child of two).
-  std::map<std::string, std::string, std::less<>> parentJointOfLink;
+// Each link's parent joint, from the joints as the file lists them (urdfdom keeps only the last
+// when a link is the child of two).
+ParentJoints parentJointsOfLinks(const urdf::ModelInterface& model, const XmlIndex& index) {
+  ParentJoints parentJointOfLink;
   for (const TiXmlElement* xml : index.jointOrder) {
     const std::string name = xml->Attribute("name");
     const auto it = model.joints_.find(name);
@@ -463,32 +460,120 @@ Mapped mapModel(const urdf::ModelInterface& model, const XmlIndex& index, const 
                                     std::to_string(index.jointLine(other->second)) + "); a link has one parent"};
     }
   }
+  return parentJointOfLink;
+}
+
+const TiXmlElement& linkXml(const XmlIndex& index, const std::string& name) {
+  const auto it = index.links.find(name);
+  if (it == index.links.end()) throw Failure{0, "link '" + name + "': not in the file"};
+  return *it->second;
+}
+
+// The root link as a fixed root joint, turned Y up when asked.
+JointSpec rootSpec(const urdf::Link& root, const XmlIndex& index, const std::string& displayName,
+                   const UrdfReadOptions& options, std::vector<std::string>& warnings) {
+  JointSpec spec;
+  spec.name = root.name;
+  spec.type = JointType::Fixed;
+  if (options.yUp) {
+    // Columns: where URDF's x, y and z go (+z, +x, +y).
+    const glm::mat3 zUpToYUp(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0));
+    spec.offset.rotation = matrixToEuler(EulerOrder::XYZ, zUpToYUp);
+  }
+  spec.proxy = proxyOfLink(root, linkXml(index, root.name), displayName, warnings);
+  return spec;
+}
+
+// The joint's type, limits and axis into `spec`; `what` ("joint 'x': ") starts each message.
+void setMotion(const urdf::Joint& joint, const TiXmlElement& xml, const std::string& what, JointSpec& spec) {
+  const int line = xml.Row();
+  const TiXmlElement* limitXml = xml.FirstChildElement("limit");
+  const int limitLine = limitXml ? limitXml->Row() : line;
+  const auto checkedLimits = [&]() {
+    if (!joint.limits) throw Failure{line, what + "no <limit>"};
+    if (joint.limits->lower > joint.limits->upper) {
+      throw Failure{limitLine, what + "limit lower " + formatNumber(joint.limits->lower) + " is above upper " +
+                                   formatNumber(joint.limits->upper)};
+    }
+    return limitOf(joint.limits->lower, joint.limits->upper);
+  };
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+      spec.type = JointType::Revolute;
+      spec.limits[0] = checkedLimits();
+      break;
+    case urdf::Joint::CONTINUOUS:
+      spec.type = JointType::Revolute;
+      break;
+    case urdf::Joint::PRISMATIC:
+      spec.type = JointType::Prismatic;
+      spec.limits[0] = checkedLimits();
+      break;
+    case urdf::Joint::FIXED:
+      spec.type = JointType::Fixed;
+      break;
+    case urdf::Joint::FLOATING:
+      spec.type = JointType::Free;
+      break;
+    case urdf::Joint::PLANAR:
+      throw Failure{line, what + "planar joints are not supported"};
+    default:
+      throw Failure{line, what + "unknown joint type"};
+  }
+  if (traits(spec.type).hasAxis) {
+    spec.axis = toVec3(joint.axis);
+    if (spec.axis == glm::vec3(0.0f)) {
+      const TiXmlElement* axisXml = xml.FirstChildElement("axis");
+      throw Failure{axisXml ? axisXml->Row() : line, what + "axis is zero"};
+    }
+  }
+}
+
+// The joint's <mimic> as posekit's, when both sides are one-DOF; otherwise a warning and nullopt.
+std::optional<MimicSpec> mimicOf(const urdf::Joint& joint, const TiXmlElement& xml, const std::string& what,
+                                 const urdf::ModelInterface& model, const XmlIndex& index,
+                                 const std::string& displayName, std::vector<std::string>& warnings) {
+  if (!joint.mimic) return std::nullopt;
+  const urdf::JointMimic& mimic = *joint.mimic;
+  const TiXmlElement* mimicXml = xml.FirstChildElement("mimic");
+  const int mimicLine = mimicXml ? mimicXml->Row() : xml.Row();
+  if (!index.joints.contains(mimic.joint_name)) {
+    throw Failure{mimicLine, what + "mimic names unknown joint '" + mimic.joint_name + "'"};
+  }
+  const auto oneDof = [](int type) {
+    return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
+  };
+  const auto leader = model.joints_.find(mimic.joint_name);
+  if (oneDof(joint.type) && leader != model.joints_.end() && leader->second && oneDof(leader->second->type)) {
+    return MimicSpec{mimic.joint_name, static_cast<float>(mimic.multiplier), static_cast<float>(mimic.offset)};
+  }
+  warnings.push_back(LoadError{displayName, mimicLine, 0, "",
+                               what + "mimics '" + mimic.joint_name + "' (multiplier " +
+                                   formatNumber(mimic.multiplier) + ", offset " + formatNumber(mimic.offset) +
+                                   "); posekit couples only revolute and prismatic joints, so it is imported "
+                                   "as an independent joint"}
+                         .toString());
+  return std::nullopt;
+}
+
+// The builder's specs for the model: the root link as a fixed root, then each joint as the file
+// lists it, framed at its joint and boxed with its child link.
+Mapped mapModel(const urdf::ModelInterface& model, const XmlIndex& index, const std::string& displayName,
+                const UrdfReadOptions& options, std::vector<std::string>& warnings) {
+  Mapped out{SkeletonBuilder(model.name_), {}};
+  const auto root = model.getRoot();
+  if (!root) throw Failure{0, "no root link"};
+  const ParentJoints parentJointOfLink = parentJointsOfLinks(model, index);
   const auto frameOfLink = [&](const std::string& link) {
     const auto it = parentJointOfLink.find(link);
     return it == parentJointOfLink.end() ? link : it->second;  // the root link names the root joint
   };
 
-  const auto linkXml = [&](const std::string& name) -> const TiXmlElement& {
-    const auto it = index.links.find(name);
-    if (it == index.links.end()) throw Failure{0, "link '" + name + "': not in the file"};
-    return *it->second;
-  };
-
-  JointSpec rootSpec;
-  rootSpec.name = root->name;
-  rootSpec.type = JointType::Fixed;
-  if (options.yUp) {
-    // Columns: where URDF's x, y and z go (+z, +x, +y).
-    const glm::mat3 zUpToYUp(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0));
-    rootSpec.offset.rotation = matrixToEuler(EulerOrder::XYZ, zUpToYUp);
-  }
-  rootSpec.proxy = proxyOfLink(*root, linkXml(root->name), displayName, warnings);
-  out.builder.addJoint(std::move(rootSpec));
+  out.builder.addJoint(rootSpec(*root, index, displayName, options, warnings));
   out.specLines.emplace_back(index.linkLine(root->name), root->name);
 
   for (const TiXmlElement* xml : index.jointOrder) {
     const std::string name = xml->Attribute("name");
-    const int line = xml->Row();
     const urdf::Joint& joint = *model.joints_.at(name);
     const std::string what = "joint '" + name + "': ";
     JointSpec spec;
@@ -497,73 +582,12 @@ Mapped mapModel(const urdf::ModelInterface& model, const XmlIndex& index, const 
     spec.offset.translation = toVec3(joint.parent_to_joint_origin_transform.position);
     spec.offset.rotation = originRpy(*xml);
     spec.offset.order = EulerOrder::XYZ;
-
-    const TiXmlElement* limitXml = xml->FirstChildElement("limit");
-    const int limitLine = limitXml ? limitXml->Row() : line;
-    const auto checkedLimits = [&]() {
-      if (!joint.limits) throw Failure{line, what + "no <limit>"};
-      if (joint.limits->lower > joint.limits->upper) {
-        throw Failure{limitLine, what + "limit lower " + formatNumber(joint.limits->lower) + " is above upper " +
-                                     formatNumber(joint.limits->upper)};
-      }
-      return limitOf(joint.limits->lower, joint.limits->upper);
-    };
-    switch (joint.type) {
-      case urdf::Joint::REVOLUTE:
-        spec.type = JointType::Revolute;
-        spec.limits[0] = checkedLimits();
-        break;
-      case urdf::Joint::CONTINUOUS:
-        spec.type = JointType::Revolute;
-        break;
-      case urdf::Joint::PRISMATIC:
-        spec.type = JointType::Prismatic;
-        spec.limits[0] = checkedLimits();
-        break;
-      case urdf::Joint::FIXED:
-        spec.type = JointType::Fixed;
-        break;
-      case urdf::Joint::FLOATING:
-        spec.type = JointType::Free;
-        break;
-      case urdf::Joint::PLANAR:
-        throw Failure{line, what + "planar joints are not supported"};
-      default:
-        throw Failure{line, what + "unknown joint type"};
-    }
-    if (traits(spec.type).hasAxis) {
-      spec.axis = toVec3(joint.axis);
-      if (spec.axis == glm::vec3(0.0f)) {
-        const TiXmlElement* axisXml = xml->FirstChildElement("axis");
-        throw Failure{axisXml ? axisXml->Row() : line, what + "axis is zero"};
-      }
-    }
-    if (joint.mimic) {
-      const urdf::JointMimic& mimic = *joint.mimic;
-      const TiXmlElement* mimicXml = xml->FirstChildElement("mimic");
-      const int mimicLine = mimicXml ? mimicXml->Row() : line;
-      if (!index.joints.contains(mimic.joint_name)) {
-        throw Failure{mimicLine, what + "mimic names unknown joint '" + mimic.joint_name + "'"};
-      }
-      const auto oneDof = [](int type) {
-        return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
-      };
-      const auto leader = model.joints_.find(mimic.joint_name);
-      if (oneDof(joint.type) && leader != model.joints_.end() && leader->second && oneDof(leader->second->type)) {
-        spec.mimic = MimicSpec{mimic.joint_name, static_cast<float>(mimic.multiplier), static_cast<float>(mimic.offset)};
-      } else {
-        warnings.push_back(LoadError{displayName, mimicLine, 0, "",
-                                     what + "mimics '" + mimic.joint_name + "' (multiplier " +
-                                         formatNumber(mimic.multiplier) + ", offset " + formatNumber(mimic.offset) +
-                                         "); posekit couples only revolute and prismatic joints, so it is imported "
-                                         "as an independent joint"}
-                               .toString());
-      }
-    }
+    setMotion(joint, *xml, what, spec);
+    spec.mimic = mimicOf(joint, *xml, what, model, index, displayName, warnings);
     const auto child = model.getLink(joint.child_link_name);
-    if (child) spec.proxy = proxyOfLink(*child, linkXml(joint.child_link_name), displayName, warnings);
+    if (child) spec.proxy = proxyOfLink(*child, linkXml(index, joint.child_link_name), displayName, warnings);
     out.builder.addJoint(std::move(spec));
-    out.specLines.emplace_back(line, name);
+    out.specLines.emplace_back(xml->Row(), name);
   }
   return out;
 }

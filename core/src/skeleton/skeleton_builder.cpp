@@ -75,14 +75,17 @@ int SkeletonBuilder::addJoint(JointSpec spec) {
   return static_cast<int>(specs_.size()) - 1;
 }
 
-Skeleton SkeletonBuilder::build() const {
-  const int count = static_cast<int>(specs_.size());
-  if (count == 0) throw SkeletonError(-1, "", "joints", "no joints");
+namespace {
 
-  // Names and numbers, joint by joint.
-  std::map<std::string_view, int> specByName;
+using SpecIndex = std::map<std::string_view, int>;  // spec name -> its index among the added specs
+
+// Names and numbers, joint by joint; returns the specs by name.
+SpecIndex checkSpecs(const std::vector<JointSpec>& specs) {
+  const int count = static_cast<int>(specs.size());
+  if (count == 0) throw SkeletonError(-1, "", "joints", "no joints");
+  SpecIndex specByName;
   for (int s = 0; s < count; ++s) {
-    const JointSpec& spec = specs_[s];
+    const JointSpec& spec = specs[s];
     auto fail = [&](const char* field, const std::string& detail, int param = -1) {
       throw SkeletonError(s, spec.name, field, detail, param);
     };
@@ -119,34 +122,42 @@ Skeleton SkeletonBuilder::build() const {
       }
     }
   }
+  return specByName;
+}
 
-  // Mimics: of a known one-DOF joint, from a one-DOF joint, finite, and no loops.
+// Mimics: of a known one-DOF joint, from a one-DOF joint, finite, and no loops.
+void checkMimics(const std::vector<JointSpec>& specs, const SpecIndex& specByName) {
+  const int count = static_cast<int>(specs.size());
   const auto oneDof = [](JointType type) { return type == JointType::Revolute || type == JointType::Prismatic; };
   for (int s = 0; s < count; ++s) {
-    const JointSpec& spec = specs_[s];
+    const JointSpec& spec = specs[s];
     if (!spec.mimic) continue;
     const auto fail = [&](const std::string& detail) { throw SkeletonError(s, spec.name, "mimic", detail); };
     if (!oneDof(spec.type)) fail("only revolute and prismatic joints can mimic another");
     const auto leader = specByName.find(spec.mimic->leader);
     if (leader == specByName.end()) fail("unknown joint \"" + spec.mimic->leader + "\"");
-    if (!oneDof(specs_[leader->second].type)) fail("the leader \"" + spec.mimic->leader + "\" is not revolute or prismatic");
+    if (!oneDof(specs[leader->second].type)) fail("the leader \"" + spec.mimic->leader + "\" is not revolute or prismatic");
     if (!std::isfinite(spec.mimic->multiplier) || !std::isfinite(spec.mimic->offset)) fail("not a finite number");
     int at = leader->second;
-    for (int steps = 0; steps <= count && specs_[at].mimic; ++steps) {
+    for (int steps = 0; steps <= count && specs[at].mimic; ++steps) {
       if (at == s) fail("the mimics form a loop through \"" + spec.mimic->leader + "\"");
-      at = specByName.at(specs_[at].mimic->leader);
+      at = specByName.at(specs[at].mimic->leader);
     }
     if (at == s) fail("the mimics form a loop through \"" + spec.mimic->leader + "\"");
   }
+}
 
-  // Parents: known, exactly one root.
+// Parents: known, exactly one root. Returns each spec's parent spec (-1 for the root) and sets `root`
+// (-1 when there is none).
+std::vector<int> parentSpecs(const std::vector<JointSpec>& specs, const SpecIndex& specByName, int& root) {
+  const int count = static_cast<int>(specs.size());
   std::vector<int> parentSpec(count, -1);
-  int root = -1;
+  root = -1;
   for (int s = 0; s < count; ++s) {
-    const JointSpec& spec = specs_[s];
+    const JointSpec& spec = specs[s];
     if (!spec.parent) {
       if (root >= 0) {
-        throw SkeletonError(s, spec.name, "parent", "a second root (\"" + specs_[root].name +
+        throw SkeletonError(s, spec.name, "parent", "a second root (\"" + specs[root].name +
                                                         "\" has no parent either); exactly one joint may have parent null");
       }
       root = s;
@@ -158,9 +169,13 @@ Skeleton SkeletonBuilder::build() const {
     }
     parentSpec[s] = it->second;
   }
+  return parentSpec;
+}
 
-  // Children in the order they were added; a depth-first walk from the root orders the skeleton
-  // parent-before-child and keeps each subtree contiguous.
+// The specs parent-before-child: a depth-first walk from the root, children in the order they were
+// added, so each subtree is contiguous. A spec the walk does not reach is on a cycle of parents.
+std::vector<int> parentBeforeChild(const std::vector<JointSpec>& specs, const std::vector<int>& parentSpec, int root) {
+  const int count = static_cast<int>(specs.size());
   std::vector<std::vector<int>> childSpecs(count);
   for (int s = 0; s < count; ++s) {
     if (parentSpec[s] >= 0) childSpecs[parentSpec[s]].push_back(s);
@@ -191,23 +206,25 @@ Skeleton SkeletonBuilder::build() const {
       s = parentSpec[s];
     }
     std::string cycle;
-    for (std::size_t k = seenAt[s]; k < path.size(); ++k) cycle += "\"" + specs_[path[k]].name + "\" -> ";
-    cycle += "\"" + specs_[s].name + "\"";
+    for (std::size_t k = seenAt[s]; k < path.size(); ++k) cycle += "\"" + specs[path[k]].name + "\" -> ";
+    cycle += "\"" + specs[s].name + "\"";
     const std::string prefix = root < 0 ? "no root (every joint has a parent); " : "";
-    throw SkeletonError(s, specs_[s].name, "parent", prefix + "the parents form a cycle: " + cycle);
+    throw SkeletonError(s, specs[s].name, "parent", prefix + "the parents form a cycle: " + cycle);
   }
+  return order;
+}
 
-  Skeleton skeleton;
-  skeleton.name_ = name_;
+// The joints in skeleton order, each with its parameters laid out after the previous joint's.
+std::vector<JointDesc> layOutJoints(const std::vector<JointSpec>& specs, const SpecIndex& specByName,
+                                    const std::vector<int>& parentSpec, const std::vector<int>& order) {
+  const int count = static_cast<int>(specs.size());
   std::vector<JointIndex> indexOfSpec(count);
   for (int i = 0; i < count; ++i) indexOfSpec[order[i]] = i;
-
-  skeleton.joints_.resize(count);
-  skeleton.parents_.resize(count);
+  std::vector<JointDesc> joints(count);
   int nextParam = 0;
   for (int i = 0; i < count; ++i) {
-    const JointSpec& spec = specs_[order[i]];
-    JointDesc& desc = skeleton.joints_[i];
+    const JointSpec& spec = specs[order[i]];
+    JointDesc& desc = joints[i];
     desc.name = spec.name;
     desc.parent = parentSpec[order[i]] < 0 ? kNoParent : indexOfSpec[parentSpec[order[i]]];
     desc.type = spec.type;
@@ -220,22 +237,79 @@ Skeleton SkeletonBuilder::build() const {
     desc.explicitProxy = spec.proxy;
     if (spec.mimic) desc.mimic = Mimic{indexOfSpec[specByName.at(spec.mimic->leader)], spec.mimic->multiplier, spec.mimic->offset};
     nextParam += desc.paramCount();
-    skeleton.parents_[i] = desc.parent;
   }
-  skeleton.paramCount_ = nextParam;
-  // Mimic joints leaders first: a follower after every joint up its chain of leaders.
+  return joints;
+}
+
+// The mimic joints leaders first: a follower after every joint up its chain of leaders.
+std::vector<JointIndex> mimicOrder(const std::vector<JointDesc>& joints) {
   const auto mimicDepth = [&](int i) {
     int depth = 0;
-    for (int at = i; skeleton.joints_[at].mimic; at = skeleton.joints_[at].mimic->leader) ++depth;
+    for (int at = i; joints[at].mimic; at = joints[at].mimic->leader) ++depth;
     return depth;
   };
   std::vector<std::pair<int, int>> followers;  // (depth, joint)
-  for (int i = 0; i < count; ++i) {
-    if (skeleton.joints_[i].mimic) followers.emplace_back(mimicDepth(i), i);
+  for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
+    if (joints[i].mimic) followers.emplace_back(mimicDepth(i), i);
   }
   std::stable_sort(followers.begin(), followers.end());
-  for (const auto& [depth, i] : followers) skeleton.mimicOrder_.push_back(i);
+  std::vector<JointIndex> out;
+  for (const auto& [depth, i] : followers) out.push_back(i);
+  return out;
+}
 
+// What the FK kernel reads for one joint.
+FkJoint fkJoint(const JointDesc& desc) {
+  FkJoint fk{};
+  const glm::mat4 rest = toMat4(desc.parentFromRest);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) fk.rest[c * 4 + r] = rest[c][r];
+  fk.axis[0] = desc.axis.x;
+  fk.axis[1] = desc.axis.y;
+  fk.axis[2] = desc.axis.z;
+  fk.axis[3] = 0.0f;
+  fk.parent = desc.parent;
+  fk.firstParam = desc.firstParam;
+  fk.order = desc.order;
+  switch (desc.type) {
+    case JointType::Fixed: fk.motion = FkMotion::Fixed; break;
+    case JointType::Revolute: {
+      // About +-x, +-y or +-z exactly: the kernel turns two columns instead.
+      const auto onAxis = [&](int k) {
+        return std::abs(desc.axis[k]) == 1.0f && desc.axis[(k + 1) % 3] == 0.0f && desc.axis[(k + 2) % 3] == 0.0f;
+      };
+      fk.motion = onAxis(0) ? FkMotion::RevoluteX : onAxis(1) ? FkMotion::RevoluteY : onAxis(2) ? FkMotion::RevoluteZ
+                                                                                          : FkMotion::Revolute;
+      break;
+    }
+    case JointType::Prismatic: fk.motion = FkMotion::Prismatic; break;
+    case JointType::Spherical: fk.motion = FkMotion::Spherical; break;
+    case JointType::Free: fk.motion = FkMotion::Free; break;
+  }
+  return fk;
+}
+
+}  // namespace
+
+Skeleton SkeletonBuilder::build() const {
+  const SpecIndex specByName = checkSpecs(specs_);
+  checkMimics(specs_, specByName);
+  int root = -1;
+  const std::vector<int> parentSpec = parentSpecs(specs_, specByName, root);
+  const std::vector<int> order = parentBeforeChild(specs_, parentSpec, root);
+  const int count = static_cast<int>(specs_.size());
+
+  Skeleton skeleton;
+  skeleton.name_ = name_;
+  skeleton.joints_ = layOutJoints(specs_, specByName, parentSpec, order);
+  skeleton.parents_.resize(count);
+  for (int i = 0; i < count; ++i) skeleton.parents_[i] = skeleton.joints_[i].parent;
+  const JointDesc& last = skeleton.joints_.back();
+  const int paramCount = last.firstParam + last.paramCount();
+  skeleton.paramCount_ = paramCount;
+  skeleton.mimicOrder_ = mimicOrder(skeleton.joints_);
+
+  // Children, as ranges of one list; then the boxes, which are derived from the first child.
   skeleton.childStart_.assign(count + 1, 0);
   for (int i = 1; i < count; ++i) ++skeleton.childStart_[skeleton.parents_[i] + 1];
   for (int i = 0; i < count; ++i) skeleton.childStart_[i + 1] += skeleton.childStart_[i];
@@ -252,37 +326,10 @@ Skeleton SkeletonBuilder::build() const {
   }
 
   skeleton.fkJoints_.resize(count);
-  for (int i = 0; i < count; ++i) {
-    const JointDesc& desc = skeleton.joints_[i];
-    FkJoint& fk = skeleton.fkJoints_[i];
-    const glm::mat4 rest = toMat4(desc.parentFromRest);
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) fk.rest[c * 4 + r] = rest[c][r];
-    fk.axis[0] = desc.axis.x;
-    fk.axis[1] = desc.axis.y;
-    fk.axis[2] = desc.axis.z;
-    fk.axis[3] = 0.0f;
-    fk.parent = desc.parent;
-    fk.firstParam = desc.firstParam;
-    fk.order = desc.order;
-    switch (desc.type) {
-      case JointType::Fixed: fk.motion = FkMotion::Fixed; break;
-      case JointType::Revolute: {
-        // About +-x, +-y or +-z exactly: the kernel turns two columns instead.
-        const auto onAxis = [&](int k) {
-          return std::abs(desc.axis[k]) == 1.0f && desc.axis[(k + 1) % 3] == 0.0f && desc.axis[(k + 2) % 3] == 0.0f;
-        };
-        fk.motion = onAxis(0) ? FkMotion::RevoluteX : onAxis(1) ? FkMotion::RevoluteY : onAxis(2) ? FkMotion::RevoluteZ
-                                                                                            : FkMotion::Revolute;
-        break;
-      }
-      case JointType::Prismatic: fk.motion = FkMotion::Prismatic; break;
-      case JointType::Spherical: fk.motion = FkMotion::Spherical; break;
-      case JointType::Free: fk.motion = FkMotion::Free; break;
-    }
-  }
+  for (int i = 0; i < count; ++i) skeleton.fkJoints_[i] = fkJoint(skeleton.joints_[i]);
 
-  skeleton.paramJoint_.resize(nextParam);
+  // Indexes: the joint of each parameter, joints by name, and each joint's mirror and side.
+  skeleton.paramJoint_.resize(paramCount);
   for (int i = 0; i < count; ++i) {
     const JointDesc& desc = skeleton.joints_[i];
     for (int p = 0; p < desc.paramCount(); ++p) skeleton.paramJoint_[desc.firstParam + p] = i;
