@@ -1,5 +1,5 @@
 #pragma once
-// What the benchmarks share: the human rig, random DOF values, and a clip with every DOF keyed.
+// What the benchmarks share: the human rig, random DOF values and poses, and a clip with every DOF keyed.
 
 #include <cmath>
 #include <cstdio>
@@ -35,6 +35,17 @@ inline float randomParam(std::mt19937& rng, const ParamLimit& limit, ParamKind k
   const float lo = std::isfinite(limit.min) ? limit.min : -span;
   const float hi = std::isfinite(limit.max) ? limit.max : span;
   return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+
+// Every DOF of `skeleton` from randomParam, in pose order.
+inline std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng) {
+  std::vector<float> params(static_cast<std::size_t>(skeleton.paramCount()));
+  for (const JointDesc& joint : skeleton.joints()) {
+    for (int p = 0; p < joint.paramCount(); ++p) {
+      params[static_cast<std::size_t>(joint.firstParam + p)] = randomParam(rng, joint.limits[p], joint.paramKind(p));
+    }
+  }
+  return params;
 }
 
 // Frames 0 .. lastFrame at `fps`, every DOF keyed every `keyStep` frames from 0 (cubic keys,

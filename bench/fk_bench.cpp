@@ -43,17 +43,7 @@ constexpr float kPiF = std::numbers::pi_v<float>;
 
 [[noreturn]] void fail(const std::string& message) { bench::fail("fk_bench", message); }
 Skeleton loadHuman() { return bench::loadHuman("fk_bench"); }
-using bench::randomParam;
-
-std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng) {
-  std::vector<float> params(skeleton.paramCount());
-  for (const JointDesc& joint : skeleton.joints()) {
-    for (int p = 0; p < joint.paramCount(); ++p) {
-      params[joint.firstParam + p] = randomParam(rng, joint.limits[p], joint.paramKind(p));
-    }
-  }
-  return params;
-}
+using bench::randomPose;
 
 // kTreeJoints joints; each joint's parent is the previous joint half the time (chains) and a
 // uniformly random earlier joint otherwise (branching).
