@@ -10,6 +10,7 @@
 #include "posekit/io/file.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
 namespace {
@@ -88,10 +89,7 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
   // is the pose document itself.
   out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n";
   if (bvh) {  // so the clip is imported again as it was: scale, and Blender's position reading
-    char scale[40];
-    const auto end = std::to_chars(scale, scale + sizeof scale, bvh->scale).ptr;
-    out << "bvh=" << std::string_view(scale, static_cast<std::size_t>(end - scale)) << ' '
-        << (bvh->positionsReplaceOffset ? 1 : 0) << "\n";
+    out << "bvh=" << formatDouble(bvh->scale) << ' ' << (bvh->positionsReplaceOffset ? 1 : 0) << "\n";
   }
   out << "pose=" << (editor.document().posePath.empty() ? std::string()
                                                          : std::filesystem::absolute(editor.document().posePath, ec).string())

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "posekit/math/euler.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
 namespace {
@@ -13,14 +13,10 @@ namespace {
 const std::string kEmpty;
 
 // Two frames are one key's frame when they are this close.
-bool sameFrame(double a, double b) { return std::abs(a - b) < 1e-6; }
+bool sameFrame(double a, double b) { return std::abs(a - b) < kFrameTolerance; }
 
 // "12", or "12.5" for a fractional frame.
-std::string formatFrame(double frame) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", frame);
-  return text;
-}
+std::string formatFrame(double frame) { return formatForMessage(frame); }
 
 // Puts `key` into frame-sorted `keys`, after any key on the same frame.
 void insertSorted(std::vector<Key>& keys, const Key& key) {
@@ -384,7 +380,7 @@ void Editor::applyPose(const Pose& pose, std::string label) {
 bool Editor::useAlternateEuler(JointIndex joint) {
   const JointDesc& desc = skeleton().joint(joint);
   if (!traits(desc.type).hasOrder) return false;
-  const int first = desc.firstParam + (desc.type == JointType::Free ? 3 : 0);
+  const int first = desc.eulerParam();
   const glm::vec3 angles(document_.pose.params[first], document_.pose.params[first + 1], document_.pose.params[first + 2]);
   const glm::vec3 alternate = alternateEuler(desc.order, angles);
   Pose next = document_.pose;

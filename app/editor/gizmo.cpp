@@ -80,7 +80,7 @@ std::vector<GizmoRing> gizmoRings(const Editor& editor, std::span<const glm::mat
     case JointType::Spherical:
     case JointType::Free: {
       // R = R(last) R(middle) R(first): DOF k's axis stands turned by the rotations applied after it.
-      const int first = desc.firstParam + (desc.type == JointType::Free ? 3 : 0);
+      const int first = desc.eulerParam();
       const auto& params = editor.pose().params;
       glm::mat3 outer = rest;
       for (int step = 2; step >= 0; --step) {

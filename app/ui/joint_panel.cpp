@@ -15,7 +15,7 @@ constexpr float kGimbalWarning = degreesToRadians(10.0f);
 void drawGimbalWarning(Context& context, JointIndex index) {
   editor::Editor& editor = context.session.editor();
   const JointDesc& joint = editor.skeleton().joint(index);
-  const int first = joint.firstParam + (joint.type == JointType::Free ? 3 : 0);
+  const int first = joint.eulerParam();
   const auto& params = editor.pose().params;
   const glm::vec3 angles(params[first], params[first + 1], params[first + 2]);
   const float distance = gimbalLockDistance(joint.order, angles);

@@ -71,7 +71,7 @@ TEST_CASE("gizmo: each Euler ring turns the joint about its own world axis, for 
     CAPTURE(name);
     const JointIndex joint = jointNamed(session, name);
     const JointDesc& desc = session.skeleton().joint(joint);
-    const int first = desc.firstParam + (desc.type == JointType::Free ? 3 : 0);
+    const int first = desc.eulerParam();
     Pose pose = session.editor().pose();
     for (int a = 0; a < 3; ++a) pose.params[first + a] = angle(rng);
     session.editor().applyPose(pose, "random");

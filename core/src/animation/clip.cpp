@@ -4,37 +4,29 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit {
 namespace {
 
 constexpr std::array<std::string_view, 2> kRotationNames = {"euler", "quaternion"};
-constexpr double kTwoPi = 2.0 * kPi;
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 void checkFps(double fps) {
   if (!std::isfinite(fps) || !(fps > 0.0)) {
-    throw std::invalid_argument("Animation: fps must be finite and above 0, got " + formatNumber(fps));
+    throw std::invalid_argument("Animation: fps must be finite and above 0, got " + formatForMessage(fps));
   }
 }
 
 void checkRange(double start, double end) {
   if (!std::isfinite(start) || !std::isfinite(end) || !(start <= end)) {
     throw std::invalid_argument("Animation: the range must be finite with start <= end, got start " +
-                                formatNumber(start) + ", end " + formatNumber(end));
+                                formatForMessage(start) + ", end " + formatForMessage(end));
   }
 }
 
@@ -49,20 +41,6 @@ glm::quat slerpShortest(const glm::quat& q0, glm::quat q1, float u) {
   const float angle = std::acos(cosine);
   const float sine = std::sin(angle);
   return q0 * (std::sin((1.0f - u) * angle) / sine) + q1 * (std::sin(u * angle) / sine);
-}
-
-// `angles` with each angle moved by whole turns to lie within half a turn of `reference`.
-glm::vec3 unwrapToward(glm::vec3 angles, const glm::vec3& reference) {
-  for (int i = 0; i < 3; ++i) {
-    const double turns = std::round((static_cast<double>(reference[i]) - angles[i]) / kTwoPi);
-    angles[i] = static_cast<float>(angles[i] + turns * kTwoPi);
-  }
-  return angles;
-}
-
-float squaredDistance(const glm::vec3& a, const glm::vec3& b) {
-  const glm::vec3 d = a - b;
-  return glm::dot(d, d);
 }
 
 // One quaternion joint: its three rotation curves (null when an angle is unanimated) and hints.
@@ -97,13 +75,7 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
   if (!(lo <= hi)) return;  // no rotation curve: the defaults stay
 
   double f = frame;
-  if (cycles && hi > lo && std::isfinite(f) && (f < lo || f > hi)) {
-    const double period = hi - lo;
-    double offset = std::fmod(f - lo, period);
-    if (offset < 0.0) offset += period;
-    if (!(offset < period)) offset = 0.0;
-    f = std::min(lo + offset, hi);
-  }
+  if (cycles && hi > lo && std::isfinite(f) && (f < lo || f > hi)) f = cycleFrame(f, lo, hi);
   const auto write = [&](const glm::vec3& v) {
     angles[0] = v[0];
     angles[1] = v[1];
@@ -154,10 +126,7 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
   const glm::quat q1 = glm::quat_cast(eulerToMatrix(order, e1));
   const glm::mat3 rotation = glm::mat3_cast(slerpShortest(q0, q1, w));
   const glm::vec3 reference = e0 + (e1 - e0) * w;
-  const std::array<glm::vec3, 2> both = matrixToEulerBoth(order, rotation);
-  const glm::vec3 first = unwrapToward(both[0], reference);
-  const glm::vec3 second = unwrapToward(both[1], reference);
-  write(squaredDistance(second, reference) < squaredDistance(first, reference) ? second : first);
+  write(nearestEuler(order, rotation, reference));
 }
 
 void sample(const Skeleton& skeleton, const Animation& animation, double frame, std::span<float> params,
@@ -223,8 +192,7 @@ Animation::Animation(const Skeleton& skeleton, double fps, double start, double 
   checkRange(start, end);
   for (const JointDesc& joint : skeleton.joints()) {
     const JointIndex i = static_cast<JointIndex>(&joint - skeleton.joints().data());
-    if (joint.type == JointType::Spherical) rotationParam_[i] = joint.firstParam;
-    if (joint.type == JointType::Free) rotationParam_[i] = joint.firstParam + 3;
+    rotationParam_[i] = joint.eulerParam();
   }
 }
 

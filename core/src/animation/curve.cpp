@@ -2,21 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "posekit/text/number_text.hpp"
 
 namespace posekit {
 namespace {
 
 constexpr std::array<std::string_view, 4> kInterpolationNames = {"step", "linear", "cubic", "bezier"};
 constexpr std::array<std::string_view, 2> kExtrapolationNames = {"hold", "cycle"};
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 [[noreturn]] void badKey(std::size_t i, const std::string& what) {
   throw std::invalid_argument("Curve: keys[" + std::to_string(i) + "]" + what);
@@ -97,8 +92,8 @@ Curve::Curve(std::vector<Key> keys, Extrapolation extrapolation)
       badKey(i, ": a handle is not finite");
     }
     if (i > 0 && !(key.frame > keys_[i - 1].frame)) {
-      badKey(i, ".frame " + formatNumber(key.frame) + " is not after keys[" + std::to_string(i - 1) +
-                    "].frame " + formatNumber(keys_[i - 1].frame));
+      badKey(i, ".frame " + formatForMessage(key.frame) + " is not after keys[" + std::to_string(i - 1) +
+                    "].frame " + formatForMessage(keys_[i - 1].frame));
     }
   }
   frames_.reserve(keys_.size());
@@ -122,6 +117,14 @@ int Curve::keyAtOrBefore(double frame, int& hint) const {
   return hint = static_cast<int>(after - frames_.begin()) - 1;
 }
 
+double cycleFrame(double frame, double first, double last) {
+  const double period = last - first;
+  double offset = std::fmod(frame - first, period);
+  if (offset < 0.0) offset += period;
+  if (!(offset < period)) offset = 0.0;  // -tiny + period rounded up to period
+  return std::min(first + offset, last);
+}
+
 float Curve::evaluate(double frame) const {
   int hint = 0;
   return evaluate(frame, hint);
@@ -132,11 +135,7 @@ float Curve::evaluate(double frame, int& hint) const {
   const double last = frames_.back();
   if (frame >= first && frame <= last) return evaluateInRange(frame, hint);
   if (extrapolation_ == Extrapolation::Cycle && keys_.size() > 1 && std::isfinite(frame)) {
-    const double period = last - first;
-    double offset = std::fmod(frame - first, period);
-    if (offset < 0.0) offset += period;
-    if (!(offset < period)) offset = 0.0;  // -tiny + period rounded up to period
-    return evaluateInRange(std::min(first + offset, last), hint);
+    return evaluateInRange(cycleFrame(frame, first, last), hint);
   }
   return frame >= last ? keys_.back().value : keys_.front().value;  // NaN reads the first key
 }

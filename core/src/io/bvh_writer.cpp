@@ -2,10 +2,8 @@
 // so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
 
 #include <array>
-#include <charconv>
 #include <cstddef>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,6 +12,8 @@
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/math/conventions.hpp"
+#include "posekit/text/number_text.hpp"
 #include "export_frames.hpp"
 
 namespace posekit::io {
@@ -63,12 +63,9 @@ std::vector<JointPlan> planJoints(const Skeleton& skeleton) {
                      hasRestRotation(joint);
     if (traits(joint.type).hasOrder) plan.order = joint.order;
     if (!hasRestRotation(joint)) {
-      if (joint.type == JointType::Spherical) {
+      if (traits(joint.type).hasOrder) {
         plan.directAngles = true;
-        plan.angleParam = joint.firstParam;
-      } else if (joint.type == JointType::Free) {
-        plan.directAngles = true;
-        plan.angleParam = joint.firstParam + 3;
+        plan.angleParam = joint.eulerParam();
       } else if (joint.type == JointType::Revolute && onCoordinateAxis(joint.axis)) {
         plan.directAngles = true;
         plan.angleParam = joint.firstParam;
@@ -85,16 +82,6 @@ std::string bvhName(std::string_view name) {
     if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') c = '_';
   }
   return out.empty() ? "_" : out;
-}
-
-void appendFloat(std::string& out, float value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (result.ptr - buffer == 2 && buffer[0] == '-' && buffer[1] == '0') {
-    out += '0';
-  } else {
-    out.append(buffer, result.ptr);
-  }
 }
 
 void appendVec(std::string& out, const glm::vec3& v) {
@@ -169,8 +156,7 @@ void writeHierarchy(std::string& out, const Skeleton& skeleton, const std::vecto
 // the reader turns back into exactly `radians` (it reads a float and multiplies by pi / 180 in
 // double), the one with the shortest text; so an imported file exports with its own numbers.
 float degreesFor(float radians) {
-  constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-  const float nearest = static_cast<float>(static_cast<double>(radians) / kRadiansPerDegree);
+  const float nearest = static_cast<float>(radiansToDegrees(static_cast<double>(radians)));
   if (!std::isfinite(nearest)) return nearest;
   // Usually exactly one candidate reads back right; only a tie needs the texts compared.
   std::array<float, 5> passing{};
@@ -178,14 +164,13 @@ float degreesFor(float radians) {
   float candidate = nearest;
   for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
   for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
-    if (static_cast<float>(static_cast<double>(candidate) * kRadiansPerDegree) == radians) passing[count++] = candidate;
+    if (static_cast<float>(degreesToRadians(static_cast<double>(candidate))) == radians) passing[count++] = candidate;
   }
   if (count == 0) return nearest;
   float best = passing[0];
   std::ptrdiff_t bestLength = 100;
   for (std::size_t i = 0; i < count && count > 1; ++i) {
-    char buffer[32];
-    const std::ptrdiff_t length = std::to_chars(buffer, buffer + sizeof buffer, passing[i]).ptr - buffer;
+    const auto length = static_cast<std::ptrdiff_t>(formatFloat(passing[i]).size());
     if (length < bestLength) {
       best = passing[i];
       bestLength = length;
@@ -194,20 +179,12 @@ float degreesFor(float radians) {
   return best;
 }
 
-// The angle among angle + 2*pi*k nearest `previous`, so curves do not jump by a turn.
-float nearestTurn(float angle, float previous) {
-  constexpr double kTurn = 2.0 * std::numbers::pi;
-  return static_cast<float>(angle + kTurn * std::round((static_cast<double>(previous) - angle) / kTurn));
-}
-
 // Writes the MOTION rows: the animation's frames when there is one, else the pose at `fps`.
 void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<JointPlan>& plans, const Pose& pose,
                  const Animation* animation, double fps) {
   if (animation) fps = animation->fps();
   out += "MOTION\nFrames: " + std::to_string(detail::exportFrameCount(animation)) + "\nFrame Time: ";
-  char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, 1.0 / fps);
-  out.append(buffer, result.ptr);
+  appendDouble(out, 1.0 / fps);
   out += '\n';
 
   std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));
@@ -233,23 +210,9 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
       } else if (plan.directAngles) {
         for (int k = 0; k < 3; ++k) angles[k] = params[static_cast<std::size_t>(plan.angleParam + k)];
       } else {
-        // Of the two decompositions, the one nearer the last frame's angles.
+        // The decomposition nearest the last frame's angles, so curves do not jump by a turn.
         glm::vec3& last = previous[static_cast<std::size_t>(i)];
-        const auto both = matrixToEulerBoth(plan.order, glm::mat3(local));
-        angles = both[0];
-        if (f > 0) {
-          float best = INFINITY;
-          for (const glm::vec3& candidate : both) {
-            glm::vec3 shifted;
-            for (int k = 0; k < 3; ++k) shifted[k] = nearestTurn(candidate[k], last[k]);
-            const glm::vec3 d = shifted - last;
-            const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
-            if (distance < best) {
-              best = distance;
-              angles = shifted;
-            }
-          }
-        }
+        angles = f > 0 ? nearestEuler(plan.order, glm::mat3(local), last) : matrixToEuler(plan.order, glm::mat3(local));
         last = angles;
       }
       for (int step = 2; step >= 0; --step) {

@@ -77,7 +77,7 @@ class Editor {
   // with their current values: one undo step. Fixed joints have nothing to key.
   void keyJoint(JointIndex joint);
   void keyAll();
-  // Removes the key of `param` at `frame` (within 1e-6); false when there is none.
+  // Removes the key of `param` at `frame` (within kFrameTolerance); false when there is none.
   bool deleteKey(int param, double frame);
   // Key edits on a column of the dope sheet: the keys at `frame` of `joint`'s DOFs (only DOF
   // `onlyParam` when given: a DOF row), or of every DOF when `joint` is nullopt. Each is one undo

@@ -2,10 +2,11 @@
 // Euler angles in the six Tait-Bryan orders.
 //
 // An order names the axes in the order they act on a vector: "XYZ" rotates about x first, then y,
-// then z, so R = Rz(z) * Ry(y) * Rx(x) (the chapter's equation 5). Angles are always stored as
+// then z, so R = Rz(z) * Ry(y) * Rx(x). Angles are always stored as
 // (x, y, z) whatever the order; the order only says how they compose.
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -26,7 +27,8 @@ std::optional<EulerOrder> parseEulerOrder(std::string_view text);
 // The axis index (0 = x, 1 = y, 2 = z) that acts `step`-th (0 = first, 2 = last) in `order`.
 int eulerAxis(EulerOrder order, int step);
 
-// Elementary right-handed rotation about axis 0, 1 or 2 (the chapter's equation 4 for axis 0).
+// Elementary right-handed rotation about axis 0, 1 or 2; about x, the rows are (1, 0, 0),
+// (0, cos a, -sin a), (0, sin a, cos a).
 glm::mat3 axisRotation(int axis, float angle);
 
 // R(order, angles): the product of the three elementary rotations, first axis rightmost.
@@ -50,5 +52,19 @@ float gimbalLockDistance(EulerOrder order, const glm::vec3& angles);
 
 // `angle` wrapped to (-pi, pi].
 float wrapAngle(float angle);
+
+// `angle` shifted by whole turns (2 pi) to lie nearest `reference`. Given a range [lo, hi], the
+// shift nearest `reference` among those inside it when there is one (else the nearest overall);
+// `fits` is then set to whether the result lies inside.
+float nearestTurn(float angle, float reference, float lo = -std::numeric_limits<float>::infinity(),
+                  float hi = std::numeric_limits<float>::infinity(), bool* fits = nullptr);
+
+// Of the triples giving `rotation` in `order` (both solutions of matrixToEulerBoth, each angle
+// shifted by whole turns with nearestTurn), the one nearest `reference` by squared distance; so
+// a curve through successive rotations does not jump by a turn or flip solution. Given ranges
+// [lo, hi] per angle, a triple with more angles inside beats any with fewer.
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference);
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
+                       const glm::vec3& hi);
 
 }  // namespace posekit
