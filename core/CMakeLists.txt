@@ -1,5 +1,7 @@
 # posekit_core: transforms, Euler angles, joints, skeletons, poses, FK, and the file formats.
-# GLM and the standard library only; no OpenGL, no windowing, no UI.
+# GLM and the standard library only in its interface; no OpenGL, no windowing, no UI. FK is built
+# with Google Highway (libhwy) for run-time dispatch between instruction sets, linked PRIVATE:
+# no public header mentions it.
 add_library(posekit_core
   src/math/transform.cpp
   src/math/euler.cpp
@@ -17,11 +19,15 @@ add_library(posekit_core
 )
 add_library(posekit::core ALIAS posekit_core)
 target_include_directories(posekit_core PUBLIC include PRIVATE src)
-target_link_libraries(posekit_core PUBLIC glm::glm PRIVATE posekit_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
+target_link_libraries(posekit_core PUBLIC glm::glm PRIVATE PkgConfig::HWY posekit_warnings)
+# No fused multiply-adds in FK, where the compiler could otherwise contract on the FMA targets only:
+# every target then computes the same roundings and gives the same results.
+set_source_files_properties(src/fk/forward_kinematics.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # posekit_io: the file formats, on top of core. nlohmann-json and urdfdom (with the TinyXML and
 # console_bridge it is built on) stay private to it.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml console_bridge)
 add_library(posekit_io
   src/io/load_error.cpp

@@ -7,7 +7,9 @@
 
 #include <doctest/doctest.h>
 
+#include "posekit/fk/fk_targets.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/rig_json.hpp"
 #include "posekit/math/transform.hpp"
 #include "support/fixtures.hpp"
 
@@ -100,7 +102,121 @@ Skeleton makeStar(std::size_t count, glm::vec3 axis) {
   return test::build(specs, "star");
 }
 
+// Random values for every parameter of `poses` poses, pose after pose: angles in [-3.2, 3.2],
+// lengths in [-0.5, 0.5]; every 50th pose has one angle far beyond 8192 rad (the slow path).
+std::vector<float> randomPoses(const Skeleton& skeleton, std::size_t poses, std::mt19937& rng) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::vector<float> params;
+  for (std::size_t k = 0; k < poses; ++k) {
+    for (const JointDesc& joint : skeleton.joints()) {
+      for (int p = 0; p < joint.paramCount(); ++p) {
+        params.push_back(joint.paramKind(p) == ParamKind::Angle ? 3.2f * unit(rng) : 0.5f * unit(rng));
+      }
+    }
+    if (k % 50 == 49) {
+      for (int i = 0; i < skeleton.paramCount(); ++i) {
+        const int at = static_cast<int>(k) * skeleton.paramCount() + i;
+        const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(i));
+        if (joint.paramKind(i - joint.firstParam) == ParamKind::Angle) {
+          params[at] = 12345.678f;
+          break;
+        }
+      }
+    }
+  }
+  return params;
+}
+
+float maxDifference(std::span<const glm::mat4> a, std::span<const glm::mat4> b) {
+  REQUIRE(a.size() == b.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, test::maxDifference(a[i], b[i]));
+  return worst;
+}
+
+// Forces each FK target in turn for the body, and dispatch again afterwards (also on a REQUIRE).
+struct TargetReset {
+  ~TargetReset() { resetFkTarget(); }
+};
+
 }  // namespace
+
+TEST_CASE("fk targets: dispatch runs the widest target this CPU has, and each one can be forced") {
+  const std::vector<FkTarget> targets = supportedFkTargets();
+  REQUIRE_FALSE(targets.empty());
+  std::string names;
+  for (const FkTarget& target : targets) names += std::string(target.name) + " ";
+  MESSAGE("FK targets on this machine, widest first: " << names);
+  // Highway's portable fallback, last: EMU128, or SCALAR where the compiler has EMU128 disabled.
+  CHECK((std::string(targets.back().name) == "SCALAR" || std::string(targets.back().name) == "EMU128"));
+  CHECK(activeFkTarget().bits == targets.front().bits);
+  {
+    TargetReset reset;
+    for (const FkTarget& target : targets) {
+      CAPTURE(std::string(target.name));
+      forceFkTarget(target);
+      CHECK(activeFkTarget().bits == target.bits);
+      CHECK(supportedFkTargets().size() == targets.size());  // asking does not lift the forced target
+      CHECK(activeFkTarget().bits == target.bits);
+    }
+  }
+  CHECK(activeFkTarget().bits == targets.front().bits);
+}
+
+TEST_CASE("fk targets: every target matches the portable scalar path to 1e-6, one pose and batches of 1, 7, 17 and 1000") {
+  std::vector<std::pair<std::string, Skeleton>> rigs;
+  rigs.emplace_back("human fixture", test::makeHuman());
+  for (const char* file : {"human.json", "robot_arm.json"}) {
+    auto loaded = io::loadRigFile(std::string(POSEKIT_SOURCE_DIR) + "/assets/rigs/" + file);
+    REQUIRE(loaded.ok());
+    rigs.emplace_back(file, std::move(loaded).value());
+  }
+  std::mt19937 rng(1313);
+  // Random trees of every joint type and Euler order (40 joints each, so all appear).
+  for (int trial = 0; trial < 4; ++trial) rigs.emplace_back("random tree " + std::to_string(trial), makeRandomTree(40, rng).skeleton);
+  bool seen[kAllJointTypes.size()][kAllEulerOrders.size()] = {};
+  for (int r = 3; r < static_cast<int>(rigs.size()); ++r) {
+    for (const JointDesc& joint : rigs[r].second.joints()) seen[static_cast<int>(joint.type)][static_cast<int>(joint.order)] = true;
+  }
+  for (JointType type : kAllJointTypes) {
+    for (EulerOrder order : kAllEulerOrders) {
+      CAPTURE(toString(type)); CAPTURE(toString(order));
+      CHECK(seen[static_cast<int>(type)][static_cast<int>(order)]);
+    }
+  }
+
+  const std::vector<FkTarget> targets = supportedFkTargets();
+  const FkTarget scalar = targets.back();
+  TargetReset reset;
+  for (const auto& [name, skeleton] : rigs) {
+    CAPTURE(name);
+    const std::size_t joints = static_cast<std::size_t>(skeleton.jointCount());
+    for (std::size_t poses : {std::size_t{1}, std::size_t{7}, std::size_t{17}, std::size_t{1000}}) {
+      CAPTURE(poses);
+      const std::vector<float> params = randomPoses(skeleton, poses, rng);
+      FkBuffers buffers(skeleton);
+      // The scalar path's results: one pose (local and world), and the whole batch.
+      forceFkTarget(scalar);
+      const std::span<const float> first(params.data(), static_cast<std::size_t>(skeleton.paramCount()));
+      computeForwardKinematics(skeleton, first, buffers);
+      const std::vector<glm::mat4> expectedLocal = buffers.local, expectedWorld = buffers.world;
+      std::vector<glm::mat4> expectedBatch(poses * joints);
+      computeWorldTransformsBatch(skeleton, params, expectedBatch, buffers);
+      for (const FkTarget& target : targets) {
+        CAPTURE(std::string(target.name));
+        forceFkTarget(target);
+        REQUIRE(activeFkTarget().bits == target.bits);
+        FkBuffers fresh(skeleton);
+        computeForwardKinematics(skeleton, first, fresh);
+        CHECK(maxDifference(fresh.local, expectedLocal) <= 1e-6f);
+        CHECK(maxDifference(fresh.world, expectedWorld) <= 1e-6f);
+        std::vector<glm::mat4> batch(poses * joints, glm::mat4(0.0f));
+        computeWorldTransformsBatch(skeleton, params, batch, fresh);
+        CHECK(maxDifference(batch, expectedBatch) <= 1e-6f);
+      }
+    }
+  }
+}
 
 TEST_CASE("fk: a planar 3-link arm matches the closed-form positions") {
   const Skeleton arm = test::makePlanarArm();

@@ -1,168 +1,348 @@
-#include "posekit/fk/forward_kinematics.hpp"
+// Forward kinematics, compiled once per instruction set by Google Highway (foreach_target.h
+// includes this file again for every target) and dispatched at run time to the widest one the
+// CPU has. Everything from here to the HWY_ONCE section is per target; the public functions are
+// at the end, once.
+//
+// Every target computes the same operations in the same order, without fused multiply-adds
+// (this file is compiled with -ffp-contract=off), so all targets give the same results; the
+// tests check them against the portable EMU128 target to 1e-6.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "fk/forward_kinematics.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
 
-#include <bit>
+#include <hwy/highway.h>
+
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <stdexcept>
-#include <string>
 
-namespace posekit {
-namespace {
+#include "posekit/skeleton/skeleton.hpp"
 
-// sin and cos of every value in `x`, written to `sines` and `cosines`.
+HWY_BEFORE_NAMESPACE();
+namespace posekit::fk_kernels {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// ---------------------------------------------------------------------------------------------
+// sin and cos, lane by lane.
 //
-// FK spends much of its time on trigonometry, so this runs first, over the whole parameter
-// vector, as one loop the compiler vectorizes: Cody-Waite reduction by pi/2, then the minimax
-// polynomials of Cephes' sinf/cosf on [-pi/4, pi/4] (about 1 ulp). Every data-dependent choice
-// is integer bit arithmetic, because under GCC's default -ftrapping-math a float compare or
-// select blocks if-conversion and with it vectorization. Values too large for the reduction
-// (|x| > 8192 radians, never a real joint angle) and NaNs are redone with std::sin/std::cos.
-// Translation parameters get a sine too; computing it is cheaper than skipping it.
-void sinCosAll(const float* x, int count, float* sines, float* cosines) {
-  constexpr float kTwoOverPi = 0.636619772367581343f;
-  constexpr float kPiOver2Hi = 1.5703125f;  // pi/2 in three parts, so q * part is exact in float
-  constexpr float kPiOver2Mid = 4.837512969970703125e-4f;
-  constexpr float kPiOver2Lo = 7.54978995489188216e-8f;
-  constexpr float kRound = 12582912.0f;     // 1.5 * 2^23: y + kRound holds round(y) in its low bits
-  constexpr std::uint32_t kReducibleBits = std::bit_cast<std::uint32_t>(8192.0f);
+// Cody-Waite reduction by pi/2 (three parts, so q * part is exact in float), then the minimax
+// polynomials of Cephes' sinf/cosf on [-pi/4, pi/4] (about 1 ulp), then the quadrant's swap and
+// signs. Lanes with |x| > 8192 (never a real joint angle) or NaN are computed from 0 and flagged
+// in `outOfRange`; the caller redoes them with std::sin and std::cos.
+template <class D, class V>
+HWY_INLINE void SinCos(D d, V x, V& sines, V& cosines, V& outOfRange) {
+  const hn::RebindToUnsigned<D> du;
+  const V inRange = hn::VecFromMask(d, hn::Abs(x) <= hn::Set(d, 8192.0f));
+  outOfRange = hn::Or(outOfRange, hn::AndNot(inRange, hn::Set(d, 1.0f)));
+  const V v = hn::And(x, inRange);
+  const V round = hn::Set(d, 12582912.0f);  // 1.5 * 2^23: y + round holds round(y) in its low bits
+  const V shifted = v * hn::Set(d, 0.636619772367581343f) + round;
+  const auto quadrant = hn::BitCast(du, shifted);  // low bits: round(2v/pi) mod 4
+  const V q = shifted - round;
+  const V r = ((v - q * hn::Set(d, 1.5703125f)) - q * hn::Set(d, 4.837512969970703125e-4f)) -
+              q * hn::Set(d, 7.54978995489188216e-8f);
+  const V r2 = r * r;
+  const V s = r + r * r2 * (hn::Set(d, -1.6666654611e-1f) +
+                            r2 * (hn::Set(d, 8.3321608736e-3f) + r2 * hn::Set(d, -1.9515295891e-4f)));
+  const V c = hn::Set(d, 1.0f) - hn::Set(d, 0.5f) * r2 +
+              r2 * r2 *
+                  (hn::Set(d, 4.166664568298827e-2f) +
+                   r2 * (hn::Set(d, -1.388731625493765e-3f) + r2 * hn::Set(d, 2.443315711809948e-5f)));
+  // Quadrant n: sin(v) = (s, c, -s, -c)[n], cos(v) = (c, -s, -c, s)[n].
+  const auto swap = hn::RebindMask(d, hn::TestBit(quadrant, hn::Set(du, 1u)));
+  const auto two = hn::Set(du, 2u);
+  const auto sinSign = hn::ShiftLeft<30>(hn::And(quadrant, two));
+  const auto cosSign = hn::ShiftLeft<30>(hn::And(quadrant + hn::Set(du, 1u), two));
+  sines = hn::Xor(hn::IfThenElse(swap, c, s), hn::BitCast(d, sinSign));
+  cosines = hn::Xor(hn::IfThenElse(swap, s, c), hn::BitCast(d, cosSign));
+}
 
-  std::uint32_t outOfRange = 0;
-  for (int i = 0; i < count; ++i) {
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x[i]);
-    const std::uint32_t inRange = 0u - static_cast<std::uint32_t>((bits & 0x7fffffffu) <= kReducibleBits);
-    outOfRange |= ~inRange;
-    const float v = std::bit_cast<float>(bits & inRange);  // 0 when out of range; redone below
-    const float shifted = v * kTwoOverPi + kRound;
-    const std::uint32_t quadrant = std::bit_cast<std::uint32_t>(shifted);  // low bits: round(2v/pi) mod 4
-    const float q = shifted - kRound;
-    const float r = ((v - q * kPiOver2Hi) - q * kPiOver2Mid) - q * kPiOver2Lo;
-    const float r2 = r * r;
-    const float s = r + r * r2 * (-1.6666654611e-1f + r2 * (8.3321608736e-3f + r2 * -1.9515295891e-4f));
-    const float c = 1.0f - 0.5f * r2 +
-                    r2 * r2 * (4.166664568298827e-2f + r2 * (-1.388731625493765e-3f + r2 * 2.443315711809948e-5f));
-    // Quadrant n: sin(v) = (s, c, -s, -c)[n], cos(v) = (c, -s, -c, s)[n].
-    const std::uint32_t sb = std::bit_cast<std::uint32_t>(s), cb = std::bit_cast<std::uint32_t>(c);
-    const std::uint32_t swap = 0u - (quadrant & 1u);
-    const std::uint32_t sinBits = (cb & swap) | (sb & ~swap);
-    const std::uint32_t cosBits = (sb & swap) | (cb & ~swap);
-    sines[i] = std::bit_cast<float>(sinBits ^ ((quadrant & 2u) << 30));
-    cosines[i] = std::bit_cast<float>(cosBits ^ (((quadrant + 1u) & 2u) << 30));
+// sin and cos of every value in `x`, full vectors at a time; the tail goes through a padded copy.
+void SinCosAll(const float* HWY_RESTRICT x, int count, float* HWY_RESTRICT sines,
+               float* HWY_RESTRICT cosines) {
+  const hn::ScalableTag<float> d;
+  using V = hn::Vec<decltype(d)>;
+  const int lanes = static_cast<int>(hn::Lanes(d));
+  V outOfRange = hn::Zero(d);
+  int i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    V s, c;
+    SinCos(d, hn::LoadU(d, x + i), s, c, outOfRange);
+    hn::StoreU(s, d, sines + i);
+    hn::StoreU(c, d, cosines + i);
   }
-  if (outOfRange != 0) {
-    for (int i = 0; i < count; ++i) {
-      if (!(std::abs(x[i]) <= 8192.0f)) {
-        sines[i] = std::sin(x[i]);
-        cosines[i] = std::cos(x[i]);
+  if (i < count) {
+    HWY_ALIGN float in[hn::MaxLanes(d)] = {};
+    HWY_ALIGN float outS[hn::MaxLanes(d)];
+    HWY_ALIGN float outC[hn::MaxLanes(d)];
+    std::memcpy(in, x + i, static_cast<std::size_t>(count - i) * sizeof(float));
+    V s, c;
+    SinCos(d, hn::Load(d, in), s, c, outOfRange);
+    hn::Store(s, d, outS);
+    hn::Store(c, d, outC);
+    std::memcpy(sines + i, outS, static_cast<std::size_t>(count - i) * sizeof(float));
+    std::memcpy(cosines + i, outC, static_cast<std::size_t>(count - i) * sizeof(float));
+  }
+  if (!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d)))) {
+    for (int k = 0; k < count; ++k) {
+      if (!(std::abs(x[k]) <= 8192.0f)) {
+        sines[k] = std::sin(x[k]);
+        cosines[k] = std::cos(x[k]);
       }
     }
   }
 }
 
-// The pass works on 4-wide float vectors (GCC and Clang vector extensions: SSE on x86-64, NEON
-// on ARM), one per matrix column, so every column operation is a single instruction.
-using Vec4 = float __attribute__((vector_size(16)));
+// ---------------------------------------------------------------------------------------------
+// One pose: matrix columns as 4-lane vectors. Highway's 128-bit vectors on the SIMD targets; on
+// HWY_SCALAR (the portable fallback, one lane per vector) four floats with the same operations.
+
+#if HWY_TARGET == HWY_SCALAR
+struct V4 {
+  float v[4];
+};
+HWY_INLINE V4 operator+(V4 a, V4 b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}}; }
+HWY_INLINE V4 operator-(V4 a, V4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
+HWY_INLINE V4 operator*(V4 a, V4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
+HWY_INLINE V4 Set4(float x) { return {{x, x, x, x}}; }
+HWY_INLINE V4 Load4(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+HWY_INLINE void Store4(V4 a, float* p) { std::memcpy(p, a.v, sizeof a.v); }
+#else
+using V4 = hn::Vec<hn::Full128<float>>;
+HWY_INLINE V4 Set4(float x) { return hn::Set(hn::Full128<float>(), x); }
+HWY_INLINE V4 Load4(const float* p) { return hn::LoadU(hn::Full128<float>(), p); }
+HWY_INLINE void Store4(V4 a, float* p) { hn::StoreU(a, hn::Full128<float>(), p); }
+#endif
+
 struct Mat4 {
-  Vec4 col[4];
+  V4 col[4];
 };
 
-inline Vec4 load(const float* f) {
-  Vec4 v;
-  std::memcpy(&v, f, sizeof v);
-  return v;
-}
-
-// m = m * R_axis(angle): only the two columns that turn change. The axis is a template
-// parameter so the columns stay in registers.
+// m = m * R_axis(angle): only the two columns that turn change.
 template <int Axis>
-inline void turn(Mat4& m, float s, float c) {
+HWY_INLINE void Turn(Mat4& m, float s, float c) {
   constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;  // R_axis: e_a -> c e_a + s e_b, e_b -> c e_b - s e_a
-  const Vec4 colA = m.col[a], colB = m.col[b];
-  m.col[a] = c * colA + s * colB;
-  m.col[b] = c * colB - s * colA;
+  const V4 colA = m.col[a], colB = m.col[b];
+  const V4 vs = Set4(s), vc = Set4(c);
+  m.col[a] = vc * colA + vs * colB;
+  m.col[b] = vc * colB - vs * colA;
 }
 
 // m = m * R(order) = m * R_last * R_middle * R_first, for angles stored (x, y, z).
 template <int First, int Middle, int Last>
-inline void turnEuler(Mat4& m, const float* s, const float* c) {
-  turn<Last>(m, s[Last], c[Last]);
-  turn<Middle>(m, s[Middle], c[Middle]);
-  turn<First>(m, s[First], c[First]);
+HWY_INLINE void TurnEuler(Mat4& m, const float* s, const float* c) {
+  Turn<Last>(m, s[Last], c[Last]);
+  Turn<Middle>(m, s[Middle], c[Middle]);
+  Turn<First>(m, s[First], c[First]);
 }
 
-inline void turnEuler(Mat4& m, EulerOrder order, const float* s, const float* c) {
+HWY_INLINE void TurnEuler(Mat4& m, EulerOrder order, const float* s, const float* c) {
   switch (order) {
-    case EulerOrder::XYZ: turnEuler<0, 1, 2>(m, s, c); break;
-    case EulerOrder::XZY: turnEuler<0, 2, 1>(m, s, c); break;
-    case EulerOrder::YXZ: turnEuler<1, 0, 2>(m, s, c); break;
-    case EulerOrder::YZX: turnEuler<1, 2, 0>(m, s, c); break;
-    case EulerOrder::ZXY: turnEuler<2, 0, 1>(m, s, c); break;
-    case EulerOrder::ZYX: turnEuler<2, 1, 0>(m, s, c); break;
+    case EulerOrder::XYZ: TurnEuler<0, 1, 2>(m, s, c); break;
+    case EulerOrder::XZY: TurnEuler<0, 2, 1>(m, s, c); break;
+    case EulerOrder::YXZ: TurnEuler<1, 0, 2>(m, s, c); break;
+    case EulerOrder::YZX: TurnEuler<1, 2, 0>(m, s, c); break;
+    case EulerOrder::ZXY: TurnEuler<2, 0, 1>(m, s, c); break;
+    case EulerOrder::ZYX: TurnEuler<2, 1, 0>(m, s, c); break;
   }
 }
 
 // parentFromJoint = T0 * M(q), from the joint's parameters and their sines and cosines.
-inline Mat4 localMatrix(const FkJoint& joint, const float* q, const float* s, const float* c) {
-  Mat4 m{{load(joint.rest), load(joint.rest + 4), load(joint.rest + 8), load(joint.rest + 12)}};
+HWY_INLINE Mat4 LocalMatrix(const FkJoint& joint, const float* q, const float* s, const float* c) {
+  Mat4 m{{Load4(joint.rest), Load4(joint.rest + 4), Load4(joint.rest + 8), Load4(joint.rest + 12)}};
   const float ax = joint.axis[0], ay = joint.axis[1], az = joint.axis[2];
   switch (joint.motion) {
     case FkMotion::Fixed:
       break;
     // About +-x, +-y, +-z: R(-axis, t) = R(axis, -t), so the axis' sign goes onto the sine.
     case FkMotion::RevoluteX:
-      turn<0>(m, ax * s[0], c[0]);
+      Turn<0>(m, ax * s[0], c[0]);
       break;
     case FkMotion::RevoluteY:
-      turn<1>(m, ay * s[0], c[0]);
+      Turn<1>(m, ay * s[0], c[0]);
       break;
     case FkMotion::RevoluteZ:
-      turn<2>(m, az * s[0], c[0]);
+      Turn<2>(m, az * s[0], c[0]);
       break;
     case FkMotion::Revolute: {
       // m = T0 * R with R from Rodrigues' formula: c I + s [axis]x + (1 - c) axis axis^T.
       const float k = 1.0f - c[0];
-      const Vec4 r0 = m.col[0], r1 = m.col[1], r2 = m.col[2];
-      m.col[0] = r0 * (c[0] + k * ax * ax) + r1 * (k * ax * ay + s[0] * az) + r2 * (k * ax * az - s[0] * ay);
-      m.col[1] = r0 * (k * ax * ay - s[0] * az) + r1 * (c[0] + k * ay * ay) + r2 * (k * ay * az + s[0] * ax);
-      m.col[2] = r0 * (k * ax * az + s[0] * ay) + r1 * (k * ay * az - s[0] * ax) + r2 * (c[0] + k * az * az);
+      const V4 r0 = m.col[0], r1 = m.col[1], r2 = m.col[2];
+      m.col[0] = r0 * Set4(c[0] + k * ax * ax) + r1 * Set4(k * ax * ay + s[0] * az) +
+                 r2 * Set4(k * ax * az - s[0] * ay);
+      m.col[1] = r0 * Set4(k * ax * ay - s[0] * az) + r1 * Set4(c[0] + k * ay * ay) +
+                 r2 * Set4(k * ay * az + s[0] * ax);
+      m.col[2] = r0 * Set4(k * ax * az + s[0] * ay) + r1 * Set4(k * ay * az - s[0] * ax) +
+                 r2 * Set4(c[0] + k * az * az);
       break;
     }
     case FkMotion::Prismatic:
-      m.col[3] += (m.col[0] * ax + m.col[1] * ay + m.col[2] * az) * q[0];
+      m.col[3] = m.col[3] + (m.col[0] * Set4(ax) + m.col[1] * Set4(ay) +
+                             m.col[2] * Set4(az)) * Set4(q[0]);
       break;
     case FkMotion::Spherical:
-      turnEuler(m, joint.order, s, c);
+      TurnEuler(m, joint.order, s, c);
       break;
     case FkMotion::Free:
-      m.col[3] += m.col[0] * q[0] + m.col[1] * q[1] + m.col[2] * q[2];
-      turnEuler(m, joint.order, s + 3, c + 3);
+      m.col[3] = m.col[3] + (m.col[0] * Set4(q[0]) + m.col[1] * Set4(q[1]) +
+                             m.col[2] * Set4(q[2]));
+      TurnEuler(m, joint.order, s + 3, c + 3);
       break;
   }
   return m;
 }
 
-// The forward pass. Parents come before children, so world[parent] is ready when a child needs it.
-void runForwardPass(std::span<const FkJoint> joints, const float* params, const float* sines,
-                    const float* cosines, glm::mat4* local, glm::mat4* world) {
-  const int count = static_cast<int>(joints.size());
-  for (int i = 0; i < count; ++i) {
-    const FkJoint& joint = joints[i];
-    const int p = joint.firstParam;
-    const Mat4 m = localMatrix(joint, params + p, sines + p, cosines + p);
-    std::memcpy(static_cast<void*>(&local[i]), &m, sizeof m);
-    if (joint.parent == kNoParent) {
-      std::memcpy(static_cast<void*>(&world[i]), &m, sizeof m);
-      continue;
-    }
-    // world = world(parent) * local, for affine matrices (last row 0 0 0 1).
-    const float* pw = &world[joint.parent][0][0];
-    const Vec4 p0 = load(pw), p1 = load(pw + 4), p2 = load(pw + 8), p3 = load(pw + 12);
-    Mat4 w;
-    for (int k = 0; k < 4; ++k) w.col[k] = p0 * m.col[k][0] + p1 * m.col[k][1] + p2 * m.col[k][2];
-    w.col[3] += p3;
-    std::memcpy(static_cast<void*>(&world[i]), &w, sizeof w);
+// world = world(parent) * local for affine matrices, as 16 floats, a full vector at a time: a
+// vector holding columns k.. of the result is sum_j dup(parent column j) * broadcast(local row j)
+// (within each 128-bit block); local's last row (0 0 0 1) adds parent column 3 to column 3 only,
+// exactly. The parent comes as its columns, each repeated across the vector's blocks.
+#if HWY_TARGET == HWY_SCALAR
+struct ParentColumns {
+  V4 col[4];
+};
+HWY_INLINE ParentColumns LoadParent(const float* p) {
+  return {{Load4(p), Load4(p + 4), Load4(p + 8), Load4(p + 12)}};
+}
+// Stores `local` and world = parent * local, and returns the latter's columns in `result`.
+HWY_INLINE void MultiplyAffine(const ParentColumns& p, const Mat4& local, float* HWY_RESTRICT localOut,
+                               float* HWY_RESTRICT world, ParentColumns& result) {
+  ParentColumns w;  // `result` may be `p`
+  for (int k = 0; k < 4; ++k) {
+    const float* l = local.col[k].v;
+    Store4(local.col[k], localOut + 4 * k);
+    w.col[k] = (p.col[0] * Set4(l[0]) + p.col[1] * Set4(l[1])) + (p.col[2] * Set4(l[2]) + p.col[3] * Set4(l[3]));
+    Store4(w.col[k], world + 4 * k);
+  }
+  result = w;
+}
+HWY_INLINE void StoreRoot(const Mat4& local, float* HWY_RESTRICT localOut, float* HWY_RESTRICT world,
+                          ParentColumns& result) {
+  for (int k = 0; k < 4; ++k) {
+    Store4(local.col[k], localOut + 4 * k);
+    Store4(local.col[k], world + 4 * k);
+    result.col[k] = local.col[k];
   }
 }
+#else
+using DM = hn::CappedTag<float, 16>;
+using VM = hn::Vec<DM>;
+constexpr std::size_t kChunks = 16 / hn::MaxLanes(DM());
+static_assert(kChunks == 1 || kChunks == 2 || kChunks == 4);
+struct ParentColumns {
+  VM col[4];
+};
+HWY_INLINE ParentColumns LoadParent(const float* p) {
+  const DM d;
+  return {{hn::LoadDup128(d, p), hn::LoadDup128(d, p + 4), hn::LoadDup128(d, p + 8), hn::LoadDup128(d, p + 12)}};
+}
+// The columns of a world matrix just computed, held as kChunks vectors, repeated across blocks.
+HWY_INLINE ParentColumns SpreadColumns(const VM* chunks) {
+  const DM d;
+  ParentColumns p;
+  if constexpr (kChunks == 4) {
+    for (int j = 0; j < 4; ++j) p.col[j] = chunks[j];
+  } else if constexpr (kChunks == 2) {
+    for (int j = 0; j < 2; ++j) {
+      p.col[2 * j] = hn::ConcatLowerLower(d, chunks[j], chunks[j]);
+      p.col[2 * j + 1] = hn::ConcatUpperUpper(d, chunks[j], chunks[j]);
+    }
+  } else {
+    const hn::RebindToSigned<DM> di;
+    for (int j = 0; j < 4; ++j) {
+      const auto index = hn::And(hn::Iota(di, 0), hn::Set(di, 3)) + hn::Set(di, 4 * j);
+      p.col[j] = hn::TableLookupLanes(chunks[0], hn::IndicesFromVec(d, index));
+    }
+  }
+  return p;
+}
+// `local`'s columns packed into kChunks full vectors.
+HWY_INLINE void Pack(const Mat4& local, VM* chunks) {
+#if HWY_TARGET <= HWY_AVX3  // 16 lanes (lower target bits are wider targets)
+  const DM d;
+  const hn::Half<DM> dh;
+  chunks[0] = hn::Combine(d, hn::Combine(dh, local.col[3], local.col[2]), hn::Combine(dh, local.col[1], local.col[0]));
+#elif HWY_TARGET == HWY_AVX2
+  const DM d;
+  chunks[0] = hn::Combine(d, local.col[1], local.col[0]);
+  chunks[1] = hn::Combine(d, local.col[3], local.col[2]);
+#else
+  for (int k = 0; k < 4; ++k) chunks[k] = local.col[k];
+#endif
+}
+// Stores `local` and world = parent * local, and returns the latter's columns in `result` (which
+// may be `p`).
+HWY_INLINE void MultiplyAffine(const ParentColumns& p, const Mat4& local, float* HWY_RESTRICT localOut,
+                               float* HWY_RESTRICT world, ParentColumns& result) {
+  const DM d;
+  VM l[kChunks], chunks[kChunks];
+  Pack(local, l);
+  for (std::size_t k = 0; k < kChunks; ++k) {
+    hn::StoreU(l[k], d, localOut + k * hn::Lanes(d));
+    chunks[k] = (p.col[0] * hn::Broadcast<0>(l[k]) + p.col[1] * hn::Broadcast<1>(l[k])) +
+                (p.col[2] * hn::Broadcast<2>(l[k]) + p.col[3] * hn::Broadcast<3>(l[k]));
+    hn::StoreU(chunks[k], d, world + k * hn::Lanes(d));
+  }
+  result = SpreadColumns(chunks);
+}
+HWY_INLINE void StoreRoot(const Mat4& local, float* HWY_RESTRICT localOut, float* HWY_RESTRICT world,
+                          ParentColumns& result) {
+  const DM d;
+  VM l[kChunks];
+  Pack(local, l);
+  for (std::size_t k = 0; k < kChunks; ++k) {
+    hn::StoreU(l[k], d, localOut + k * hn::Lanes(d));
+    hn::StoreU(l[k], d, world + k * hn::Lanes(d));
+  }
+  result = SpreadColumns(l);
+}
+#endif
+
+// The whole pose: sines and cosines of every parameter, every local matrix, then the forward
+// pass over them. Parents come before children, so world[parent] is ready when a child needs it.
+void ComputePose(const FkJoint* HWY_RESTRICT joints, int jointCount, const float* HWY_RESTRICT params,
+                 int paramCount, float* HWY_RESTRICT sines, float* HWY_RESTRICT cosines,
+                 float* HWY_RESTRICT local, float* HWY_RESTRICT world) {
+  SinCosAll(params, paramCount, sines, cosines);
+  // The previous joint's world matrix stays in registers: it is the parent more often than not.
+  ParentColumns previous{};  // joint 0 is a root and sets it
+  for (int i = 0; i < jointCount; ++i) {
+    const FkJoint& joint = joints[i];
+    const int p = joint.firstParam;
+    const Mat4 m = LocalMatrix(joint, params + p, sines + p, cosines + p);
+    if (joint.parent == kNoParent) {
+      StoreRoot(m, local + 16 * i, world + 16 * i, previous);
+    } else if (joint.parent == i - 1) {
+      MultiplyAffine(previous, m, local + 16 * i, world + 16 * i, previous);
+    } else {
+      MultiplyAffine(LoadParent(world + 16 * joint.parent), m, local + 16 * i, world + 16 * i, previous);
+    }
+  }
+}
+
+// The target this copy of the kernels was compiled for (a HWY_* bit).
+std::int64_t KernelTarget() { return HWY_TARGET; }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace posekit::fk_kernels
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+
+#include <stdexcept>
+#include <string>
+
+#include "posekit/fk/fk_targets.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
+
+namespace posekit {
+namespace fk_kernels {
+HWY_EXPORT(ComputePose);
+HWY_EXPORT(KernelTarget);
+}  // namespace fk_kernels
+
+namespace {
 
 void checkScratch(const char* function, const Skeleton& skeleton, const FkBuffers& buffers) {
   const auto joints = static_cast<std::size_t>(skeleton.jointCount());
@@ -175,6 +355,12 @@ void checkScratch(const char* function, const Skeleton& skeleton, const FkBuffer
                                 std::to_string(buffers.cosines.size()) + " cosines; the skeleton has " +
                                 std::to_string(joints) + " joints and " + std::to_string(params) + " parameters");
   }
+}
+
+void computePose(const Skeleton& skeleton, const float* params, FkBuffers& buffers, glm::mat4* world) {
+  HWY_DYNAMIC_DISPATCH(fk_kernels::ComputePose)(
+      skeleton.fkJoints().data(), skeleton.jointCount(), params, skeleton.paramCount(),
+      buffers.sines.data(), buffers.cosines.data(), &buffers.local.data()[0][0][0], &world[0][0][0]);
 }
 
 }  // namespace
@@ -193,9 +379,8 @@ void computeForwardKinematics(const Skeleton& skeleton, std::span<const float> p
                                 std::to_string(params.size()) + " values, skeleton has " +
                                 std::to_string(skeleton.paramCount()) + " parameters");
   }
-  sinCosAll(params.data(), skeleton.paramCount(), buffers.sines.data(), buffers.cosines.data());
-  runForwardPass(skeleton.fkJoints(), params.data(), buffers.sines.data(), buffers.cosines.data(),
-                 buffers.local.data(), buffers.world.data());
+  if (skeleton.jointCount() == 0) return;
+  computePose(skeleton, params.data(), buffers, buffers.world.data());
 }
 
 void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float> params,
@@ -212,11 +397,42 @@ void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float
                                 std::to_string(jointCount) + " joints per pose they must describe the same number of poses");
   }
   for (std::size_t k = 0; k < poses; ++k) {
-    const float* q = params.data() + k * paramCount;
-    sinCosAll(q, static_cast<int>(paramCount), scratch.sines.data(), scratch.cosines.data());
-    runForwardPass(skeleton.fkJoints(), q, scratch.sines.data(), scratch.cosines.data(),
-                   scratch.local.data(), world.data() + k * jointCount);
+    computePose(skeleton, params.data() + k * paramCount, scratch, world.data() + k * jointCount);
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Choosing the target.
+
+namespace {
+
+std::int64_t gForced = 0;  // the target forceFkTarget chose, 0 for none
+
+FkTarget describe(std::int64_t bits) { return FkTarget{bits, hwy::TargetName(bits)}; }
+
+}  // namespace
+
+std::vector<FkTarget> supportedFkTargets() {
+  // Lift a forced target while asking, so the list has everything this CPU and this build have.
+  hwy::SetSupportedTargetsForTest(0);
+  std::vector<FkTarget> targets;
+  for (std::int64_t bits : hwy::SupportedAndGeneratedTargets()) targets.push_back(describe(bits));
+  if (gForced != 0) hwy::SetSupportedTargetsForTest(gForced);
+  return targets;  // lower bits are wider targets, so this is widest first
+}
+
+void forceFkTarget(const FkTarget& target) {
+  gForced = target.bits;
+  hwy::SetSupportedTargetsForTest(target.bits);
+}
+
+void resetFkTarget() {
+  gForced = 0;
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+FkTarget activeFkTarget() { return describe(HWY_DYNAMIC_DISPATCH(fk_kernels::KernelTarget)()); }
+
 }  // namespace posekit
+
+#endif  // HWY_ONCE
