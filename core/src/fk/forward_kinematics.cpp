@@ -19,6 +19,14 @@
 
 #include "posekit/skeleton/skeleton.hpp"
 
+#ifndef POSEKIT_FK_KERNELS_SHARED
+#define POSEKIT_FK_KERNELS_SHARED
+namespace posekit::fk_kernels {
+// The batch call's structure-of-arrays scratch is sized for this many lanes (AVX-512: 16 floats).
+inline constexpr std::size_t kMaxBatchLanes = 16;
+}  // namespace posekit::fk_kernels
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace posekit::fk_kernels {
 namespace HWY_NAMESPACE {
@@ -321,6 +329,252 @@ void ComputePose(const FkJoint* HWY_RESTRICT joints, int jointCount, const float
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Many poses: one pose per lane (structure of arrays), every matrix entry a vector across poses.
+// Each entry is computed with exactly the operations of the one-pose path, in the same order, so
+// the results are the same; the inputs are gathered and the world matrices transposed back to
+// one glm::mat4 per pose and joint inside the call.
+
+using DB = hn::CappedTag<float, kMaxBatchLanes>;
+using VB = hn::Vec<DB>;
+
+// The 3x4 part of an affine matrix: m[column][row]; the last row is (0 0 0 1).
+struct SoaMat {
+  VB m[4][3];
+};
+
+template <int Axis>
+HWY_INLINE void TurnSoa(SoaMat& t, VB s, VB c) {
+  constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;
+  for (int r = 0; r < 3; ++r) {
+    const VB colA = t.m[a][r], colB = t.m[b][r];
+    t.m[a][r] = c * colA + s * colB;
+    t.m[b][r] = c * colB - s * colA;
+  }
+}
+
+template <int First, int Middle, int Last>
+HWY_INLINE void TurnEulerSoa(SoaMat& t, const VB* s, const VB* c) {
+  TurnSoa<Last>(t, s[Last], c[Last]);
+  TurnSoa<Middle>(t, s[Middle], c[Middle]);
+  TurnSoa<First>(t, s[First], c[First]);
+}
+
+HWY_INLINE void TurnEulerSoa(SoaMat& t, EulerOrder order, const VB* s, const VB* c) {
+  switch (order) {
+    case EulerOrder::XYZ: TurnEulerSoa<0, 1, 2>(t, s, c); break;
+    case EulerOrder::XZY: TurnEulerSoa<0, 2, 1>(t, s, c); break;
+    case EulerOrder::YXZ: TurnEulerSoa<1, 0, 2>(t, s, c); break;
+    case EulerOrder::YZX: TurnEulerSoa<1, 2, 0>(t, s, c); break;
+    case EulerOrder::ZXY: TurnEulerSoa<2, 0, 1>(t, s, c); break;
+    case EulerOrder::ZYX: TurnEulerSoa<2, 1, 0>(t, s, c); break;
+  }
+}
+
+// The joint's `count` parameters for every lane (from `q`, one vector per parameter), and the
+// sines and cosines of those that are angles (from `angleFrom` on).
+struct JointValues {
+  VB q[kMaxParamsPerJoint];
+  VB s[kMaxParamsPerJoint];
+  VB c[kMaxParamsPerJoint];
+};
+
+HWY_INLINE void GatherJoint(const float* HWY_RESTRICT q, int count, int angleFrom, JointValues& v) {
+  const DB d;
+  VB outOfRange = hn::Zero(d);
+  for (int k = 0; k < count; ++k) {
+    v.q[k] = hn::Load(d, q + k * hn::Lanes(d));
+    if (k >= angleFrom) SinCos(d, v.q[k], v.s[k], v.c[k], outOfRange);
+  }
+  if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d))))) {
+    HWY_ALIGN float x[kMaxBatchLanes], sv[kMaxBatchLanes], cv[kMaxBatchLanes];
+    for (int k = angleFrom; k < count; ++k) {
+      hn::Store(v.q[k], d, x);
+      hn::Store(v.s[k], d, sv);
+      hn::Store(v.c[k], d, cv);
+      for (std::size_t l = 0; l < hn::Lanes(d); ++l) {
+        if (!(std::abs(x[l]) <= 8192.0f)) {
+          sv[l] = std::sin(x[l]);
+          cv[l] = std::cos(x[l]);
+        }
+      }
+      v.s[k] = hn::Load(d, sv);
+      v.c[k] = hn::Load(d, cv);
+    }
+  }
+}
+
+// parentFromJoint = T0 * M(q), entry by entry as LocalMatrix computes it.
+HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q) {
+  const DB d;
+  SoaMat t;
+  for (int k = 0; k < 4; ++k) {
+    for (int r = 0; r < 3; ++r) t.m[k][r] = hn::Set(d, joint.rest[4 * k + r]);
+  }
+  const VB ax = hn::Set(d, joint.axis[0]), ay = hn::Set(d, joint.axis[1]), az = hn::Set(d, joint.axis[2]);
+  JointValues v;
+  switch (joint.motion) {
+    case FkMotion::Fixed:
+      break;
+    case FkMotion::RevoluteX:
+      GatherJoint(q, 1, 0, v);
+      TurnSoa<0>(t, ax * v.s[0], v.c[0]);
+      break;
+    case FkMotion::RevoluteY:
+      GatherJoint(q, 1, 0, v);
+      TurnSoa<1>(t, ay * v.s[0], v.c[0]);
+      break;
+    case FkMotion::RevoluteZ:
+      GatherJoint(q, 1, 0, v);
+      TurnSoa<2>(t, az * v.s[0], v.c[0]);
+      break;
+    case FkMotion::Revolute: {
+      GatherJoint(q, 1, 0, v);
+      const VB s = v.s[0], c = v.c[0];
+      const VB k = hn::Set(d, 1.0f) - c;
+      const VB coef[3][3] = {
+          {c + k * ax * ax, k * ax * ay + s * az, k * ax * az - s * ay},
+          {k * ax * ay - s * az, c + k * ay * ay, k * ay * az + s * ax},
+          {k * ax * az + s * ay, k * ay * az - s * ax, c + k * az * az},
+      };
+      const SoaMat r = t;
+      for (int col = 0; col < 3; ++col) {
+        for (int row = 0; row < 3; ++row) {
+          t.m[col][row] = r.m[0][row] * coef[col][0] + r.m[1][row] * coef[col][1] + r.m[2][row] * coef[col][2];
+        }
+      }
+      break;
+    }
+    case FkMotion::Prismatic:
+      GatherJoint(q, 1, 1, v);
+      for (int r = 0; r < 3; ++r) {
+        t.m[3][r] = t.m[3][r] + (t.m[0][r] * ax + t.m[1][r] * ay + t.m[2][r] * az) * v.q[0];
+      }
+      break;
+    case FkMotion::Spherical:
+      GatherJoint(q, 3, 0, v);
+      TurnEulerSoa(t, joint.order, v.s, v.c);
+      break;
+    case FkMotion::Free:
+      GatherJoint(q, 6, 3, v);
+      for (int r = 0; r < 3; ++r) {
+        t.m[3][r] = t.m[3][r] + (t.m[0][r] * v.q[0] + t.m[1][r] * v.q[1] + t.m[2][r] * v.q[2]);
+      }
+      TurnEulerSoa(t, joint.order, v.s + 3, v.c + 3);
+      break;
+  }
+  return t;
+}
+
+// world = parent * local, as MultiplyAffine sums it: (p0 l0 + p1 l1) + (p2 l2 + p3 l3), where
+// l3 is 0 for the rotation columns (adding p3 * 0 changes nothing) and 1 for the translation.
+HWY_INLINE SoaMat MultiplySoa(const VB* HWY_RESTRICT parent, const SoaMat& l) {
+  SoaMat w;
+  for (int k = 0; k < 3; ++k) {
+    for (int r = 0; r < 3; ++r) {
+      w.m[k][r] = (parent[r] * l.m[k][0] + parent[3 + r] * l.m[k][1]) + parent[6 + r] * l.m[k][2];
+    }
+  }
+  for (int r = 0; r < 3; ++r) {
+    w.m[3][r] = (parent[r] * l.m[3][0] + parent[3 + r] * l.m[3][1]) + (parent[6 + r] * l.m[3][2] + parent[9 + r]);
+  }
+  return w;
+}
+
+// Writes lane l's matrix (with its last row 0 0 0 1) to out + l * stride floats, for l < valid.
+HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+  const DB d;
+#if HWY_TARGET == HWY_SCALAR
+  (void)valid;
+  for (int k = 0; k < 4; ++k) {
+    for (int r = 0; r < 3; ++r) out[4 * k + r] = hn::GetLane(w.m[k][r]);
+    out[4 * k + 3] = k == 3 ? 1.0f : 0.0f;
+  }
+  (void)stride;
+  (void)d;
+#else
+  const hn::Repartition<std::uint64_t, DB> d64;
+  // Per column: a 4x4 transpose within each 128-bit block, so block b of t[k][col] is column
+  // `col` of lane 4b + k.
+  VB t[4][4];
+  for (int col = 0; col < 4; ++col) {
+    const VB a = w.m[col][0], b = w.m[col][1], c = w.m[col][2];
+    const VB last = col == 3 ? hn::Set(d, 1.0f) : hn::Zero(d);
+    const auto ab0 = hn::BitCast(d64, hn::InterleaveLower(d, a, b)), ab1 = hn::BitCast(d64, hn::InterleaveUpper(d, a, b));
+    const auto cd0 = hn::BitCast(d64, hn::InterleaveLower(d, c, last)), cd1 = hn::BitCast(d64, hn::InterleaveUpper(d, c, last));
+    t[0][col] = hn::BitCast(d, hn::InterleaveLower(d64, ab0, cd0));
+    t[1][col] = hn::BitCast(d, hn::InterleaveUpper(d64, ab0, cd0));
+    t[2][col] = hn::BitCast(d, hn::InterleaveLower(d64, ab1, cd1));
+    t[3][col] = hn::BitCast(d, hn::InterleaveUpper(d64, ab1, cd1));
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    const VB* v = t[k];
+#if HWY_TARGET <= HWY_AVX3
+    const VB t0 = hn::ConcatLowerLower(d, v[2], v[0]), t1 = hn::ConcatLowerLower(d, v[3], v[1]);
+    const VB t2 = hn::ConcatUpperUpper(d, v[2], v[0]), t3 = hn::ConcatUpperUpper(d, v[3], v[1]);
+    const VB lanes[4] = {hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t1), t0), hn::OddEvenBlocks(t1, hn::SwapAdjacentBlocks(t0)),
+                         hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t3), t2), hn::OddEvenBlocks(t3, hn::SwapAdjacentBlocks(t2))};
+    for (std::size_t b = 0; b < 4; ++b) {
+      if (4 * b + k < valid) hn::StoreU(lanes[b], d, out + (4 * b + k) * stride);
+    }
+#elif HWY_TARGET == HWY_AVX2
+    if (k < valid) {
+      hn::StoreU(hn::ConcatLowerLower(d, v[1], v[0]), d, out + k * stride);
+      hn::StoreU(hn::ConcatLowerLower(d, v[3], v[2]), d, out + k * stride + 8);
+    }
+    if (4 + k < valid) {
+      hn::StoreU(hn::ConcatUpperUpper(d, v[1], v[0]), d, out + (4 + k) * stride);
+      hn::StoreU(hn::ConcatUpperUpper(d, v[3], v[2]), d, out + (4 + k) * stride + 8);
+    }
+#else
+    if (k < valid) {
+      for (int col = 0; col < 4; ++col) hn::StoreU(v[col], d, out + k * stride + 4 * col);
+    }
+#endif
+  }
+#endif
+}
+
+// `lanes` holds (jointCount * 12 + paramCount) * kMaxBatchLanes floats, aligned for the widest
+// vector: every joint's world matrix for the poses in flight, 12 vectors per joint (entry
+// 3 * column + row), then their parameters, one vector per parameter.
+void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const float* HWY_RESTRICT params,
+                  int paramCount, std::size_t poses, float* HWY_RESTRICT world, float* HWY_RESTRICT lanes) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  const std::size_t stride = 16 * static_cast<std::size_t>(jointCount);
+  const std::size_t count = static_cast<std::size_t>(paramCount);
+  float* HWY_RESTRICT q = lanes + static_cast<std::size_t>(jointCount) * 12 * n;
+  for (std::size_t first = 0; first < poses; first += n) {
+    const std::size_t valid = poses - first < n ? poses - first : n;
+    // The poses' parameters, transposed: lanes past the last pose repeat it.
+    const float* base = params + first * count;
+    for (std::size_t l = 0; l < n; ++l) {
+      const float* pose = base + (l < valid ? l : valid - 1) * count;
+      for (std::size_t p = 0; p < count; ++p) q[p * n + l] = pose[p];
+    }
+    float* out = world + first * stride;
+    for (int i = 0; i < jointCount; ++i) {
+      const FkJoint& joint = joints[i];
+      const SoaMat local = LocalSoa(joint, q + static_cast<std::size_t>(joint.firstParam) * n);
+      float* entries = lanes + static_cast<std::size_t>(i) * 12 * n;
+      SoaMat w;
+      if (joint.parent == kNoParent) {
+        w = local;
+      } else {
+        VB parent[12];
+        const float* p = lanes + static_cast<std::size_t>(joint.parent) * 12 * n;
+        for (int e = 0; e < 12; ++e) parent[e] = hn::Load(d, p + e * n);
+        w = MultiplySoa(parent, local);
+      }
+      for (int k = 0; k < 4; ++k) {
+        for (int r = 0; r < 3; ++r) hn::Store(w.m[k][r], d, entries + (3 * k + r) * n);
+      }
+      StoreTransposed(w, out + 16 * static_cast<std::size_t>(i), stride, valid);
+    }
+  }
+}
+
 // The target this copy of the kernels was compiled for (a HWY_* bit).
 std::int64_t KernelTarget() { return HWY_TARGET; }
 
@@ -339,6 +593,7 @@ HWY_AFTER_NAMESPACE();
 namespace posekit {
 namespace fk_kernels {
 HWY_EXPORT(ComputePose);
+HWY_EXPORT(ComputeBatch);
 HWY_EXPORT(KernelTarget);
 }  // namespace fk_kernels
 
@@ -357,6 +612,13 @@ void checkScratch(const char* function, const Skeleton& skeleton, const FkBuffer
   }
 }
 
+// The batch scratch: 12 floats per joint and lane, one per parameter and lane, and room to align
+// it to 64 bytes.
+std::size_t batchLaneFloats(const Skeleton& skeleton) {
+  return (static_cast<std::size_t>(skeleton.jointCount()) * 12 + static_cast<std::size_t>(skeleton.paramCount())) *
+             fk_kernels::kMaxBatchLanes + 16;
+}
+
 void computePose(const Skeleton& skeleton, const float* params, FkBuffers& buffers, glm::mat4* world) {
   HWY_DYNAMIC_DISPATCH(fk_kernels::ComputePose)(
       skeleton.fkJoints().data(), skeleton.jointCount(), params, skeleton.paramCount(),
@@ -369,7 +631,8 @@ FkBuffers::FkBuffers(const Skeleton& skeleton)
     : local(skeleton.jointCount(), glm::mat4(1.0f)),
       world(skeleton.jointCount(), glm::mat4(1.0f)),
       sines(skeleton.paramCount(), 0.0f),
-      cosines(skeleton.paramCount(), 1.0f) {}
+      cosines(skeleton.paramCount(), 1.0f),
+      lanes(batchLaneFloats(skeleton), 0.0f) {}
 
 void computeForwardKinematics(const Skeleton& skeleton, std::span<const float> params,
                               FkBuffers& buffers) {
@@ -396,9 +659,15 @@ void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float
                                 std::to_string(paramCount) + " parameters and " +
                                 std::to_string(jointCount) + " joints per pose they must describe the same number of poses");
   }
-  for (std::size_t k = 0; k < poses; ++k) {
-    computePose(skeleton, params.data() + k * paramCount, scratch, world.data() + k * jointCount);
+  if (scratch.lanes.size() != batchLaneFloats(skeleton)) {
+    throw std::invalid_argument("computeWorldTransformsBatch: buffers hold " + std::to_string(scratch.lanes.size()) +
+                                " batch lane floats; the skeleton needs " + std::to_string(batchLaneFloats(skeleton)));
   }
+  if (poses == 0 || jointCount == 0) return;
+  float* lanes = scratch.lanes.data();
+  lanes += (64 - reinterpret_cast<std::uintptr_t>(lanes) % 64) % 64 / sizeof(float);
+  HWY_DYNAMIC_DISPATCH(fk_kernels::ComputeBatch)(skeleton.fkJoints().data(), skeleton.jointCount(), params.data(),
+                                                 skeleton.paramCount(), poses, &world.data()[0][0][0], lanes);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -20,6 +20,8 @@ struct FkBuffers {
   std::vector<glm::mat4> world;  // worldFromJoint, per joint
   std::vector<float> sines;      // scratch: sin and cos of every parameter
   std::vector<float> cosines;
+  std::vector<float> lanes;      // scratch for computeWorldTransformsBatch: world matrices of the
+                                 // poses in flight and their parameters, one pose per SIMD lane
 };
 
 // Fills buffers.local and buffers.world for `params` (size skeleton.paramCount()). Never allocates.
@@ -33,7 +35,9 @@ inline void computeForwardKinematics(const Skeleton& skeleton, const Pose& pose,
 
 // Many poses of one skeleton: `params` holds poseCount * paramCount values pose after pose,
 // `world` receives poseCount * jointCount transforms pose after pose. `scratch` must be sized for
-// the skeleton; its contents are overwritten. Never allocates.
+// the skeleton; its contents are overwritten (scratch.local and scratch.world are left as they
+// were). Never allocates. The same results as computeForwardKinematics pose by pose, computed
+// with one pose per SIMD lane (16 at a time on AVX-512, 8 on AVX2, 4 on SSE4).
 void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float> params,
                                  std::span<glm::mat4> world, FkBuffers& scratch);
 
