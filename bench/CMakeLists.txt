@@ -1,12 +1,16 @@
-# bench/fk_bench: forward kinematics against a naive glm baseline, with Google Benchmark.
+# bench/fk_bench: forward kinematics on every instruction-set target against a naive glm baseline
+# and Orocos KDL (liborocos-kdl-dev, with Eigen), with Google Benchmark.
 # Run it from a Release build; figures from other build types mean nothing.
 find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
 add_executable(fk_bench
   fk_bench.cpp
   naive_fk.cpp
+  kdl_fk.cpp
 )
-target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchmark PkgConfig::OROCOS_KDL posekit_warnings)
 # The human rig the benchmark loads; the POSEKIT_HUMAN_RIG environment variable overrides it.
 target_compile_definitions(fk_bench PRIVATE
   POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")

@@ -1,13 +1,16 @@
-// fk_bench: posekit's forward kinematics against the naive glm baseline in naive_fk.hpp.
+// fk_bench: posekit's forward kinematics against two baselines on the same inputs: the naive glm
+// FK in naive_fk.hpp and Orocos KDL's TreeFkSolverPos_recursive (kdl_fk.hpp).
 //
-// Benchmarks come in pairs, posekit first, then naive on the same input:
+// For each input, posekit runs once per instruction-set target this CPU supports (forced in
+// turn: posekit/AVX3 = AVX-512, posekit/AVX2, posekit/SSE4, posekit/SSSE3, posekit/SCALAR, the
+// portable fallback), then naive, then KDL:
 //   HumanPose    the human rig (assets/rigs/human.json), one random pose within limits
 //   Tree1000     a random 1,000-joint tree of every joint type and Euler order
 //   HumanBatch   1,000 random human poses through computeWorldTransformsBatch
 // The ns_per_joint column is CPU time per joint (per pose-joint for the batch), printed with its
 // unit; the Time column is per call (per 1,000 poses for the batch).
-// Before anything is timed, each input is run through both implementations once and the program
-// aborts if any world matrix element differs by more than 1e-4.
+// Before anything is timed, each input is run through every implementation and target once and
+// the program aborts if any world matrix element differs from naive's by more than 1e-4.
 //
 // Typical run (Release build):
 //   fk_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -23,8 +27,10 @@
 #include <benchmark/benchmark.h>
 #include <glm/mat4x4.hpp>
 
-#include "naive_fk.hpp"
 #include "bench_clips.hpp"
+#include "kdl_fk.hpp"
+#include "naive_fk.hpp"
+#include "posekit/fk/fk_targets.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/pose/pose.hpp"
@@ -202,13 +208,23 @@ void runNaiveSingle(benchmark::State& state, const Input& input) {
   report(state, input);
 }
 
-void BM_HumanPose_posekit(benchmark::State& state) { runPosekitSingle(state, humanPose()); }
-void BM_HumanPose_naive(benchmark::State& state) { runNaiveSingle(state, humanPose()); }
-void BM_Tree1000_posekit(benchmark::State& state) { runPosekitSingle(state, tree1000()); }
-void BM_Tree1000_naive(benchmark::State& state) { runNaiveSingle(state, tree1000()); }
+void runKdl(benchmark::State& state, const Input& input) {
+  static std::unique_ptr<bench::KdlRig> rigs[3];
+  const int slot = &input == &humanPose() ? 0 : &input == &tree1000() ? 1 : 2;
+  if (!rigs[slot]) rigs[slot] = bench::makeKdlRig(input.skeleton);
+  bench::KdlRig& rig = *rigs[slot];
+  std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
+  const std::span<const float> params(input.params);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(params.data());
+    bench::kdlForwardKinematicsBatch(rig, params, world);
+    benchmark::DoNotOptimize(world.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, input);
+}
 
-void BM_HumanBatch_posekit(benchmark::State& state) {
-  const Input& input = humanBatch();
+void runPosekitBatch(benchmark::State& state, const Input& input) {
   FkBuffers scratch(input.skeleton);
   std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
   const std::span<const float> params(input.params);
@@ -221,8 +237,7 @@ void BM_HumanBatch_posekit(benchmark::State& state) {
   report(state, input);
 }
 
-void BM_HumanBatch_naive(benchmark::State& state) {
-  const Input& input = humanBatch();
+void runNaiveBatch(benchmark::State& state, const Input& input) {
   std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
   const std::span<const float> params(input.params);
   for (auto _ : state) {
@@ -234,14 +249,69 @@ void BM_HumanBatch_naive(benchmark::State& state) {
   report(state, input);
 }
 
-// Registered in pairs: posekit, then naive, for each input.
-BENCHMARK(BM_HumanPose_posekit);
-BENCHMARK(BM_HumanPose_naive);
-BENCHMARK(BM_Tree1000_posekit);
-BENCHMARK(BM_Tree1000_naive);
-BENCHMARK(BM_HumanBatch_posekit);
-BENCHMARK(BM_HumanBatch_naive);
+// Every target and KDL against naive on `input`, before anything is timed.
+void checkAll(const char* name, const Input& input) {
+  const std::size_t total = static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount();
+  std::vector<glm::mat4> naive(total);
+  bench::naiveForwardKinematicsBatch(input.naive, input.params, naive);
+  for (const FkTarget& target : supportedFkTargets()) {
+    forceFkTarget(target);
+    std::vector<glm::mat4> world(total);
+    if (input.poseCount == 1) {
+      FkBuffers buffers(input.skeleton);
+      computeForwardKinematics(input.skeleton, input.params, buffers);
+      world = buffers.world;
+    } else {
+      FkBuffers scratch(input.skeleton);
+      computeWorldTransformsBatch(input.skeleton, input.params, world, scratch);
+    }
+    checkSame((std::string(name) + " posekit/" + target.name).c_str(), world, naive, input.skeleton.jointCount());
+  }
+  resetFkTarget();
+  auto rig = bench::makeKdlRig(input.skeleton);
+  std::vector<glm::mat4> kdl(total);
+  bench::kdlForwardKinematicsBatch(*rig, input.params, kdl);
+  checkSame((std::string(name) + " KDL").c_str(), kdl, naive, input.skeleton.jointCount());
+}
+
+// Per input: posekit on every target, widest first, then naive, then KDL.
+void registerAll() {
+  const struct { const char* name; const Input& (*input)(); bool batch; } kInputs[] = {
+      {"HumanPose", humanPose, false}, {"Tree1000", tree1000, false}, {"HumanBatch", humanBatch, true}};
+  const std::vector<FkTarget> targets = supportedFkTargets();
+  for (const auto& row : kInputs) {
+    checkAll(row.name, row.input());
+    for (const FkTarget& target : targets) {
+      const auto input = row.input;
+      const bool batch = row.batch;
+      benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_posekit/" + target.name).c_str(),
+                                   [input, batch, target](benchmark::State& state) {
+                                     forceFkTarget(target);
+                                     if (batch) runPosekitBatch(state, input()); else runPosekitSingle(state, input());
+                                     resetFkTarget();
+                                   });
+    }
+    const auto input = row.input;
+    if (row.batch) {
+      benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_naive").c_str(),
+                                   [input](benchmark::State& state) { runNaiveBatch(state, input()); });
+    } else {
+      benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_naive").c_str(),
+                                   [input](benchmark::State& state) { runNaiveSingle(state, input()); });
+    }
+    benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_kdl").c_str(),
+                                 [input](benchmark::State& state) { runKdl(state, input()); });
+  }
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  registerAll();
+  std::fprintf(stderr, "fk_bench: dispatch picks %s on this CPU\n", activeFkTarget().name);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
