@@ -440,6 +440,12 @@ TEST_CASE("fk: wrong buffer and parameter sizes throw std::invalid_argument nami
   CHECK_THROWS_WITH_AS(computeWorldTransformsBatch(arm, three, world, wrong),
                        "computeWorldTransformsBatch: buffers hold 2 local and 2 world transforms and 6 sines and 6 cosines; the skeleton has 4 joints and 3 parameters",
                        std::invalid_argument);
+  FkBuffers noLanes(arm);
+  noLanes.lanes.clear();
+  CHECK_THROWS_WITH_AS(computeWorldTransformsBatch(arm, three, world, noLanes),
+                       "computeWorldTransformsBatch: buffers hold 0 batch lane floats; the skeleton needs 832",
+                       std::invalid_argument);
+  CHECK_NOTHROW(computeForwardKinematics(arm, three, noLanes));  // one pose does not use them
   // Parameters on a skeleton that has none.
   const Skeleton rigid = test::makeChain(3, JointType::Fixed);
   FkBuffers rigidScratch(rigid);

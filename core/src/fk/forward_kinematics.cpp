@@ -535,6 +535,39 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
 #endif
 }
 
+// q[p * n + l] = parameter p of pose l (of `valid` poses from `base`, `count` parameters each),
+// lanes past the last pose repeating it: 4x4 blocks transposed in registers, the rest one by one.
+HWY_INLINE void TransposeParams(const float* HWY_RESTRICT base, std::size_t count, std::size_t valid,
+                                std::size_t n, float* HWY_RESTRICT q) {
+  std::size_t l0 = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::Full128<float> d4;
+  const hn::Repartition<std::uint64_t, decltype(d4)> d64;
+  for (; l0 + 4 <= n; l0 += 4) {
+    const float* rows[4];
+    for (std::size_t j = 0; j < 4; ++j) rows[j] = base + (l0 + j < valid ? l0 + j : valid - 1) * count;
+    std::size_t p = 0;
+    for (; p + 4 <= count; p += 4) {
+      const auto a = hn::LoadU(d4, rows[0] + p), b = hn::LoadU(d4, rows[1] + p);
+      const auto c = hn::LoadU(d4, rows[2] + p), e = hn::LoadU(d4, rows[3] + p);
+      const auto ab0 = hn::BitCast(d64, hn::InterleaveLower(d4, a, b)), ab1 = hn::BitCast(d64, hn::InterleaveUpper(d4, a, b));
+      const auto ce0 = hn::BitCast(d64, hn::InterleaveLower(d4, c, e)), ce1 = hn::BitCast(d64, hn::InterleaveUpper(d4, c, e));
+      hn::StoreU(hn::BitCast(d4, hn::InterleaveLower(d64, ab0, ce0)), d4, q + p * n + l0);
+      hn::StoreU(hn::BitCast(d4, hn::InterleaveUpper(d64, ab0, ce0)), d4, q + (p + 1) * n + l0);
+      hn::StoreU(hn::BitCast(d4, hn::InterleaveLower(d64, ab1, ce1)), d4, q + (p + 2) * n + l0);
+      hn::StoreU(hn::BitCast(d4, hn::InterleaveUpper(d64, ab1, ce1)), d4, q + (p + 3) * n + l0);
+    }
+    for (; p < count; ++p) {
+      for (std::size_t j = 0; j < 4; ++j) q[p * n + l0 + j] = rows[j][p];
+    }
+  }
+#endif
+  for (; l0 < n; ++l0) {
+    const float* pose = base + (l0 < valid ? l0 : valid - 1) * count;
+    for (std::size_t p = 0; p < count; ++p) q[p * n + l0] = pose[p];
+  }
+}
+
 // `lanes` holds (jointCount * 12 + paramCount) * kMaxBatchLanes floats, aligned for the widest
 // vector: every joint's world matrix for the poses in flight, 12 vectors per joint (entry
 // 3 * column + row), then their parameters, one vector per parameter.
@@ -548,11 +581,7 @@ void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const floa
   for (std::size_t first = 0; first < poses; first += n) {
     const std::size_t valid = poses - first < n ? poses - first : n;
     // The poses' parameters, transposed: lanes past the last pose repeat it.
-    const float* base = params + first * count;
-    for (std::size_t l = 0; l < n; ++l) {
-      const float* pose = base + (l < valid ? l : valid - 1) * count;
-      for (std::size_t p = 0; p < count; ++p) q[p * n + l] = pose[p];
-    }
+    TransposeParams(params + first * count, count, valid, n, q);
     float* out = world + first * stride;
     for (int i = 0; i < jointCount; ++i) {
       const FkJoint& joint = joints[i];
