@@ -1,4 +1,5 @@
-# bench/fk_bench: forward kinematics against a naive glm baseline, with Google Benchmark.
+# bench/fk_bench: forward kinematics on every instruction-set target against a naive glm baseline
+# and Orocos KDL (liborocos-kdl-dev, with Eigen), with Google Benchmark.
 # Run it from a Release build; figures from other build types mean nothing.
 # Google Benchmark is optional: without it a plain build skips the benchmarks rather than failing.
 find_package(benchmark QUIET)
@@ -6,12 +7,15 @@ if(NOT benchmark_FOUND)
   message(STATUS "bench: Google Benchmark (libbenchmark-dev) not found; the benchmarks are not built")
   return()
 endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
 add_executable(fk_bench
   fk_bench.cpp
   naive_fk.cpp
+  kdl_fk.cpp
 )
-target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
+target_link_libraries(fk_bench PRIVATE posekit_io posekit_core benchmark::benchmark PkgConfig::OROCOS_KDL posekit_warnings)
 # The human rig the benchmark loads; the POSEKIT_HUMAN_RIG environment variable overrides it.
 target_compile_definitions(fk_bench PRIVATE
   POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
@@ -22,7 +26,7 @@ target_link_libraries(anim_bench PRIVATE posekit_io posekit_core benchmark::benc
 target_compile_definitions(anim_bench PRIVATE
   POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
 
-# bench/render_bench: whole frames through OSMesa, beside a clear-only frame and bare instanced boxes.
+# bench/render_bench: whole frames through EGL and OSMesa, beside a clear-only frame and bare instanced boxes.
 if(POSEKIT_BUILD_APP)
   add_executable(render_bench render_bench.cpp)
   target_link_libraries(render_bench PRIVATE posekit_offscreen posekit_io benchmark::benchmark posekit_warnings)
