@@ -10,6 +10,8 @@ add_library(posekit_core
   src/pose/pose.cpp
   src/pose/mirror.cpp
   src/fk/forward_kinematics.cpp
+  src/ik/ik_solver.cpp
+  src/ik/two_bone.cpp
   src/animation/curve.cpp
   src/animation/clip.cpp
   src/geometry/ray_box.cpp
