@@ -36,3 +36,13 @@ add_executable(gltf_bench gltf_bench.cpp)
 target_link_libraries(gltf_bench PRIVATE posekit_io posekit_core benchmark::benchmark posekit_warnings)
 target_compile_definitions(gltf_bench PRIVATE
   POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+
+# bench/ik_bench: two-bone and DLS solves on the human arm, and the TRAC-IK protocol on the Panda
+# beside Orocos KDL's ChainIkSolverPos_LMA (Debian's liborocos-kdl-dev) in the same process.
+find_package(orocos_kdl REQUIRED)
+add_executable(ik_bench ik_bench.cpp)
+target_include_directories(ik_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(ik_bench PRIVATE posekit_io posekit_core ${orocos_kdl_LIBRARIES} benchmark::benchmark posekit_warnings)
+target_compile_definitions(ik_bench PRIVATE
+  POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json"
+  POSEKIT_PANDA_URDF_PATH="${PROJECT_SOURCE_DIR}/tests/data/real/urdf/panda.urdf")

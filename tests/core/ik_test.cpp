@@ -465,15 +465,20 @@ TEST_CASE("ik: an unreachable target gives the closest point, the chain pointing
   const JointIndex tip = *arm.findJoint("tip");
   IkWorkspace workspace(arm);
   for (const glm::vec3 target : {glm::vec3(3, 2, 0), glm::vec3(-4, 0.5f, 0), glm::vec3(0, -10, 0), glm::vec3(1e6f, 1e6f, 0)}) {
-    CAPTURE(target);
+    CAPTURE(target.x);
+    CAPTURE(target.y);
     std::vector<float> params = {0.3f, 0.4f, -0.2f};
     const IkEffector effector = reach(tip, target);
     const IkResult result = solveIk(arm, std::span(&effector, 1), params, workspace);
+    CAPTURE(result.iterations);
     REQUIRE(allFinite(params));
     CHECK_FALSE(result.converged);
     const glm::vec3 reached = position(referenceWorld(arm, params)[tip]);
     const glm::vec3 closest = 1.75f * glm::normalize(target);
-    CHECK(glm::length(reached - closest) < 1e-3f * std::max(1.0f, glm::length(target) / 10.0f));
+    // Straightening towards a far target converges slowly (a straight joint's effect on the
+    // distance is second order), so the closest point is held to 2 mm on the 1.75 m arm; a target
+    // a thousand kilometres off is itself only known to float resolution (6e-8 of its distance).
+    CHECK(glm::length(reached - closest) < 2e-3f + 2e-7f * glm::length(target));
     CHECK(std::isfinite(result.residuals[0].distance));
     CHECK(result.residuals[0].distance == doctest::Approx(glm::length(target) - 1.75f).epsilon(1e-3));
   }
@@ -525,7 +530,6 @@ TEST_CASE("ik: the two-bone solver reaches targets with the middle joint on the 
   const Skeleton human = loadHumanRig();
   const auto leg = findTwoBoneChain(human, jointNamed(human, "ankle_l"));
   REQUIRE(leg.has_value());
-  FkBuffers buffers(human);
   std::mt19937 rng(4);
   const glm::vec3 pole(0, 0, 1);  // knees forward
   for (int trial = 0; trial < 30; ++trial) {
@@ -535,7 +539,7 @@ TEST_CASE("ik: the two-bone solver reaches targets with the middle joint on the 
     const glm::vec3 target = hip + glm::normalize(glm::vec3(uniform(rng, -0.3f, 0.3f), -1.0f, uniform(rng, -0.1f, 0.5f))) *
                                        uniform(rng, 0.45f, 0.8f);
     CAPTURE(target);
-    const TwoBoneResult result = solveTwoBone(human, *leg, target, pole, params, buffers);
+    const TwoBoneResult result = solveTwoBone(human, *leg, target, pole, params);
     CHECK(result.reached);
     CHECK(inLimits(human, params));
     const auto world = referenceWorld(human, params);
@@ -549,7 +553,6 @@ TEST_CASE("ik: the two-bone solver reaches targets with the middle joint on the 
 TEST_CASE("ik: sweeping a two-bone target through the pole axis never flips the middle joint") {
   const Skeleton human = test::makeHuman();  // LeftArm spherical without limits, LeftForeArm [0, 2.6]
   const TwoBoneChain arm{*human.findJoint("LeftArm"), *human.findJoint("LeftForeArm"), *human.findJoint("LeftHand"), {}};
-  FkBuffers buffers(human);
   std::vector<float> params(human.paramCount(), 0.0f);
   const glm::vec3 shoulder(0.17f, 1.45f, 0.0f);
   for (const glm::vec3 pole : {glm::vec3(0, -1, 0), glm::vec3(0, 0, 1), glm::normalize(glm::vec3(1, -1, 1))}) {
@@ -561,7 +564,7 @@ TEST_CASE("ik: sweeping a two-bone target through the pole axis never flips the 
     for (int step = 0; step <= 200; ++step) {
       const float t = -0.2f + 0.4f * static_cast<float>(step) / 200.0f;
       const glm::vec3 target = shoulder + 0.4f * pole + t * across;
-      const TwoBoneResult result = solveTwoBone(human, arm, target, pole, params, buffers);
+      const TwoBoneResult result = solveTwoBone(human, arm, target, pole, params);
       CHECK(result.reached);
       const auto world = referenceWorld(human, params);
       const glm::vec3 elbow = position(world[arm.middle]) - shoulder;
@@ -584,12 +587,11 @@ TEST_CASE("ik: sweeping a two-bone target through the pole axis never flips the 
 TEST_CASE("ik: the two-bone solver points an out-of-reach chain at the target") {
   const Skeleton human = test::makeHuman();
   const TwoBoneChain arm{*human.findJoint("LeftArm"), *human.findJoint("LeftForeArm"), *human.findJoint("LeftHand"), {}};
-  FkBuffers buffers(human);
   std::vector<float> params(human.paramCount(), 0.0f);
   params[human.joint(arm.middle).firstParam] = 1.0f;
   const glm::vec3 shoulder(0.17f, 1.45f, 0.0f);
   const glm::vec3 target = shoulder + glm::vec3(0.2f, 0.5f, 0.6f);  // 0.81 m away; the arm is 0.53 m
-  const TwoBoneResult result = solveTwoBone(human, arm, target, {0, -1, 0}, params, buffers);
+  const TwoBoneResult result = solveTwoBone(human, arm, target, {0, -1, 0}, params);
   CHECK_FALSE(result.reached);
   const glm::vec3 hand = position(referenceWorld(human, params)[arm.end]);
   CHECK(glm::length(hand - (shoulder + 0.53f * glm::normalize(target - shoulder))) < 1e-4f);

@@ -21,6 +21,8 @@ namespace {
 constexpr float kPiF = static_cast<float>(kPi);
 constexpr double kMaxDamping = 1e12;   // beyond this no step lowers the cost: a local minimum
 constexpr double kMinDamping = 1e-12;
+constexpr double kStall = 1e-2;       // a step gaining less than this fraction of the cost...
+constexpr double kStallStep = 1e-5;   // ...moving no parameter more than this (rad, m) stalls
 
 // The rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix, through its
 // quaternion, which stays accurate near 0 and near pi where acos of the trace does not.
@@ -362,9 +364,9 @@ struct IkSolveAccess {
     }
   }
 
-  // One Levenberg-Marquardt run from ws.current_. Returns the evaluation of ws.current_ at the end
+  // One Levenberg-Marquardt run from ws.current_ (`restartsLeft`: another attempt may follow). Returns the evaluation of ws.current_ at the end
   // (ws.fk then holds FK of it) and adds the linear solves made to `iterations`.
-  Evaluation attempt(int& iterations) {
+  Evaluation attempt(int& iterations, bool restartsLeft) {
     std::span<float> current(ws.current_);
     std::span<float> trial(ws.trial_);
     Evaluation now = evaluate(current, false);
@@ -396,17 +398,23 @@ struct IkSolveAccess {
       const Evaluation next = evaluate(trial, false);
       fkIsCurrent = false;
       if (next.cost < now.cost) {
-        stalls = now.cost - next.cost < 1e-9 * now.cost ? stalls + 1 : 0;
+        // Small gains: creeping along a limit or into a local minimum. With a restart to come, a
+        // fresh start does better; on the last attempt, keep going while the steps are not tiny,
+        // to get the closest reach of an unreachable target.
+        double largestStep = 0.0;
+        for (int v = 0; v < columns; ++v) largestStep = std::max(largestStep, std::abs(ws.step_[v]));
+        const bool small = now.cost - next.cost < kStall * now.cost && (restartsLeft || largestStep < kStallStep);
+        stalls = small ? stalls + 1 : 0;
         std::swap(ws.current_, ws.trial_);
         current = std::span<float>(ws.current_);
         trial = std::span<float>(ws.trial_);
         now = next;
         fkIsCurrent = true;
         needJacobian = true;
-        mu = std::max(mu * (1.0 / 3.0), kMinDamping);
+        mu = std::max(mu * 0.1, kMinDamping);
         if (stalls >= 3) break;
       } else {
-        mu *= 4.0;
+        mu *= 10.0;
         if (mu > kMaxDamping) break;
       }
     }
@@ -445,7 +453,7 @@ struct IkSolveAccess {
     double bestCost = std::numeric_limits<double>::infinity();
     for (int attempt = 0;; ++attempt) {
       if (attempt > 0) randomStart(random, params);  // params still holds the start
-      const Evaluation outcome = this->attempt(result.iterations);
+      const Evaluation outcome = this->attempt(result.iterations, attempt < settings.maxRestarts);
       if (outcome.cost < bestCost || attempt == 0) {
         bestCost = outcome.cost;
         std::copy(ws.current_.begin(), ws.current_.end(), ws.best_.begin());

@@ -10,6 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include "posekit/joint/joint_motion.hpp"
 #include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
 #include "posekit/math/transform.hpp"
@@ -28,15 +29,6 @@ bool isAncestor(const Skeleton& skeleton, JointIndex ancestor, JointIndex joint)
     if (j == ancestor) return true;
   }
   return false;
-}
-
-Transform worldOf(const glm::mat4& m) { return fromMat4(m); }
-
-// The frame a joint's motion acts in: world(parent) * T0.
-Transform motionFrame(const Skeleton& skeleton, const FkBuffers& buffers, JointIndex joint) {
-  const JointIndex parent = skeleton.parents()[joint];
-  const Transform& rest = skeleton.joint(joint).parentFromRest;
-  return parent == kNoParent ? rest : worldOf(buffers.world[parent]) * rest;
 }
 
 // `angle` moved by whole turns to lie within pi of `near`.
@@ -85,7 +77,7 @@ std::optional<TwoBoneChain> findTwoBoneChain(const Skeleton& skeleton, JointInde
 }
 
 TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, const glm::vec3& target,
-                           const glm::vec3& pole, std::span<float> params, FkBuffers& buffers, float tolerance) {
+                           const glm::vec3& pole, std::span<float> params, float tolerance) {
   const int joints = skeleton.jointCount();
   const auto inRange = [joints](JointIndex j) { return j >= 0 && j < joints; };
   if (!inRange(chain.upper) || !inRange(chain.middle) || !inRange(chain.end)) {
@@ -101,18 +93,30 @@ TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, 
                                 skeleton.joint(chain.end).name +
                                 "' is not a spherical or free joint, a revolute descendant and a descendant of that");
   }
-  computeForwardKinematics(skeleton, params, buffers);
+  const auto jointParams = [&params](const JointDesc& joint) {
+    return std::span<const float>(params).subspan(static_cast<std::size_t>(joint.firstParam),
+                                                  static_cast<std::size_t>(joint.paramCount()));
+  };
+  // `from`'s frame relative to `to`'s (an ancestor, or kNoParent for the world) at the current
+  // values: only the joints on the way, not the whole skeleton's FK.
+  const auto relative = [&](JointIndex to, JointIndex from) {
+    Transform t;
+    for (JointIndex j = from; j != to; j = skeleton.parents()[j]) t = localTransform(skeleton.joint(j), jointParams(skeleton.joint(j))) * t;
+    return t;
+  };
 
   // 1. The middle angle, from the distance. In the middle joint's motion frame A, the end sits at
   //    R(axis, q) c and the upper joint at d; |R c - d|^2 = |c|^2 + |d|^2 - 2 c.n d.n - 2 rho cos(q - psi).
-  const Transform frameM = motionFrame(skeleton, buffers, chain.middle);
+  const Transform frameU = relative(kNoParent, upper.parent) * upper.parentFromRest;
+  const Transform worldFromUpper = frameU * jointMotion(upper, jointParams(upper));
+  const Transform frameM = worldFromUpper * relative(chain.upper, middle.parent) * middle.parentFromRest;
   const Transform mFromWorld = inverse(frameM);
-  const glm::vec3 upperWorld(buffers.world[chain.upper][3]);
-  const glm::vec3 middleWorld(buffers.world[chain.middle][3]);
-  const glm::vec3 endWorld(buffers.world[chain.end] * glm::vec4(chain.endPoint, 1.0f));
+  const glm::vec3 upperWorld = worldFromUpper.translation;
+  const glm::vec3 middleWorld = frameM.translation;
+  const glm::vec3 endInMiddle = transformPoint(relative(chain.middle, chain.end), chain.endPoint);
   const glm::vec3 n = middle.axis;
   float& qMiddle = params[middle.firstParam];
-  const glm::vec3 c = glm::transpose(axisAngleRotation(n, qMiddle)) * transformPoint(mFromWorld, endWorld);
+  const glm::vec3 c = endInMiddle;  // in the middle joint's own frame: R(axis, q) c in A
   const glm::vec3 d = transformPoint(mFromWorld, upperWorld);
   const glm::vec3 cPerp = c - glm::dot(c, n) * n, dPerp = d - glm::dot(d, n) * n;
   const float rho = glm::length(cPerp) * glm::length(dPerp);
@@ -162,8 +166,7 @@ TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, 
   }
 
   // 4. The upper joint's new orientation as Euler angles nearest its current ones, within limits.
-  const Transform frameU = motionFrame(skeleton, buffers, chain.upper);
-  const glm::mat3 motion = glm::transpose(frameU.rotation) * (turn * glm::mat3(buffers.world[chain.upper]));
+  const glm::mat3 motion = glm::transpose(frameU.rotation) * (turn * worldFromUpper.rotation);
   const int first = upper.firstParam + (upper.type == JointType::Free ? 3 : 0);
   const int limitOffset = upper.type == JointType::Free ? 3 : 0;
   const glm::vec3 now(params[first], params[first + 1], params[first + 2]);
@@ -186,8 +189,9 @@ TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, 
   }
   for (int a = 0; a < 3; ++a) params[first + a] = bestAngles[a];
 
-  computeForwardKinematics(skeleton, params, buffers);
-  const glm::vec3 reached(buffers.world[chain.end] * glm::vec4(chain.endPoint, 1.0f));
+  // The end point again, along the path from the upper joint.
+  const glm::vec3 reached =
+      transformPoint(frameU * jointMotion(upper, jointParams(upper)) * relative(chain.upper, chain.end), chain.endPoint);
   TwoBoneResult result;
   result.distance = glm::length(reached - target);
   result.reached = result.distance <= tolerance;

@@ -58,7 +58,7 @@ struct IkSettings {
   int maxRestarts = 0;
   std::chrono::nanoseconds timeLimit{0};  // with restarts: none starts after this; 0: no limit
   std::uint32_t seed = 1;                 // for the restarts; the same seed gives the same result
-  float initialDamping = 1e-3f;           // mu, relative to the diagonal of J^T J
+  float initialDamping = 0.1f;            // mu, relative to the diagonal of J^T J
 };
 
 struct IkResidual {

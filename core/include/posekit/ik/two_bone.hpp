@@ -13,7 +13,6 @@
 
 #include <glm/vec3.hpp>
 
-#include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
 namespace posekit {
@@ -38,10 +37,9 @@ struct TwoBoneResult {
 // so chain.endPoint reaches `target` (world, metres), the middle joint bending towards `pole` (a
 // world direction from the upper joint). Out of reach, the chain points at the target, stretched
 // or folded as far as the middle joint's limits allow. Both joints stay within their limits (the
-// upper joint's limits can keep it from reaching). `buffers` holds FK of the result afterwards.
-// Never allocates. Throws std::invalid_argument for a chain of the wrong joint types or shape.
+// upper joint's limits can keep it from reaching). Composes only the joints from the root to
+// `end` (no whole-skeleton FK); never allocates. Throws std::invalid_argument for a chain of the wrong joint types or shape.
 TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, const glm::vec3& target,
-                           const glm::vec3& pole, std::span<float> params, FkBuffers& buffers,
-                           float tolerance = 1e-4f);
+                           const glm::vec3& pole, std::span<float> params, float tolerance = 1e-4f);
 
 }  // namespace posekit
