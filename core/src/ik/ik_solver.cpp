@@ -297,7 +297,66 @@ struct IkSolveAccess {
   // Solves (N + mu D) x = g by Cholesky into ws.step_, with N = J^T J (rebuilt into ws.normal_ each
   // call) and D its diagonal (floored, so a column that barely moves anything still gets damped);
   // frozen columns are held at zero. False when the matrix is not positive definite.
-  bool solveStep(double mu) {
+  bool solveStep(double mu) { return rows < columns ? solveStepByRows(mu) : solveStepByColumns(mu); }
+
+  // The same step through the rows when there are fewer of them: with J' = J D^-1/2,
+  // (J^T J + mu D) x = J^T e  <=>  x = D^-1/2 J'^T (J' J'^T + mu I)^-1 e, a rows x rows system.
+  bool solveStepByRows(double mu) {
+    const int n = columns, m = rows;
+    const double* jac = ws.jacobian_.data();
+    double maxDiagonal = 0.0;
+    for (int v = 0; v < n; ++v) maxDiagonal = std::max(maxDiagonal, ws.diagonal_[v]);
+    const double floor = std::max(maxDiagonal * 1e-6, 1e-30);
+    double* inverseD = ws.step_.data();  // D^-1 per column for now (0 when frozen); x at the end
+    for (int v = 0; v < n; ++v) inverseD[v] = ws.frozen_[v] != 0 ? 0.0 : 1.0 / std::max(ws.diagonal_[v], floor);
+    double* a = ws.normal_.data();
+    for (int i = 0; i < m; ++i) {
+      for (int k = 0; k <= i; ++k) {
+        double sum = 0.0;
+        for (int v = 0; v < n; ++v) sum += jac[i * n + v] * jac[k * n + v] * inverseD[v];
+        a[i * m + k] = sum;
+      }
+      a[i * m + i] += mu;
+    }
+    double* y = ws.normal_.data() + static_cast<std::ptrdiff_t>(m) * m;
+    if (!choleskySolve(a, m, ws.stepError_.data(), y)) return false;
+    for (int v = 0; v < n; ++v) {
+      double sum = 0.0;
+      for (int r = 0; r < m; ++r) sum += jac[r * n + v] * y[r];
+      inverseD[v] *= sum;
+      if (!std::isfinite(inverseD[v])) return false;
+    }
+    return true;
+  }
+
+  // a (m x m, lower triangle used) = L L^T in place, then L L^T x = b. False unless positive definite.
+  static bool choleskySolve(double* a, int m, const double* b, double* x) {
+    for (int i = 0; i < m; ++i) {
+      for (int k = 0; k <= i; ++k) {
+        double sum = a[i * m + k];
+        for (int j = 0; j < k; ++j) sum -= a[i * m + j] * a[k * m + j];
+        if (i == k) {
+          if (!(sum > 0.0)) return false;
+          a[i * m + i] = std::sqrt(sum);
+        } else {
+          a[i * m + k] = sum / a[k * m + k];
+        }
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      double sum = b[i];
+      for (int j = 0; j < i; ++j) sum -= a[i * m + j] * x[j];
+      x[i] = sum / a[i * m + i];
+    }
+    for (int i = m - 1; i >= 0; --i) {
+      double sum = x[i];
+      for (int j = i + 1; j < m; ++j) sum -= a[j * m + i] * x[j];
+      x[i] = sum / a[i * m + i];
+    }
+    return true;
+  }
+
+  bool solveStepByColumns(double mu) {
     const int n = columns;
     double* a = ws.normal_.data();
     const double* jac = ws.jacobian_.data();
@@ -349,6 +408,7 @@ struct IkSolveAccess {
   void prepareStep(std::span<const float> pose) {
     const int n = columns;
     const double* jac = ws.jacobian_.data();
+    std::copy(ws.error_.begin(), ws.error_.begin() + rows, ws.stepError_.begin());
     for (int v = 0; v < n; ++v) {
       double diagonal = 0.0, gradient = 0.0;
       for (int r = 0; r < rows; ++r) {
@@ -509,7 +569,8 @@ IkWorkspace::IkWorkspace(const Skeleton& skeleton, int maxEffectors)
   origin_.assign(params, glm::vec3(0.0f));
   jacobian_.assign(rows * params, 0.0);
   error_.assign(rows, 0.0);
-  normal_.assign(params * params, 0.0);
+  stepError_.assign(rows, 0.0);
+  normal_.assign(std::max(params * params, rows * rows + rows), 0.0);
   gradient_.assign(params, 0.0);
   diagonal_.assign(params, 0.0);
   step_.assign(params, 0.0);

@@ -97,8 +97,9 @@ class IkWorkspace {
   std::vector<glm::vec3> axis_;        // per parameter: its world axis this iteration
   std::vector<glm::vec3> origin_;      // per parameter: a point on a rotation axis
   std::vector<double> jacobian_;       // rows x columns, row-major, weighted
-  std::vector<double> error_;          // rows, weighted
-  std::vector<double> normal_;         // columns x columns: J^T J + damping, then its Cholesky factor
+  std::vector<double> error_;          // rows, weighted, of the last pose evaluated
+  std::vector<double> stepError_;      // rows: the error the step is solved for (the current pose's)
+  std::vector<double> normal_;         // the damped normal matrix and its Cholesky factor, by columns or rows
   std::vector<double> gradient_;       // J^T e
   std::vector<double> diagonal_;       // J^T J's diagonal
   std::vector<double> step_;
