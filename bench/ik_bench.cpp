@@ -4,8 +4,9 @@
 //   TwoBone/HumanArm     solveTwoBone on the human rig's left arm (upper_arm_l, elbow_l, hand tip),
 //                        from the rest pose, 1,000 targets of random upper arm and elbow poses in
 //                        turn, each with its pose's elbow direction as the pole
-//   Dls/HumanArm         solveIk, hand_tip_l position target, chain root chest (14 DOFs),
-//                        tolerance 1e-4 m, from the rest pose, up to 20 random restarts
+//   Dls/HumanArm         solveIk, hand_tip_l position target, chain root chest (the 11 DOFs from
+//                        the clavicle to the wrist move), 1,000 targets of random poses of those
+//                        joints, tolerance 1e-4 m, from the rest pose, up to 20 random restarts
 //   Panda/posekit        the TRAC-IK protocol: Panda (tests/data/real/urdf/panda.urdf, 7 axes),
 //   Panda/kdl_lma        10,000 random configurations within the limits -> FK -> 6-D target of
 //   Panda/kdl_lma_restarts  the hand; start from the rig's default configuration; tolerance 1e-5
@@ -133,7 +134,7 @@ void twoBoneHumanArm(benchmark::State& state) {
 BENCHMARK(twoBoneHumanArm)->Name("TwoBone/HumanArm");
 
 void dlsHumanArm(benchmark::State& state) {
-  static const HumanArm human({"chest", "clavicle_l", "upper_arm_l", "elbow_l", "forearm_twist_l", "wrist_l"});
+  static const HumanArm human({"clavicle_l", "upper_arm_l", "elbow_l", "forearm_twist_l", "wrist_l"});
   IkWorkspace workspace(human.skeleton, 1);
   std::vector<float> params = human.rest;
   IkSettings settings;

@@ -276,7 +276,7 @@ TEST_CASE("ik: the human arm reaches random targets from the chest, within limit
       // A goal pose moving only the chain, so its hand position is one the chain can reach.
       std::vector<float> goal = defaultPose(human).params;
       const std::vector<float> random = randomPoseWithin(rng, human);
-      for (JointIndex j = tip; j != human.parents()[chest]; j = human.parents()[j]) {
+      for (JointIndex j = tip; j != chest; j = human.parents()[j]) {
         const JointDesc& joint = human.joint(j);
         for (int k = 0; k < joint.paramCount(); ++k) goal[joint.firstParam + k] = random[joint.firstParam + k];
       }
@@ -289,8 +289,8 @@ TEST_CASE("ik: the human arm reaches random targets from the chest, within limit
       CHECK(inLimits(human, params));
       reached += result.converged ? 1 : 0;
       if (result.converged) CHECK(glm::length(position(referenceWorld(human, params)[tip]) - effector.targetPosition) < 1.5e-4f);
-      // Nothing outside the chain moved: the head and the other arm keep their values.
-      for (const char* name : {"hips", "spine", "neck", "head", "upper_arm_r", "thigh_l"}) {
+      // Nothing outside the chain moved: the chest (its fixed base), the head, the other arm.
+      for (const char* name : {"hips", "spine", "chest", "neck", "head", "upper_arm_r", "thigh_l"}) {
         const JointDesc& joint = human.joint(jointNamed(human, name));
         for (int k = 0; k < joint.paramCount(); ++k) CHECK(params[joint.firstParam + k] == before[joint.firstParam + k]);
       }
@@ -303,7 +303,6 @@ TEST_CASE("ik: several effectors at once, one with an orientation, each with its
   const Skeleton human = loadHumanRig();
   std::mt19937 rng(8);
   const JointIndex handL = jointNamed(human, "hand_tip_l"), handR = jointNamed(human, "hand_tip_r");
-  const JointIndex chest = jointNamed(human, "chest");
   std::vector<float> goal = defaultPose(human).params;
   for (const char* name : {"upper_arm_l", "elbow_l", "wrist_l", "upper_arm_r", "elbow_r", "forearm_twist_r", "wrist_r"}) {
     const JointDesc& joint = human.joint(jointNamed(human, name));
@@ -328,7 +327,10 @@ TEST_CASE("ik: several effectors at once, one with an orientation, each with its
   CHECK(glm::length(position(world[handL]) - left.targetPosition) < 1.5e-4f);
   CHECK(glm::length(position(world[handR]) - right.targetPosition) < 1.5e-4f);
   CHECK(angleBetween(glm::mat3(world[handR]), *right.targetRotation) < 3e-4f);
-  CHECK(params[human.joint(chest).firstParam] == 0.0f);  // above both chain roots
+  for (const char* name : {"chest", "clavicle_l", "clavicle_r"}) {  // the chain roots and above
+    const JointDesc& joint = human.joint(jointNamed(human, name));
+    for (int k = 0; k < joint.paramCount(); ++k) CHECK(params[joint.firstParam + k] == 0.0f);
+  }
 }
 
 // ---- limits, locks, mimic ----------------------------------------------------------------------
@@ -437,8 +439,8 @@ TEST_CASE("ik: pinned feet stay planted to 1e-5 m while the hips are dragged") {
 }
 
 TEST_CASE("ik: a pin whose chain root is itself holds the pinned joint by stopping the others") {
-  // Dragging the hand from the chest while the other hand is pinned with chain root = itself:
-  // the chest may not turn away from under the pinned hand.
+  // Dragging the hand with the chest in its chain while the other hand is pinned with chain root
+  // = itself: the chest may turn only in ways that keep the pinned hand where it is.
   const Skeleton human = loadHumanRig();
   const JointIndex handL = jointNamed(human, "hand_tip_l"), handR = jointNamed(human, "hand_tip_r");
   std::vector<float> params = defaultPose(human).params;
@@ -446,7 +448,7 @@ TEST_CASE("ik: a pin whose chain root is itself holds the pinned joint by stoppi
   computeForwardKinematics(human, params, workspace.fk);
   const glm::vec3 pinned(workspace.fk.world[handR][3]);
   const IkEffector effectors[] = {
-      reach(handL, glm::vec3(workspace.fk.world[handL][3]) + glm::vec3(-0.2f, 0.1f, 0.3f), jointNamed(human, "chest")),
+      reach(handL, glm::vec3(workspace.fk.world[handL][3]) + glm::vec3(-0.2f, 0.1f, 0.3f), jointNamed(human, "spine")),
       pinEffector(workspace.fk.world, handR, false, handR),
   };
   IkSettings settings;
@@ -456,6 +458,9 @@ TEST_CASE("ik: a pin whose chain root is itself holds the pinned joint by stoppi
   CHECK(result.converged);
   const auto world = referenceWorld(human, params);
   CHECK(glm::length(position(world[handR]) - pinned) < 1e-5f);
+  const JointDesc& chest = human.joint(jointNamed(human, "chest"));
+  CHECK(std::abs(params[chest.firstParam]) + std::abs(params[chest.firstParam + 1]) + std::abs(params[chest.firstParam + 2]) >
+        1e-3f);  // the chest did move
 }
 
 // ---- unreachable and singular ------------------------------------------------------------------
@@ -606,12 +611,13 @@ TEST_CASE("ik: the Auto IK chain root is the nearest ancestor with more than one
   CHECK(autoChainRoot(human, j("hand_tip_l")) == j("chest"));
   CHECK(autoChainRoot(human, j("toe_r")) == j("hips"));
   CHECK(autoChainRoot(human, j("head_end")) == j("head"));  // head holds head_end and jaw
-  CHECK(autoChainRoot(human, j("hips")) == j("hips"));
+  CHECK(autoChainRoot(human, j("hips")) == kNoParent);  // the world: the whole figure moves
   CHECK(lengthenChain(human, j("chest")) == j("spine"));
-  CHECK(lengthenChain(human, j("hips")) == j("hips"));
+  CHECK(lengthenChain(human, j("hips")) == kNoParent);
+  CHECK(lengthenChain(human, kNoParent) == kNoParent);
   CHECK(shortenChain(human, j("chest"), j("hand_tip_l")) == j("clavicle_l"));
-  CHECK(shortenChain(human, j("wrist_l"), j("hand_tip_l")) == j("hand_tip_l"));
-  CHECK(shortenChain(human, j("hand_tip_l"), j("hand_tip_l")) == j("hand_tip_l"));
+  CHECK(shortenChain(human, kNoParent, j("hand_tip_l")) == j("hips"));
+  CHECK(shortenChain(human, j("wrist_l"), j("hand_tip_l")) == j("wrist_l"));  // only the tip moves already
 }
 
 // ---- caller bugs -------------------------------------------------------------------------------

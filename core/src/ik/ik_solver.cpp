@@ -108,10 +108,7 @@ struct IkSolveAccess {
     std::fill(ws.movable_.begin(), ws.movable_.end(), std::uint8_t{0});
     rows = 0;
     for (const IkEffector& effector : effectors) {
-      for (JointIndex j = effector.joint; j != kNoParent; j = parents[j]) {
-        ws.movable_[j] = 1;
-        if (j == effector.chainRoot) break;
-      }
+      for (JointIndex j = effector.joint; j != kNoParent && j != effector.chainRoot; j = parents[j]) ws.movable_[j] = 1;
       rows += effector.targetRotation ? 6 : 3;
     }
     std::fill(ws.columnOfParam_.begin(), ws.columnOfParam_.end(), -1);
@@ -610,24 +607,21 @@ void computeIkJacobian(const Skeleton& skeleton, std::span<const IkEffector> eff
 }
 
 JointIndex autoChainRoot(const Skeleton& skeleton, JointIndex joint) {
-  JointIndex j = joint;
-  while (skeleton.parents()[j] != kNoParent) {
-    j = skeleton.parents()[j];
+  for (JointIndex j = skeleton.parents()[joint]; j != kNoParent; j = skeleton.parents()[j]) {
     if (skeleton.children(j).size() > 1) return j;
   }
-  return j;
+  return kNoParent;
 }
 
 JointIndex lengthenChain(const Skeleton& skeleton, JointIndex chainRoot) {
-  const JointIndex parent = skeleton.parents()[chainRoot];
-  return parent == kNoParent ? chainRoot : parent;
+  return chainRoot == kNoParent ? kNoParent : skeleton.parents()[chainRoot];
 }
 
 JointIndex shortenChain(const Skeleton& skeleton, JointIndex chainRoot, JointIndex joint) {
-  if (chainRoot == joint) return joint;
+  if (chainRoot == joint || skeleton.parents()[joint] == chainRoot) return chainRoot;
   JointIndex j = joint;
-  while (skeleton.parents()[j] != kNoParent && skeleton.parents()[j] != chainRoot) j = skeleton.parents()[j];
-  return skeleton.parents()[j] == chainRoot ? j : joint;
+  while (skeleton.parents()[j] != chainRoot && skeleton.parents()[j] != kNoParent) j = skeleton.parents()[j];
+  return skeleton.parents()[j] == chainRoot ? j : chainRoot;
 }
 
 }  // namespace posekit

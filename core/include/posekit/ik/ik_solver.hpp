@@ -7,8 +7,8 @@
 // always a pose within the limits of every parameter the solver moved, never NaN; an unreachable
 // target gives the closest reach the solver found and its residual.
 //
-// Which parameters move: the union over effectors of the joints from the effector's joint up to
-// and including its chain root, minus locked parameters and mimic followers (a follower moves with
+// Which parameters move: the union over effectors of the joints from the effector's joint up to,
+// not including, its chain root (the chain's fixed base), minus locked parameters and mimic followers (a follower moves with
 // its leader, and the leader's Jacobian column includes the follower's motion). Rotations of
 // spherical and free joints are differentiated about their three Euler axes as they stand in world
 // space, so the solve stays in the pose's own parameters (no quaternion round trip).
@@ -35,14 +35,15 @@ struct IkEffector {
   std::optional<glm::mat3> targetRotation;  // the joint frame's world orientation, if constrained
   float weight = 1.0f;                    // on the position error (per metre)
   float rotationWeight = 1.0f;            // on the orientation error (per radian)
-  // The topmost joint allowed to move for this effector (itself included); kNoParent: the root.
-  // Must be the effector's joint or one of its ancestors.
+  // The chain's fixed base: the joints strictly below it on the way to `joint` move for this
+  // effector. kNoParent: the world (the root moves too); `joint` itself: nothing moves for it, it
+  // only constrains. Must be kNoParent, `joint` or one of its ancestors.
   JointIndex chainRoot = kNoParent;
 };
 
 // An effector holding `joint`'s origin where `world` (FK of the current pose) has it, and with
-// `keepOrientation` its orientation too. Its chain root is `chainRoot` (kNoParent: the root;
-// the joint itself: it constrains the others without moving anything of its own).
+// `keepOrientation` its orientation too, with chain root `chainRoot` (kNoParent: everything above
+// it may move to keep it; the joint itself: it holds the others back without moving anything).
 IkEffector pinEffector(std::span<const glm::mat4> world, JointIndex joint, bool keepOrientation,
                        JointIndex chainRoot = kNoParent);
 
@@ -124,12 +125,13 @@ void computeIkJacobian(const Skeleton& skeleton, std::span<const IkEffector> eff
                        std::span<double> jacobian);
 
 // Blender's Auto IK chain root for dragging `joint`: its nearest proper ancestor with more than one
-// child, or the root when there is none (the root itself for the root).
+// child (the hand drags the arm from the shoulder, the chest staying put), or kNoParent (the
+// world: the whole figure moves) when there is none.
 JointIndex autoChainRoot(const Skeleton& skeleton, JointIndex joint);
-// The chain one joint longer: the chain root's parent (the root stays the root).
+// The chain one joint longer: the chain root's parent (kNoParent, the world, stays the world).
 JointIndex lengthenChain(const Skeleton& skeleton, JointIndex chainRoot);
-// The chain one joint shorter: the child of `chainRoot` on the way to `joint` (`joint` stays itself).
-// Expects chainRoot to be `joint` or one of its ancestors.
+// The chain one joint shorter: the child of `chainRoot` on the way to `joint`, down to joint's
+// parent (only `joint` moving). Expects chainRoot to be kNoParent or an ancestor of `joint`.
 JointIndex shortenChain(const Skeleton& skeleton, JointIndex chainRoot, JointIndex joint);
 
 }  // namespace posekit
