@@ -47,7 +47,7 @@ target_include_directories(posekit_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE PkgConfig::OSMESA posekit_warnings)
 
 # The posekit command-line library (testable in-process) and the posekit executable.
-add_library(posekit_cli cli/cli.cpp cli/cli_support.cpp cli/render_command.cpp cli/interchange_commands.cpp)
+add_library(posekit_cli cli/cli.cpp cli/cli_support.cpp cli/render_command.cpp cli/interchange_commands.cpp cli/ik_command.cpp)
 target_include_directories(posekit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(posekit_cli PUBLIC posekit_io PRIVATE posekit_offscreen posekit_warnings)
 target_compile_definitions(posekit_cli PRIVATE

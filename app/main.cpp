@@ -15,7 +15,7 @@ namespace {
 constexpr std::string_view kAppUsage = "usage: posekit [RIG] [--pose POSE] [--script FILE]   (the posing window)\n";
 
 bool isCommand(std::string_view arg) {
-  return arg == "fk" || arg == "validate" || arg == "render" || arg == "sample" || arg == "export" || arg == "import" || arg == "help" || arg == "--help" || arg == "-h" ||
+  return arg == "fk" || arg == "validate" || arg == "render" || arg == "sample" || arg == "export" || arg == "import" || arg == "ik" || arg == "help" || arg == "--help" || arg == "-h" ||
          arg == "--version";
 }
 

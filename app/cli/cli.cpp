@@ -38,6 +38,8 @@ constexpr std::string_view kMainUsage =
     "                                                    write a pose or animation for other tools\n"
     "  import FILE.{bvh,urdf} --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
     "                                                    read another tool's file into a rig (and animation)\n"
+    "  ik RIG [--pose POSE] --target JOINT=X,Y,Z [...] --out POSE.json\n"
+    "                                                    solve a pose for world targets (inverse kinematics)\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -228,6 +230,7 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
     if (command == "sample") return runSample(rest, out, err);
     if (command == "export") return runExport(rest, out, err);
     if (command == "import") return runImport(rest, out, err);
+    if (command == "ik") return runIk(rest, out, err);
     throw UsageError{"unknown command " + std::string(command), kMainUsage};
   } catch (const UsageError& e) {
     err << "posekit " << (e.usage == kMainUsage ? "" : std::string(command) + ": ") << e.message << '\n'

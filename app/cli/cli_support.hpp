@@ -72,4 +72,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
 int runExport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
+// `posekit ik ...` (ik_command.cpp); exit 3 when a target is not reached.
+int runIk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
 }  // namespace posekit::cli
