@@ -172,7 +172,7 @@ Skeleton loadPanda() {
 struct Panda {
   Skeleton skeleton = loadPanda();
   JointIndex hand = kNoParent;
-  JointIndex first = kNoParent;      // panda_joint1, the chain root
+  JointIndex base = kNoParent;       // panda_joint1's parent, the chain root: the 7 axes move
   std::vector<JointIndex> axes;      // the 7 revolute joints, base first
   std::vector<float> start;          // the rig's default configuration
   std::vector<glm::mat4> targets;    // world transforms of the hand
@@ -181,7 +181,7 @@ struct Panda {
 
   Panda() {
     hand = jointNamed(skeleton, "panda_hand_joint");
-    first = jointNamed(skeleton, "panda_joint1");
+    base = skeleton.parents()[jointNamed(skeleton, "panda_joint1")];
     start = defaultPose(skeleton).params;
     for (JointIndex j = hand; j != kNoParent; j = skeleton.parents()[j]) {
       if (skeleton.joint(j).type == JointType::Revolute) axes.insert(axes.begin(), j);
@@ -313,7 +313,7 @@ void pandaPosekit(benchmark::State& state) {
       effector.joint = robot.hand;
       effector.targetPosition = glm::vec3(target[3]);
       effector.targetRotation = glm::mat3(target);
-      effector.chainRoot = robot.first;
+      effector.chainRoot = robot.base;
       std::copy(robot.start.begin(), robot.start.end(), params.begin());
       const double cpuBegin = threadCpuMicros();
       const auto begin = Clock::now();
