@@ -18,7 +18,8 @@
 // The Panda benchmarks run the whole protocol once and report counters: success_pct (reached
 // 1e-5 within 5 ms), mean_us and p99_us (wall time per solve, successful or not), mean_cpu_us
 // (this thread's CPU time per solve, which other load on the machine inflates less) and, for KDL,
-// limits_ok_pct (solutions within the joint limits: LMA does not enforce them).
+// limits_ok_pct (solutions within the joint limits: LMA does not enforce them); for posekit,
+// late_pct (converged, but after the 5 ms), iterations and restarts per solve.
 // Before timing, the KDL chain built from our skeleton is checked against our FK (1e-5) and the
 // program aborts on a mismatch.
 //
@@ -276,6 +277,7 @@ struct Tally {
   int successes = 0;
   int withinLimits = 0;
   long iterations = 0;  // posekit only
+  int late = 0;          // converged, but after the time limit
   long restarts = 0;
 
   void report(benchmark::State& state, bool limits) {
@@ -292,6 +294,7 @@ struct Tally {
     } else {
       state.counters["iterations"] = static_cast<double>(iterations) / n;
       state.counters["restarts"] = static_cast<double>(restarts) / n;
+      state.counters["late_pct"] = 100.0 * late / n;
     }
   }
 };
@@ -330,6 +333,7 @@ void pandaPosekit(benchmark::State& state) {
       tally.successes += ok ? 1 : 0;
       tally.withinLimits += withinLimits(robot.skeleton, Pose{params}) ? 1 : 0;
       tally.iterations += result.iterations;
+      tally.late += result.converged && elapsed > kPandaTimeLimit ? 1 : 0;
       tally.restarts += result.restarts;
       benchmark::DoNotOptimize(result);
     }

@@ -3,8 +3,11 @@
 // below (glm::rotate / glm::translate from tests/support/fixtures.hpp), never from posekit's FK.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,6 +26,25 @@
 
 using namespace posekit;
 using test::spec;
+
+// Allocation counting for "a solve allocates nothing": the global operator new of this test
+// binary, counting while a test asks it to (this thread only) and otherwise plain malloc.
+namespace {
+thread_local bool countAllocations = false;
+std::atomic<long> allocations{0};
+}  // namespace
+
+// GCC pairs the replaced new with malloc when inlining and flags the free below; they do match.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+void* operator new(std::size_t size) {
+  if (countAllocations) ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -618,6 +640,39 @@ TEST_CASE("ik: the Auto IK chain root is the nearest ancestor with more than one
   CHECK(shortenChain(human, j("chest"), j("hand_tip_l")) == j("clavicle_l"));
   CHECK(shortenChain(human, kNoParent, j("hand_tip_l")) == j("hips"));
   CHECK(shortenChain(human, j("wrist_l"), j("hand_tip_l")) == j("wrist_l"));  // only the tip moves already
+}
+
+// ---- allocation ---------------------------------------------------------------------------------
+
+TEST_CASE("ik: solves allocate nothing once the workspace is sized") {
+  const Skeleton human = loadHumanRig();
+  IkWorkspace workspace(human);
+  std::vector<float> params = defaultPose(human).params;
+  params[human.joint(jointNamed(human, "knee_l")).firstParam] = 0.3f;
+  computeForwardKinematics(human, params, workspace.fk);
+  const IkEffector effectors[] = {
+      withRotation(reach(jointNamed(human, "hand_tip_l"), {3.0f, 1.2f, 0.4f}, jointNamed(human, "chest")), glm::mat3(1.0f)),
+      reach(jointNamed(human, "hips"), {0.0f, 0.9f, 0.05f}),
+      pinEffector(workspace.fk.world, jointNamed(human, "ankle_l"), true),
+  };
+  IkSettings settings;
+  settings.maxRestarts = 3;  // the hand target is out of reach: every restart runs
+  const auto chain = findTwoBoneChain(human, jointNamed(human, "ankle_r"));
+  REQUIRE(chain.has_value());
+  // The counter sees allocations at all:
+  allocations = 0;
+  countAllocations = true;
+  { const std::vector<int> probe(10, 1); CHECK(probe.size() == 10); }
+  countAllocations = false;
+  CHECK(allocations.load() == 1);
+  allocations = 0;
+  countAllocations = true;
+  const IkResult result = solveIk(human, effectors, params, workspace, settings);
+  const TwoBoneResult twoBone = solveTwoBone(human, *chain, {-0.1f, 0.2f, 0.2f}, {0, 0, 1}, params);
+  countAllocations = false;
+  CHECK(allocations.load() == 0);
+  CHECK(result.restarts == 3);
+  CHECK(std::isfinite(twoBone.distance));
 }
 
 // ---- caller bugs -------------------------------------------------------------------------------

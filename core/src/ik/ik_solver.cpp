@@ -65,37 +65,37 @@ struct IkSolveAccess {
   int rows = 0;
   int columns = 0;
 
+  // Strings only on the way to a throw: a solve allocates nothing.
   void check(const char* function, std::size_t paramsSize) const {
-    const std::string name(function);
     if (ws.jointCount_ != skeleton.jointCount() || ws.paramCount_ != skeleton.paramCount()) {
-      throw std::invalid_argument(name + ": workspace is sized for " + std::to_string(ws.jointCount_) + " joints and " +
+      throw std::invalid_argument(std::string(function) + ": workspace is sized for " + std::to_string(ws.jointCount_) + " joints and " +
                                   std::to_string(ws.paramCount_) + " parameters, skeleton has " +
                                   std::to_string(skeleton.jointCount()) + " and " +
                                   std::to_string(skeleton.paramCount()));
     }
     if (paramsSize != static_cast<std::size_t>(skeleton.paramCount())) {
-      throw std::invalid_argument(name + ": params has " + str(paramsSize) + " values, skeleton has " +
+      throw std::invalid_argument(std::string(function) + ": params has " + str(paramsSize) + " values, skeleton has " +
                                   std::to_string(skeleton.paramCount()) + " parameters");
     }
     if (effectors.size() > static_cast<std::size_t>(ws.maxEffectors_)) {
-      throw std::invalid_argument(name + ": " + str(effectors.size()) + " effectors, workspace holds " +
+      throw std::invalid_argument(std::string(function) + ": " + str(effectors.size()) + " effectors, workspace holds " +
                                   std::to_string(ws.maxEffectors_));
     }
     if (!settings.locked.empty() && settings.locked.size() != paramsSize) {
-      throw std::invalid_argument(name + ": locked has " + str(settings.locked.size()) + " entries, skeleton has " +
+      throw std::invalid_argument(std::string(function) + ": locked has " + str(settings.locked.size()) + " entries, skeleton has " +
                                   std::to_string(skeleton.paramCount()) + " parameters");
     }
     for (std::size_t e = 0; e < effectors.size(); ++e) {
       const IkEffector& effector = effectors[e];
       if (effector.joint < 0 || effector.joint >= skeleton.jointCount()) {
-        throw std::invalid_argument(name + ": effector " + str(e) + " has joint " + std::to_string(effector.joint) +
+        throw std::invalid_argument(std::string(function) + ": effector " + str(e) + " has joint " + std::to_string(effector.joint) +
                                     ", skeleton has " + std::to_string(skeleton.jointCount()) + " joints");
       }
       if (effector.chainRoot == kNoParent) continue;
       JointIndex j = effector.joint;
       while (j != kNoParent && j != effector.chainRoot) j = skeleton.parents()[j];
       if (j == kNoParent) {
-        throw std::invalid_argument(name + ": effector " + str(e) + ": chain root " +
+        throw std::invalid_argument(std::string(function) + ": effector " + str(e) + ": chain root " +
                                     std::to_string(effector.chainRoot) + " is not joint " +
                                     std::to_string(effector.joint) + " or one of its ancestors");
       }
