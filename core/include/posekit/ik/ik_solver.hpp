@@ -8,8 +8,9 @@
 // target gives the closest reach the solver found and its residual.
 //
 // Which parameters move: the union over effectors of the joints from the effector's joint up to,
-// not including, its chain root (the chain's fixed base), minus locked parameters and mimic followers (a follower moves with
-// its leader, and the leader's Jacobian column includes the follower's motion). Rotations of
+// not including, its chain root (the chain's fixed base), minus locked parameters and mimic
+// followers (a follower moves with its leader, whose Jacobian column includes the follower's
+// motion, and whose range the follower's limits narrow). Rotations of
 // spherical and free joints are differentiated about their three Euler axes as they stand in world
 // space, so the solve stays in the pose's own parameters (no quaternion round trip).
 
@@ -116,7 +117,7 @@ class IkWorkspace {
 IkResult solveIk(const Skeleton& skeleton, std::span<const IkEffector> effectors, std::span<float> params,
                  IkWorkspace& workspace, const IkSettings& settings = {});
 
-// The analytic Jacobian of the solve's first attempt at `params`, unweighted, for tests and tools:
+// The analytic Jacobian at `params` (as given, not clamped), unweighted, for tests and tools:
 // rows 3 per effector (position) plus 3 more for each orientation target (world rotation vector),
 // one column per parameter (zero for parameters that do not move, a leader's column including its
 // followers). `jacobian` has rows x paramCount entries, row-major.
