@@ -38,6 +38,8 @@ constexpr std::string_view kMainUsage =
     "                                                    write a pose or animation for other tools\n"
     "  import FILE.{bvh,urdf} --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
     "                                                    read another tool's file into a rig (and animation)\n"
+    "  ik RIG [--pose POSE] --target JOINT=X,Y,Z [...] --out POSE.json\n"
+    "                                                    solve a pose for world targets (inverse kinematics)\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -209,6 +211,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"fk", runFk},         {"validate", runValidate}, {"render", runRender},
     {"sample", runSample}, {"export", runExport},     {"import", runImport},
+    {"ik", runIk},
 };
 
 }  // namespace
