@@ -28,8 +28,8 @@ constexpr std::chrono::seconds kRecoveryInterval{10};
 std::string windowTitle(const editor::Session& session) {
   const auto& doc = session.document();
   const std::string pose = doc.posePath.empty() ? "untitled pose" : doc.posePath.filename().string();
-  const std::string anim = doc.animPath.empty() ? "" : " + " + doc.animPath.filename().string();
-  return std::string(session.unsaved() ? "* " : "") + pose + anim + " - " + doc.rigPath.filename().string() + " - posekit";
+  const std::string animation = doc.animationPath.empty() ? "" : " + " + doc.animationPath.filename().string();
+  return std::string(session.unsaved() ? "* " : "") + pose + animation + " - " + doc.rigPath.filename().string() + " - posekit";
 }
 
 std::vector<std::filesystem::path> findPresets(const std::filesystem::path& folder) {

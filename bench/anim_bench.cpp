@@ -28,8 +28,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench_clips.hpp"
-#include "posekit/animation/clip.hpp"
+#include "bench_animations.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -45,8 +45,8 @@ constexpr int kKeyStep = 5;
 [[noreturn]] void fail(const std::string& message) { bench::fail("anim_bench", message); }
 Skeleton loadHuman() { return bench::loadHuman("anim_bench"); }
 
-Animation makeClip(const Skeleton& skeleton, bool quaternion) {
-  Animation animation = bench::keyedClip(skeleton, kFrames, kKeyStep, kSeed);
+Animation makeAnimation(const Skeleton& skeleton, bool quaternion) {
+  Animation animation = bench::keyedAnimation(skeleton, kFrames, kKeyStep, kSeed);
   for (JointIndex j = 0; j < skeleton.jointCount() && quaternion; ++j) {
     if (traits(skeleton.joint(j).type).hasOrder) animation.setRotationInterpolation(j, RotationInterpolation::Quaternion);
   }
@@ -78,8 +78,8 @@ void checkAgree(const Skeleton& skeleton, const Animation& animation, const std:
 const Input& input() {
   static const Input in = [] {
     Skeleton skeleton = loadHuman();
-    Animation euler = makeClip(skeleton, false);
-    Animation quaternion = makeClip(skeleton, true);
+    Animation euler = makeAnimation(skeleton, false);
+    Animation quaternion = makeAnimation(skeleton, true);
     std::vector<double> sequential(kFrames);
     for (int k = 0; k < kFrames; ++k) sequential[k] = k + 0.5;
     std::vector<double> shuffled = sequential;

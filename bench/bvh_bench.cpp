@@ -25,7 +25,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench_clips.hpp"
+#include "bench_animations.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/rig_json.hpp"
 
@@ -45,10 +45,10 @@ struct Clip {
   std::string text;
 };
 
-const Clip& clip() {
+const Clip& animation() {
   static const Clip instance = [] {
     Skeleton skeleton = bench::loadHuman("bvh_bench");
-    Animation animation = bench::keyedClip(skeleton, kFrames - 1, kKeyStep, kSeed, 120.0);
+    Animation animation = bench::keyedAnimation(skeleton, kFrames - 1, kKeyStep, kSeed, 120.0);
     std::string text = io::writeBvh(skeleton, animation);
     const auto back = io::readBvh(text, "bench.bvh");
     if (!back) fail("the generated clip does not read back: " + back.error().toString());
@@ -59,7 +59,7 @@ const Clip& clip() {
 }
 
 void Parse(benchmark::State& state) {
-  const std::string& text = clip().text;
+  const std::string& text = animation().text;
   for (auto _ : state) {
     auto result = io::readBvh(text, "bench.bvh");
     benchmark::DoNotOptimize(result);
@@ -68,7 +68,7 @@ void Parse(benchmark::State& state) {
 }
 
 void ScanNumbers(benchmark::State& state) {
-  const std::string& text = clip().text;
+  const std::string& text = animation().text;
   const std::size_t motion = text.find("MOTION");
   for (auto _ : state) {
     double sum = 0.0;
@@ -88,7 +88,7 @@ void ScanNumbers(benchmark::State& state) {
 }
 
 void Export(benchmark::State& state) {
-  const Clip& c = clip();
+  const Clip& c = animation();
   for (auto _ : state) {
     std::string text = io::writeBvh(c.skeleton, c.animation);
     benchmark::DoNotOptimize(text);
@@ -97,7 +97,7 @@ void Export(benchmark::State& state) {
 }
 
 void FormatNumbers(benchmark::State& state) {
-  const Clip& c = clip();
+  const Clip& c = animation();
   // As many values as the file's frame rows hold, with the spread of real ones.
   std::size_t count = 0;
   for (std::size_t i = c.text.find("MOTION"); i < c.text.size(); ++i) count += c.text[i] == ' ' || c.text[i] == '\n';

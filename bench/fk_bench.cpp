@@ -27,7 +27,7 @@
 #include <benchmark/benchmark.h>
 #include <glm/mat4x4.hpp>
 
-#include "bench_clips.hpp"
+#include "bench_animations.hpp"
 #include "kdl_fk.hpp"
 #include "naive_fk.hpp"
 #include "posekit/fk/fk_targets.hpp"

@@ -24,8 +24,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench_clips.hpp"
-#include "posekit/animation/clip.hpp"
+#include "bench_animations.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/gltf_export.hpp"
 #include "posekit/io/file.hpp"
@@ -51,7 +51,7 @@ struct Input {
 const Input& input() {
   static const Input in = [] {
     Skeleton skeleton = loadHuman();
-    Animation animation = bench::keyedClip(skeleton, kFrames, kKeyStep, kSeed);
+    Animation animation = bench::keyedAnimation(skeleton, kFrames, kKeyStep, kSeed);
     if (const char* out = std::getenv("POSEKIT_GLTF_BENCH_OUT")) {
       if (auto error = io::saveGltfFile(out, skeleton, defaultPose(skeleton), &animation)) fail(*error);
       std::fprintf(stderr, "gltf_bench: wrote %s\n", out);

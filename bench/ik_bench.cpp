@@ -47,7 +47,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "bench_clips.hpp"
+#include "bench_animations.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/ik/ik_solver.hpp"
 #include "posekit/ik/two_bone.hpp"

@@ -16,7 +16,7 @@ add_library(posekit_core
   src/ik/ik_solver.cpp
   src/ik/two_bone.cpp
   src/animation/curve.cpp
-  src/animation/clip.cpp
+  src/animation/animation.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
   src/text/number_text.cpp

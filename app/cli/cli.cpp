@@ -114,7 +114,7 @@ int runSample(std::span<const std::string_view> args, std::ostream& out, std::os
       figureArgs.rigPath = std::string(arg);
     }
   }
-  if (!figureArgs.animPath) throw UsageError{"missing --anim ANIM", kSampleUsage};
+  if (!figureArgs.animationPath) throw UsageError{"missing --anim ANIM", kSampleUsage};
   if (!outPath) throw UsageError{"missing --out POSE.json", kSampleUsage};
   const auto figure = loadFigure(figureArgs, kSampleUsage, err);
   if (!figure) return kExitBadFile;

@@ -42,7 +42,7 @@ bool FigureArgs::take(std::span<const std::string_view> args, std::size_t& i, st
   if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", usage};
   const std::string_view value = args[++i];
   if (arg == "--pose") posePath = std::string(value);
-  else if (arg == "--anim") animPath = std::string(value);
+  else if (arg == "--anim") animationPath = std::string(value);
   else if (arg == "--set") sets.push_back(value);
   else {
     const auto number = io::parseNumber(value);
@@ -67,10 +67,10 @@ void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) 
 
 std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage, std::ostream& err, bool needFrame) {
   if (!args.rigPath) throw UsageError{"missing RIG", usage};
-  if (args.posePath && args.animPath) throw UsageError{"--pose and --anim cannot be combined", usage};
+  if (args.posePath && args.animationPath) throw UsageError{"--pose and --anim cannot be combined", usage};
   if (args.frame && args.time) throw UsageError{"--frame and --time cannot be combined", usage};
-  if ((args.frame || args.time) && !args.animPath) throw UsageError{"--frame and --time need --anim", usage};
-  if (args.animPath && needFrame && !args.frame && !args.time) throw UsageError{"--anim needs --frame N or --time SECONDS", usage};
+  if ((args.frame || args.time) && !args.animationPath) throw UsageError{"--frame and --time need --anim", usage};
+  if (args.animationPath && needFrame && !args.frame && !args.time) throw UsageError{"--anim needs --frame N or --time SECONDS", usage};
   auto rig = io::loadRigFile(*args.rigPath);
   if (!rig) {
     err << rig.error().toString() << '\n';
@@ -88,8 +88,8 @@ std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage,
     printWarnings(loaded.warnings(), err);
     figure.pose = std::move(loaded).value();
   }
-  if (args.animPath) {
-    auto loaded = io::loadAnimationFile(*args.animPath, skeleton);
+  if (args.animationPath) {
+    auto loaded = io::loadAnimationFile(*args.animationPath, skeleton);
     if (!loaded) {
       err << loaded.error().toString() << '\n';
       return std::nullopt;

@@ -79,7 +79,7 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
   if (!io::exportFormatOf(*outPath)) {
     throw UsageError{*outPath + ": unknown extension; use " + std::string(io::kExportExtensions), kExportUsage};
   }
-  const bool wholeAnimation = figureArgs.animPath && !figureArgs.frame && !figureArgs.time;
+  const bool wholeAnimation = figureArgs.animationPath && !figureArgs.frame && !figureArgs.time;
   if (wholeAnimation && !figureArgs.sets.empty()) {
     throw UsageError{"--set applies to one frame: add --frame N, or leave --set out", kExportUsage};
   }
@@ -94,7 +94,7 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
 }
 
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> inPath, rigOut, animOut;
+  std::optional<std::string> inPath, rigOut, animationOut;
   io::ImportOptions options;
   bool bvhOption = false, urdfOption = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -106,7 +106,7 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
     if (arg == "--rig-out") {
       rigOut = takeValue(args, i, kImportUsage);
     } else if (arg == "--anim-out") {
-      animOut = takeValue(args, i, kImportUsage);
+      animationOut = takeValue(args, i, kImportUsage);
     } else if (arg == "--scale") {
       const std::string text = takeValue(args, i, kImportUsage);
       const auto scale = io::parseNumber(text);
@@ -143,14 +143,14 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
   }
   printWarnings(imported.warnings(), err);
   const io::ImportedFigure& figure = imported.value();
-  if (animOut && !figure.animation) throw UsageError{*inPath + " has no animation for --anim-out", kImportUsage};
+  if (animationOut && !figure.animation) throw UsageError{*inPath + " has no animation for --anim-out", kImportUsage};
   // Both files are written in full before either replaces anything (each save is atomic).
   if (const auto error = io::saveRigFile(*rigOut, figure.skeleton)) {
     err << *error << '\n';
     return kExitBadFile;
   }
-  if (animOut) {
-    if (const auto error = io::saveAnimationFile(*animOut, figure.skeleton, *figure.animation)) {
+  if (animationOut) {
+    if (const auto error = io::saveAnimationFile(*animationOut, figure.skeleton, *figure.animation)) {
       err << *error << '\n';
       return kExitBadFile;
     }

@@ -142,7 +142,7 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
   }
   if (!outPath) throw UsageError{"missing --out OUT.png", kRenderUsage};
   r.outPath = *outPath;
-  if (r.frames && !r.figure.animPath) throw UsageError{"--frames needs --anim", kRenderUsage};
+  if (r.frames && !r.figure.animationPath) throw UsageError{"--frames needs --anim", kRenderUsage};
   if (r.frames && (r.figure.frame || r.figure.time)) throw UsageError{"--frames cannot be combined with --frame or --time", kRenderUsage};
   if (r.frames && !isFramePattern(r.outPath)) {
     throw UsageError{"--out " + r.outPath + ": with --frames, give a pattern with one %d, e.g. 'frames/%04d.png'", kRenderUsage};

@@ -99,8 +99,8 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
   if (editor.animationDirty()) {
     out << kAnimationSeparator << "\n"
         << "anim="
-        << (editor.document().animPath.empty() ? std::string()
-                                               : std::filesystem::absolute(editor.document().animPath, ec).string())
+        << (editor.document().animationPath.empty() ? std::string()
+                                               : std::filesystem::absolute(editor.document().animationPath, ec).string())
         << "\n"
         << io::writeAnimation(editor.skeleton(), editor.animation());
   }
@@ -130,12 +130,12 @@ std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
   recovery.poseJson = rest.str();
   if (const std::size_t separator = recovery.poseJson.find(std::string(kAnimationSeparator) + "\n");
       separator != std::string::npos) {
-    std::string anim = recovery.poseJson.substr(separator + kAnimationSeparator.size() + 1);
+    std::string animation = recovery.poseJson.substr(separator + kAnimationSeparator.size() + 1);
     recovery.poseJson.resize(separator);
-    const std::size_t lineEnd = anim.find('\n');
-    if (!anim.starts_with("anim=") || lineEnd == std::string::npos) return std::nullopt;
-    recovery.animPath = anim.substr(5, lineEnd - 5);
-    recovery.animJson = anim.substr(lineEnd + 1);
+    const std::size_t lineEnd = animation.find('\n');
+    if (!animation.starts_with("anim=") || lineEnd == std::string::npos) return std::nullopt;
+    recovery.animationPath = animation.substr(5, lineEnd - 5);
+    recovery.animationJson = animation.substr(lineEnd + 1);
   }
   if (recovery.rigPath.empty() || recovery.poseJson.find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
   return recovery;

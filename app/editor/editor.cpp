@@ -321,12 +321,12 @@ void Editor::replaceAnimation(Animation animation, std::filesystem::path path, s
   const bool same = animation == *document_.animation;
   commitAnimation(std::move(animation), std::move(label));
   if (same) setFrame(frame_);
-  document_.animPath = std::move(path);
+  document_.animationPath = std::move(path);
   if (saved) savedAnimation_ = document_.animation;
 }
 
 void Editor::markAnimationSaved(const std::filesystem::path& path) {
-  document_.animPath = path;
+  document_.animationPath = path;
   savedAnimation_ = document_.animation;
 }
 

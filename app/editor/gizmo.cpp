@@ -46,10 +46,10 @@ constexpr float kMinFacing = 0.25f;  // |cos| between the ring's normal and the 
 }  // namespace
 
 glm::vec2 projectToViewport(const scene::OrbitCamera& camera, const ViewportRect& viewport, const glm::vec3& point) {
-  const glm::vec4 clip = camera.clipFromWorld(viewport.aspect()) * glm::vec4(point, 1.0f);
-  const float w = std::abs(clip.w) > 1e-9f ? clip.w : 1e-9f;
-  return {(clip.x / w * 0.5f + 0.5f) * static_cast<float>(viewport.width),
-          (0.5f - clip.y / w * 0.5f) * static_cast<float>(viewport.height)};
+  const glm::vec4 animation = camera.clipFromWorld(viewport.aspect()) * glm::vec4(point, 1.0f);
+  const float w = std::abs(animation.w) > 1e-9f ? animation.w : 1e-9f;
+  return {(animation.x / w * 0.5f + 0.5f) * static_cast<float>(viewport.width),
+          (0.5f - animation.y / w * 0.5f) * static_cast<float>(viewport.height)};
 }
 
 float pixelsPerUnit(const scene::OrbitCamera& camera, const ViewportRect& viewport, const glm::vec3& point) {

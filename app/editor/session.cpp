@@ -233,8 +233,8 @@ SaveStep Session::saveThenContinue() {
     if (!savePose(document().posePath)) return stopped();
   }
   if (editor_.animationDirty()) {
-    if (document().animPath.empty()) return SaveStep::NeedAnimationPath;
-    if (!saveAnimation(document().animPath)) return stopped();
+    if (document().animationPath.empty()) return SaveStep::NeedAnimationPath;
+    if (!saveAnimation(document().animationPath)) return stopped();
   }
   pending_ = saving_;
   pendingPath_ = savingPath_;
@@ -323,8 +323,8 @@ bool Session::restoreRecovery(const Recovery& recovery) {
   auto pose = io::readPose(recovery.poseJson, "recovered pose", *document.skeleton);
   if (!pose) return fail(pose.error().toString());
   std::optional<Animation> animation;
-  if (!recovery.animJson.empty()) {
-    auto read = io::readAnimation(recovery.animJson, "recovered animation", *document.skeleton);
+  if (!recovery.animationJson.empty()) {
+    auto read = io::readAnimation(recovery.animationJson, "recovered animation", *document.skeleton);
     if (!read) return fail(read.error().toString());
     animation = std::move(read).value();
   }
@@ -337,7 +337,7 @@ bool Session::restoreRecovery(const Recovery& recovery) {
   if (!recovery.posePath.empty()) editor_.markSaved(recovery.posePath);  // keeps the file name for Save
   editor_.applyPose(pose.value(), "Recover pose");
   if (animation) {
-    editor_.replaceAnimation(std::move(*animation), recovery.animPath, "Recover animation", false);
+    editor_.replaceAnimation(std::move(*animation), recovery.animationPath, "Recover animation", false);
     editor_.setFrame(editor_.animation().start());
   }
   setStatus(animation ? "Restored the unsaved pose and animation; save them to keep them"

@@ -31,7 +31,7 @@ void drawUnsavedPrompt(Context& context) {
   }
   if (session.editor().animationDirty()) {
     ImGui::Text("The animation %s has unsaved changes.",
-                doc.animPath.empty() ? "(untitled)" : doc.animPath.filename().string().c_str());
+                doc.animationPath.empty() ? "(untitled)" : doc.animationPath.filename().string().c_str());
   }
   ImGui::TextUnformatted(session.pending() == PendingAction::Quit ? "Save them before quitting?"
                                                                   : "Save them before opening another file?");

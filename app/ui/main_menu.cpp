@@ -21,7 +21,7 @@ void openRigDialog(Context& context) {
 void openAnimationDialog(Context& context) {
   editor::Session& session = context.session;
   const auto& doc = session.document();
-  context.ui.dialog.open(FileDialog::Mode::Open, "Open animation", doc.animPath.empty() ? context.ui.animsFolder : folderOf(doc.animPath),
+  context.ui.dialog.open(FileDialog::Mode::Open, "Open animation", doc.animationPath.empty() ? context.ui.animsFolder : folderOf(doc.animationPath),
                          {".json"},
                          [&session](const std::filesystem::path& p) { session.requestOpen(PendingAction::OpenAnimation, p); });
 }
@@ -29,9 +29,9 @@ void openAnimationDialog(Context& context) {
 void saveAnimationAsDialog(Context& context) {
   editor::Session& session = context.session;
   const auto& doc = session.document();
-  const std::string suggested = doc.animPath.empty() ? session.skeleton().name() + "-anim.json" : doc.animPath.filename().string();
+  const std::string suggested = doc.animationPath.empty() ? session.skeleton().name() + "-anim.json" : doc.animationPath.filename().string();
   context.ui.dialog.open(FileDialog::Mode::Save, "Save animation as",
-                         doc.animPath.empty() ? std::filesystem::current_path() : folderOf(doc.animPath), {".json"},
+                         doc.animationPath.empty() ? std::filesystem::current_path() : folderOf(doc.animationPath), {".json"},
                          [&session](const std::filesystem::path& p) { session.saveAnimation(p); }, suggested);
 }
 
@@ -43,7 +43,7 @@ void importDialog(Context& context) {
 
 // Where exports go first: beside the animation or pose the user saved, else the working folder.
 std::filesystem::path exportFolder(const editor::Document& doc) {
-  if (!doc.animPath.empty()) return folderOf(doc.animPath);
+  if (!doc.animationPath.empty()) return folderOf(doc.animationPath);
   if (!doc.posePath.empty()) return folderOf(doc.posePath);
   return std::filesystem::current_path();
 }
@@ -187,8 +187,8 @@ void savePoseOrAsk(Context& context) {
 }
 
 void saveAnimationOrAsk(Context& context) {
-  if (context.session.document().animPath.empty()) saveAnimationAsDialog(context);
-  else context.session.saveAnimation(context.session.document().animPath);
+  if (context.session.document().animationPath.empty()) saveAnimationAsDialog(context);
+  else context.session.saveAnimation(context.session.document().animationPath);
 }
 
 void drawMainMenu(Context& context) {

@@ -296,15 +296,15 @@ TEST_CASE("app files: the recovery file carries an unsaved animation after the p
   // Saved animation: nothing after the pose.
   REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());
   REQUIRE(editor::readRecovery(file).has_value());
-  CHECK(editor::readRecovery(file)->animJson.empty());
+  CHECK(editor::readRecovery(file)->animationJson.empty());
   // A key makes it unsaved: it is written and reads back into the same animation.
   editor.setParam(0, 0.5f);
   editor.keyJoint(1);
   REQUIRE_FALSE(editor::writeRecovery(file, editor).has_value());
   const auto recovery = editor::readRecovery(file);
   REQUIRE(recovery.has_value());
-  REQUIRE_FALSE(recovery->animJson.empty());
-  const auto animation = io::readAnimation(recovery->animJson, "recovered", *skeleton);
+  REQUIRE_FALSE(recovery->animationJson.empty());
+  const auto animation = io::readAnimation(recovery->animationJson, "recovered", *skeleton);
   REQUIRE(animation.ok());
   CHECK(animation.value() == editor.animation());
   const auto pose = io::readPose(recovery->poseJson, "recovered", *skeleton);

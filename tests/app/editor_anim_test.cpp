@@ -149,7 +149,7 @@ TEST_CASE("editor anim: frame rate and range are undo steps; saving clears the d
   CHECK(editor.animation().end() == 90.0);
   editor.markAnimationSaved("walk.json");
   CHECK_FALSE(editor.animationDirty());
-  CHECK(editor.document().animPath == "walk.json");
+  CHECK(editor.document().animationPath == "walk.json");
   editor.undo();
   CHECK(editor.animation().start() == 0.0);
   CHECK(editor.animationDirty());
@@ -163,7 +163,7 @@ TEST_CASE("editor anim: an animation restored from recovery keeps its file name 
   Editor fresh = makeEditor();
   fresh.replaceAnimation(keyed, "wave.json", "Recover animation", false);
   CHECK(fresh.animation() == keyed);
-  CHECK(fresh.document().animPath == "wave.json");
+  CHECK(fresh.document().animationPath == "wave.json");
   CHECK(fresh.animationDirty());
   fresh.replaceAnimation(keyed, "wave.json", "Open wave.json");
   CHECK_FALSE(fresh.animationDirty());
@@ -266,11 +266,11 @@ TEST_CASE("editor anim: undo keeps one animation copy a step, and drops the olde
                    test::withLimit(spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}), 0, 0.0f, 2.5f, 0.0f)},
                   "clip-rig"));
   // An imported clip's shape: a key on every frame.
-  Animation clip(*skeleton, 120.0, 0.0, 19999.0);
+  Animation animation(*skeleton, 120.0, 0.0, 19999.0);
   std::vector<Key> keys;
   for (int f = 0; f < 20000; ++f) keys.push_back(Key{static_cast<double>(f), 0.001f * static_cast<float>(f % 1000), Interpolation::Linear, {}, {}});
-  clip.setCurve(kElbow, Curve(std::move(keys)));
-  Editor editor(Document{skeleton, "clip.bvh", defaultPose(*skeleton), {}, clip, {}});
+  animation.setCurve(kElbow, Curve(std::move(keys)));
+  Editor editor(Document{skeleton, "clip.bvh", defaultPose(*skeleton), {}, animation, {}});
 
   std::vector<Animation> states{editor.animation()};
   editor.setParam(kElbow, 0.5f);

@@ -47,7 +47,7 @@ float value(const Session& session, const char* joint, const char* dof) {
 }
 
 // A two-joint BVH clip of three frames at 10 fps.
-constexpr const char* kClip =
+constexpr const char* kBvhText =
     "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
     "  JOINT knee\n  {\n    OFFSET 0 -0.5 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
     "    End Site\n    {\n      OFFSET 0 -0.5 0\n    }\n  }\n}\n"
@@ -218,7 +218,7 @@ TEST_CASE("session: opening an animation does not ask about an unsaved pose") {
   session.editor().setParam(param(session, "elbow_l", "angle"), 0.5f);
   session.requestOpen(PendingAction::OpenAnimation, POSEKIT_SOURCE_DIR "/assets/anims/wave.json");
   CHECK(session.pending() == PendingAction::None);
-  CHECK(session.document().animPath == fs::path(POSEKIT_SOURCE_DIR "/assets/anims/wave.json"));
+  CHECK(session.document().animationPath == fs::path(POSEKIT_SOURCE_DIR "/assets/anims/wave.json"));
 }
 
 // --- the playback clock ---
@@ -263,28 +263,28 @@ TEST_CASE("session: stopping rests the playhead on a whole frame") {
 
 TEST_CASE("session: importing a BVH replaces the document with its rig and motion") {
   test::TempDir dir;
-  const std::string clip = dir.write("clip.bvh", kClip);
+  const std::string animation = dir.write("clip.bvh", kBvhText);
   Session session(document(kHuman));
   session.consumeRigOpened();
-  REQUIRE(session.openRig(clip));
+  REQUIRE(session.openRig(animation));
   CHECK(session.consumeRigOpened());
   CHECK(session.skeleton().findJoint("knee").has_value());
   CHECK(session.editor().animation().fps() == doctest::Approx(10.0));
-  CHECK(session.status().message == "Imported " + clip + ": 3 joints");
+  CHECK(session.status().message == "Imported " + animation + ": 3 joints");
   CHECK_FALSE(session.unsaved());  // the clip is what its file holds
-  CHECK(session.recentFiles().front() == fs::absolute(clip).lexically_normal().string());
+  CHECK(session.recentFiles().front() == fs::absolute(animation).lexically_normal().string());
 }
 
 TEST_CASE("session: a broken file to import changes nothing and names its line") {
   test::TempDir dir;
-  const std::string clip = dir.write("broken.bvh", "HIERARCHY\nROOT hips\n{\n  CHANNELS 3 Xrotation\n");
+  const std::string animation = dir.write("broken.bvh", "HIERARCHY\nROOT hips\n{\n  CHANNELS 3 Xrotation\n");
   Session session(document(kHuman));
   const Pose pose = session.editor().pose();
-  CHECK_FALSE(session.openRig(clip));
+  CHECK_FALSE(session.openRig(animation));
   CHECK(session.document().rigPath == kHuman);
   CHECK(session.editor().pose() == pose);
   CHECK(session.status().error);
-  CHECK(session.status().message.starts_with(clip + ":4:"));
+  CHECK(session.status().message.starts_with(animation + ":4:"));
 }
 
 TEST_CASE("session: export writes the animation when it has keys, the pose otherwise") {

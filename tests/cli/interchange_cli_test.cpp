@@ -47,8 +47,8 @@ TEST_CASE("cli export: JSON has every frame from start to end, each exactly as p
   const std::string out = (dir / "wave.json").string();
   requireRun({"export", kHuman, "--anim", kWave, "--out", out});
   const json frames = json::parse(slurp(out))["frames"];
-  const json anim = json::parse(slurp(kWave));
-  const double start = anim["start"].get<double>(), end = anim["end"].get<double>(), fps = anim["fps"].get<double>();
+  const json animation = json::parse(slurp(kWave));
+  const double start = animation["start"].get<double>(), end = animation["end"].get<double>(), fps = animation["fps"].get<double>();
   REQUIRE(frames.size() == static_cast<std::size_t>(end - start) + 1);
   for (std::size_t i : {std::size_t{0}, frames.size() / 3, frames.size() - 1}) {
     const double frame = start + static_cast<double>(i);
@@ -101,12 +101,12 @@ TEST_CASE("cli export: a pose is one frame 0; CSV rows carry position and a unit
 TEST_CASE("cli export then import: BVH of the robot arm comes back with the same world positions") {
   test::TempDir dir;
   const std::string bvh = (dir / "arm.bvh").string();
-  const std::string rigOut = (dir / "arm.rig.json").string(), animOut = (dir / "arm.anim.json").string();
+  const std::string rigOut = (dir / "arm.rig.json").string(), animationOut = (dir / "arm.anim.json").string();
   requireRun({"export", kArm, "--out", bvh});
-  const test::CliRun imported = requireRun({"import", bvh, "--rig-out", rigOut, "--anim-out", animOut});
+  const test::CliRun imported = requireRun({"import", bvh, "--rig-out", rigOut, "--anim-out", animationOut});
   CHECK(imported.out.find("1 frames") != std::string::npos);
   const json before = json::parse(requireRun({"fk", kArm}).out)["joints"];
-  const json after = json::parse(requireRun({"fk", rigOut, "--anim", animOut, "--frame", "0"}).out)["joints"];
+  const json after = json::parse(requireRun({"fk", rigOut, "--anim", animationOut, "--frame", "0"}).out)["joints"];
   for (const json& joint : before) {
     const json* match = nullptr;
     for (const json& other : after) {
@@ -143,9 +143,9 @@ TEST_CASE("cli import: --scale multiplies lengths; a broken file is exit 1 namin
 
 TEST_CASE("cli validate: BVH and URDF files are checked as import reads them") {
   const std::string data = POSEKIT_TEST_DATA_DIR;
-  const test::CliRun clip = requireRun({"validate", data + "/real/bvh/makehuman_walk1.bvh"});
+  const test::CliRun animation = requireRun({"validate", data + "/real/bvh/makehuman_walk1.bvh"});
   // 75 joints and 16 End Sites; 75 x 3 rotation channels and the root's 3 positions.
-  CHECK(clip.out == "ok: 91 joints, 228 DOFs, 14 frames\n");
+  CHECK(animation.out == "ok: 91 joints, 228 DOFs, 14 frames\n");
   const test::CliRun robot = requireRun({"validate", data + "/real/urdf/panda.urdf"});
   CHECK(robot.out == "ok: 12 joints, 9 DOFs\n");
   CHECK(robot.err.find("is not loaded") != std::string::npos);  // its mesh visuals

@@ -135,10 +135,10 @@ TEST_CASE("mimic: rig files keep it, the offset in degrees or metres; a bad lead
 
 TEST_CASE("mimic: a glTF export animates a follower whose leader is keyed") {
   const Skeleton s = gripper();
-  Animation anim(s, 24.0, 0.0, 10.0);
+  Animation animation(s, 24.0, 0.0, 10.0);
   const int slide = s.joint(*s.findJoint("slide")).firstParam;
-  anim.setCurve(slide, Curve({Key{0.0, 0.0f, Interpolation::Linear, {}, {}}, Key{10.0, 0.04f, Interpolation::Linear, {}, {}}}));
-  const auto doc = nlohmann::json::parse(io::writeGltf(s, defaultPose(s), &anim, "g.bin").json);
+  animation.setCurve(slide, Curve({Key{0.0, 0.0f, Interpolation::Linear, {}, {}}, Key{10.0, 0.04f, Interpolation::Linear, {}, {}}}));
+  const auto doc = nlohmann::json::parse(io::writeGltf(s, defaultPose(s), &animation, "g.bin").json);
   std::vector<int> targets;
   for (const auto& channel : doc["animations"][0]["channels"]) targets.push_back(channel["target"]["node"].get<int>());
   // Nodes are joints in skeleton order; the finger and the knuckle follow the slide.

@@ -59,13 +59,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  const io::BvhClip& clip = first.value();
-  const std::string written = io::writeBvh(clip.skeleton, clip.animation);
+  const io::BvhFigure& animation = first.value();
+  const std::string written = io::writeBvh(animation.skeleton, animation.animation);
   const auto second = io::readBvh(written, "rewritten.bvh");
   if (!second) fail("writeBvh's text does not read back", second.error().toString() + "\n" + written);
-  const int expected = jointsAfterRoundTrip(clip.skeleton);
+  const int expected = jointsAfterRoundTrip(animation.skeleton);
   if (second.value().skeleton.jointCount() != expected) {
-    fail("joint count changed", std::to_string(clip.skeleton.jointCount()) + " joints read, " +
+    fail("joint count changed", std::to_string(animation.skeleton.jointCount()) + " joints read, " +
                                     std::to_string(second.value().skeleton.jointCount()) + " after writing and reading, expected " +
                                     std::to_string(expected));
   }

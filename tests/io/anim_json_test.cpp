@@ -46,7 +46,7 @@ Animation readOk(const std::string& text) {
 }
 
 // An animation whose second channel (file line 3, from column 3) is `channel`.
-std::string animWithChannel(const std::string& channel) {
+std::string animationWithChannel(const std::string& channel) {
   return "{\"format\": \"posekit-anim\", \"version\": 1, \"fps\": 30, \"start\": 0, \"end\": 48, \"channels\": [\n"
          "  {\"joint\": \"knee_l\", \"dof\": \"angle\", \"keys\": [{\"frame\": 0, \"value\": 0}]},\n"
          "  " + channel + "\n"
@@ -54,7 +54,7 @@ std::string animWithChannel(const std::string& channel) {
 }
 
 // An animation with `fields` (file line 2, from column 3) before an empty channel list.
-std::string animWithFields(const std::string& fields) {
+std::string animationWithFields(const std::string& fields) {
   return "{\"format\": \"posekit-anim\", \"version\": 1,\n"
          "  " + fields + ",\n"
          "  \"channels\": []}\n";
@@ -212,84 +212,84 @@ TEST_CASE("io: anim malformed files give one error with file, line, column and f
        "anim.json:1:12: format: expected \"posekit-anim\", found \"posekit-rig\""},
       {"version 2", R"({"format": "posekit-anim", "version": 2})",
        "anim.json:1:39: version: unsupported version 2; this posekit reads version 1"},
-      {"unknown top-level field", animWithFields(R"("fps": 30, "start": 0, "end": 1, "length": 3)"),
+      {"unknown top-level field", animationWithFields(R"("fps": 30, "start": 0, "end": 1, "length": 3)"),
        "anim.json:2:36: length: unknown field; expected one of: format, version, rig, fps, start, end, "
        "rotation_interpolation, channels, comment"},
-      {"missing fps", animWithFields(R"("start": 0, "end": 1)"), "anim.json:1:1: missing field \"fps\""},
-      {"fps 0", animWithFields(R"("fps": 0, "start": 0, "end": 1)"), "anim.json:2:10: fps: must be above 0, found 0"},
-      {"fps negative", animWithFields(R"("fps": -24, "start": 0, "end": 1)"),
+      {"missing fps", animationWithFields(R"("start": 0, "end": 1)"), "anim.json:1:1: missing field \"fps\""},
+      {"fps 0", animationWithFields(R"("fps": 0, "start": 0, "end": 1)"), "anim.json:2:10: fps: must be above 0, found 0"},
+      {"fps negative", animationWithFields(R"("fps": -24, "start": 0, "end": 1)"),
        "anim.json:2:10: fps: must be above 0, found -24"},
-      {"fps a string", animWithFields(R"("fps": "30", "start": 0, "end": 1)"),
+      {"fps a string", animationWithFields(R"("fps": "30", "start": 0, "end": 1)"),
        "anim.json:2:10: fps: expected a number, found a string"},
-      {"missing end", animWithFields(R"("fps": 30, "start": 0)"), "anim.json:1:1: missing field \"end\""},
-      {"end before start", animWithFields(R"("fps": 30, "start": 20, "end": 10.5)"),
+      {"missing end", animationWithFields(R"("fps": 30, "start": 0)"), "anim.json:1:1: missing field \"end\""},
+      {"end before start", animationWithFields(R"("fps": 30, "start": 20, "end": 10.5)"),
        "anim.json:2:34: end: 10.5 is before start 20"},
       {"missing channels", R"({"format": "posekit-anim", "version": 1, "fps": 30, "start": 0, "end": 1})",
        "anim.json:1:1: missing field \"channels\""},
       {"channels an object", R"({"format": "posekit-anim", "version": 1, "fps": 30, "start": 0, "end": 1, "channels": {}})",
        "anim.json:1:87: channels: expected an array, found an object"},
-      {"rotation_interpolation an array", animWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": [])"),
+      {"rotation_interpolation an array", animationWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": [])"),
        "anim.json:2:62: rotation_interpolation: expected an object of joint names, found an array"},
       {"rotation_interpolation for an unknown joint",
-       animWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"shoulder_l": "quaternion"})"),
+       animationWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"shoulder_l": "quaternion"})"),
        "anim.json:2:63: rotation_interpolation.shoulder_l: unknown joint \"shoulder_l\""},
       {"rotation_interpolation misspelt",
-       animWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"neck": "slerp"})"),
+       animationWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"neck": "slerp"})"),
        "anim.json:2:71: rotation_interpolation.neck: unknown rotation interpolation \"slerp\"; expected euler or "
        "quaternion"},
       {"rotation_interpolation on a revolute joint",
-       animWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"knee_l": "quaternion"})"),
+       animationWithFields(R"("fps": 30, "start": 0, "end": 1, "rotation_interpolation": {"knee_l": "quaternion"})"),
        "anim.json:2:73: rotation_interpolation.knee_l: joint \"knee_l\" is revolute; only spherical and free "
        "joints have a rotation interpolation"},
-      {"channel not an object", animWithChannel("5"), "anim.json:3:3: channels[1]: expected an object, found a number"},
-      {"channel unknown field", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "curve": [], "keys": []})"),
+      {"channel not an object", animationWithChannel("5"), "anim.json:3:3: channels[1]: expected an object, found a number"},
+      {"channel unknown field", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "curve": [], "keys": []})"),
        "anim.json:3:39: channels[1].curve: unknown field; expected one of: joint, dof, extrapolation, keys, comment"},
-      {"channel unknown joint", animWithChannel(R"({"joint": "shin_l", "dof": "angle", "keys": []})"),
+      {"channel unknown joint", animationWithChannel(R"({"joint": "shin_l", "dof": "angle", "keys": []})"),
        "anim.json:3:13: channels[1].joint: unknown joint \"shin_l\""},
-      {"channel missing dof", animWithChannel(R"({"joint": "knee_r", "keys": []})"),
+      {"channel missing dof", animationWithChannel(R"({"joint": "knee_r", "keys": []})"),
        "anim.json:3:3: channels[1]: missing field \"dof\""},
-      {"channel unknown DOF", animWithChannel(R"({"joint": "knee_r", "dof": "rx", "keys": []})"),
+      {"channel unknown DOF", animationWithChannel(R"({"joint": "knee_r", "dof": "rx", "keys": []})"),
        "anim.json:3:30: channels[1].dof: joint \"knee_r\" (revolute) has no DOF \"rx\"; it has angle"},
-      {"channel DOF on a fixed joint", animWithChannel(R"({"joint": "head_end", "dof": "rx", "keys": []})"),
+      {"channel DOF on a fixed joint", animationWithChannel(R"({"joint": "head_end", "dof": "rx", "keys": []})"),
        "anim.json:3:32: channels[1].dof: joint \"head_end\" (fixed) has no DOF \"rx\"; it has none"},
-      {"channel listed twice", animWithChannel(R"({"joint": "knee_l", "dof": "angle", "keys": [{"frame": 1, "value": 2}]})"),
+      {"channel listed twice", animationWithChannel(R"({"joint": "knee_l", "dof": "angle", "keys": [{"frame": 1, "value": 2}]})"),
        "anim.json:3:3: channels[1]: knee_l.angle is already animated by channels[0]"},
-      {"unknown extrapolation", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "extrapolation": "loop", "keys": []})"),
+      {"unknown extrapolation", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "extrapolation": "loop", "keys": []})"),
        "anim.json:3:56: channels[1].extrapolation: unknown extrapolation \"loop\"; expected one of hold, cycle"},
-      {"missing keys", animWithChannel(R"({"joint": "knee_r", "dof": "angle"})"),
+      {"missing keys", animationWithChannel(R"({"joint": "knee_r", "dof": "angle"})"),
        "anim.json:3:3: channels[1]: missing field \"keys\""},
-      {"no keys", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": []})"),
+      {"no keys", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": []})"),
        "anim.json:3:47: channels[1].keys: no keys; a channel needs at least one"},
-      {"keys an object", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": {}})"),
+      {"keys an object", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": {}})"),
        "anim.json:3:47: channels[1].keys: expected an array, found an object"},
-      {"key missing frame", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"value": 1}]})"),
+      {"key missing frame", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"value": 1}]})"),
        "anim.json:3:48: channels[1].keys[0]: missing field \"frame\""},
-      {"key missing value", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1}]})"),
+      {"key missing value", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1}]})"),
        "anim.json:3:48: channels[1].keys[0]: missing field \"value\""},
-      {"key frame a string", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": "1", "value": 1}]})"),
+      {"key frame a string", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": "1", "value": 1}]})"),
        "anim.json:3:58: channels[1].keys[0].frame: expected a number, found a string"},
-      {"key unknown field", animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "ease": 1}]})"),
+      {"key unknown field", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "ease": 1}]})"),
        "anim.json:3:73: channels[1].keys[0].ease: unknown field; expected one of: frame, value, interp, in, out"},
       {"unknown interpolation",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "interp": "smooth"}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "interp": "smooth"}]})"),
        "anim.json:3:83: channels[1].keys[0].interp: unknown interpolation \"smooth\"; expected one of step, linear, "
        "cubic, bezier"},
       {"handle of three numbers",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "in": [1, 2, 3]}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "in": [1, 2, 3]}]})"),
        "anim.json:3:79: channels[1].keys[0].in: expected an array of 2 numbers (frame offset, value offset), found "
        "an array of 3"},
       {"handle a number",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "out": 4}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "out": 4}]})"),
        "anim.json:3:80: channels[1].keys[0].out: expected an array of 2 numbers (frame offset, value offset), found "
        "a number"},
       {"handle value a string",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "out": [4, "x"]}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 1, "value": 1, "out": [4, "x"]}]})"),
        "anim.json:3:84: channels[1].keys[0].out[1]: expected a number, found a string"},
       {"two keys on one frame",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 24, "value": 1}, {"frame": 0, "value": 0}, {"frame": 48, "value": 0}, {"frame": 24, "value": 5}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 24, "value": 1}, {"frame": 0, "value": 0}, {"frame": 48, "value": 0}, {"frame": 24, "value": 5}]})"),
        "anim.json:3:138: channels[1].keys[3].frame: keys[0] and keys[3] are both on frame 24"},
       {"two keys on one fractional frame",
-       animWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 2.5, "value": 1}, {"frame": 2.50, "value": 0}]})"),
+       animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "keys": [{"frame": 2.5, "value": 1}, {"frame": 2.50, "value": 0}]})"),
        "anim.json:3:86: channels[1].keys[1].frame: keys[0] and keys[1] are both on frame 2.5"},
   };
   for (const Row& row : rows) {

@@ -75,9 +75,9 @@ const Key& keyAt(const Key* keys, unsigned count, double frame, const char* node
 // World transforms of every Assimp node at `frame`, by node name.
 std::map<std::string, glm::dmat4> assimpWorld(const aiScene& scene, double frame) {
   REQUIRE(scene.mNumAnimations == 1);
-  const aiAnimation& anim = *scene.mAnimations[0];
+  const aiAnimation& animation = *scene.mAnimations[0];
   std::map<std::string, const aiNodeAnim*> channelOf;
-  for (unsigned c = 0; c < anim.mNumChannels; ++c) channelOf[anim.mChannels[c]->mNodeName.C_Str()] = anim.mChannels[c];
+  for (unsigned c = 0; c < animation.mNumChannels; ++c) channelOf[animation.mChannels[c]->mNodeName.C_Str()] = animation.mChannels[c];
 
   std::map<std::string, glm::dmat4> world;
   struct Item {
@@ -123,7 +123,7 @@ double rigSize(const Skeleton& skeleton) {
 
 Animation randomKeys(const Skeleton& skeleton, int frames, double fps, unsigned seed) {
   std::mt19937 rng(seed);
-  Animation anim(skeleton, fps, 0.0, frames - 1);
+  Animation animation(skeleton, fps, 0.0, frames - 1);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
     const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(p));
@@ -133,19 +133,19 @@ Animation randomKeys(const Skeleton& skeleton, int frames, double fps, unsigned 
     std::uniform_real_distribution<float> value(lo, hi);
     std::vector<Key> keys;
     for (int f = 0; f < frames; f += 4) keys.push_back(Key{static_cast<double>(f), value(rng), Interpolation::Cubic, {}, {}});
-    anim.setCurve(p, Curve(std::move(keys)));
+    animation.setCurve(p, Curve(std::move(keys)));
   }
-  return anim;
+  return animation;
 }
 
 // Exports `anim`, imports it with Assimp and compares world positions frame by frame; joints in
 // `skip` (and their descendants) are left out. Returns how many positions were compared.
-int compareWithAssimp(const Skeleton& skeleton, const Animation& anim, const std::vector<std::string>& skip = {}) {
-  const std::string text = io::writeBvh(skeleton, anim);
+int compareWithAssimp(const Skeleton& skeleton, const Animation& animation, const std::vector<std::string>& skip = {}) {
+  const std::string text = io::writeBvh(skeleton, animation);
   const ScenePtr scene = importBvh(text);
-  const int frames = static_cast<int>(std::floor(anim.end() - anim.start())) + 1;
+  const int frames = static_cast<int>(std::floor(animation.end() - animation.start())) + 1;
   REQUIRE(scene->mAnimations[0]->mDuration == doctest::Approx(frames - 1));
-  REQUIRE(scene->mAnimations[0]->mTicksPerSecond == doctest::Approx(anim.fps()).epsilon(1e-6));
+  REQUIRE(scene->mAnimations[0]->mTicksPerSecond == doctest::Approx(animation.fps()).epsilon(1e-6));
 
   std::vector<bool> skipped(static_cast<std::size_t>(skeleton.jointCount()), false);
   for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
@@ -159,7 +159,7 @@ int compareWithAssimp(const Skeleton& skeleton, const Animation& anim, const std
   FkBuffers fk(skeleton);
   int compared = 0;
   for (int f = 0; f < frames; f += std::max(1, frames / 12)) {
-    const Pose pose = samplePose(skeleton, anim, anim.start() + f);
+    const Pose pose = samplePose(skeleton, animation, animation.start() + f);
     computeForwardKinematics(skeleton, pose.params, fk);
     const auto world = assimpWorld(*scene, f);
     for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
@@ -187,9 +187,9 @@ Skeleton loadRig(const char* file) {
 
 TEST_CASE("assimp bvh: the human rig waving (assets/anims/wave.json) reads back in Assimp at our world positions") {
   const Skeleton skeleton = loadRig("human.json");
-  auto anim = io::loadAnimationFile(POSEKIT_SOURCE_DIR "/assets/anims/wave.json", skeleton);
-  if (!anim) FAIL(anim.error().toString());
-  CHECK(compareWithAssimp(skeleton, anim.value()) > 0);
+  auto animation = io::loadAnimationFile(POSEKIT_SOURCE_DIR "/assets/anims/wave.json", skeleton);
+  if (!animation) FAIL(animation.error().toString());
+  CHECK(compareWithAssimp(skeleton, animation.value()) > 0);
 }
 
 TEST_CASE("assimp bvh: the human rig with every DOF keyed at random reads back in Assimp at our world positions") {
@@ -202,12 +202,12 @@ TEST_CASE("assimp bvh: the human rig with every DOF keyed at random reads back i
 
 TEST_CASE("assimp bvh: the robot arm (rest rotations, off-axis joints) reads back in Assimp at our world positions") {
   const Skeleton skeleton = loadRig("robot_arm.json");
-  const Animation anim = randomKeys(skeleton, 30, 30.0, 4u);
+  const Animation animation = randomKeys(skeleton, 30, 30.0, 4u);
   // Assimp takes position channels only from joints with exactly six: the prismatic
   // gripper_slide is written with six (OFFSET 0 0 0, its slide in the positions), so it counts.
-  const std::string text = io::writeBvh(skeleton, anim);
+  const std::string text = io::writeBvh(skeleton, animation);
   const std::size_t slide = text.find("JOINT gripper_slide\n");
   REQUIRE(slide != std::string::npos);
   CHECK(text.find("CHANNELS 6 Xposition Yposition Zposition", slide) < text.find("JOINT", slide + 1));
-  CHECK(compareWithAssimp(skeleton, anim) > 0);
+  CHECK(compareWithAssimp(skeleton, animation) > 0);
 }

@@ -13,7 +13,7 @@
 #include <doctest/doctest.h>
 #include <glm/mat4x4.hpp>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/gltf_export.hpp"
@@ -182,19 +182,19 @@ TEST_CASE("gltf (assimp): the wave animation's keys give FK's world transforms a
   REQUIRE_MESSAGE(imported.scene != nullptr, aiGetErrorString());
   const aiScene* scene = imported.scene;
   REQUIRE(scene->mNumAnimations == 1);
-  const aiAnimation* clip = scene->mAnimations[0];
-  REQUIRE(clip->mNumChannels > 0);
-  REQUIRE(clip->mTicksPerSecond > 0);
+  const aiAnimation* track = scene->mAnimations[0];
+  REQUIRE(track->mNumChannels > 0);
+  REQUIRE(track->mTicksPerSecond > 0);
 
   std::map<std::string, const aiNodeAnim*> channelOf;
   const auto frameCount = static_cast<unsigned>(std::floor(animation.end() - animation.start())) + 1;
-  for (unsigned c = 0; c < clip->mNumChannels; ++c) {
-    const aiNodeAnim* channel = clip->mChannels[c];
+  for (unsigned c = 0; c < track->mNumChannels; ++c) {
+    const aiNodeAnim* channel = track->mChannels[c];
     CAPTURE(channel->mNodeName.C_Str());
     REQUIRE(skeleton.findJoint(channel->mNodeName.C_Str()).has_value());
     REQUIRE(channel->mNumRotationKeys == frameCount);
     for (unsigned k = 0; k < frameCount; ++k) {
-      CHECK(channel->mRotationKeys[k].mTime / clip->mTicksPerSecond ==
+      CHECK(channel->mRotationKeys[k].mTime / track->mTicksPerSecond ==
             doctest::Approx(static_cast<double>(k) / animation.fps()).epsilon(1e-5));
     }
     channelOf[channel->mNodeName.C_Str()] = channel;

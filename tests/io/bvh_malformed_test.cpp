@@ -254,7 +254,7 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
   return text;
 }
 
-io::BvhClip requireAccepted(const std::string& text) {
+io::BvhFigure requireAccepted(const std::string& text) {
   auto result = io::readBvh(text, "ok.bvh");
   if (!result) FAIL(result.error().toString());
   return std::move(result).value();
@@ -263,7 +263,7 @@ io::BvhClip requireAccepted(const std::string& text) {
 }  // namespace
 
 TEST_CASE("bvh: CRLF line ends, tabs, spaces and trailing blank lines read like the plain file") {
-  const io::BvhClip plain = requireAccepted(kBase);
+  const io::BvhFigure plain = requireAccepted(kBase);
   const std::vector<std::string> variants = {
       replaceAll(kBase, "\n", "\r\n"),
       replaceAll(replaceAll(kBase, "\t", "  "), " ", "\t"),
@@ -277,24 +277,24 @@ TEST_CASE("bvh: CRLF line ends, tabs, spaces and trailing blank lines read like 
     CAPTURE(v);
     const auto result = io::readBvh(variants[v], "ok.bvh");
     if (!result) FAIL(result.error().toString());
-    const io::BvhClip& clip = result.value();
+    const io::BvhFigure& animation = result.value();
     CHECK(result.warnings().empty());
-    REQUIRE(clip.skeleton.jointCount() == plain.skeleton.jointCount());
-    CHECK(clip.animation.end() == plain.animation.end());
+    REQUIRE(animation.skeleton.jointCount() == plain.skeleton.jointCount());
+    CHECK(animation.animation.end() == plain.animation.end());
     for (double f = 0; f <= 1; f += 1) {
-      CHECK(samplePose(clip.skeleton, clip.animation, f).params == samplePose(plain.skeleton, plain.animation, f).params);
+      CHECK(samplePose(animation.skeleton, animation.animation, f).params == samplePose(plain.skeleton, plain.animation, f).params);
     }
   }
 }
 
 TEST_CASE("bvh: numbers with a leading plus and exponents are read") {
-  const io::BvhClip clip = requireAccepted(replaceLine(20, "+1.5 2e0 3E0 +90 0 -0 9e1"));
-  const Pose pose = samplePose(clip.skeleton, clip.animation, 1.0);
+  const io::BvhFigure animation = requireAccepted(replaceLine(20, "+1.5 2e0 3E0 +90 0 -0 9e1"));
+  const Pose pose = samplePose(animation.skeleton, animation.animation, 1.0);
   CHECK(pose.params[0] == doctest::Approx(1.5));
   CHECK(pose.params[1] == doctest::Approx(2.0));
   CHECK(pose.params[2] == doctest::Approx(3.0));
   CHECK(pose.params[6] == doctest::Approx(3.14159265358979 / 2));
-  const io::BvhClip offset = requireAccepted(replaceLine(8, "\t\tOFFSET +0.5 -2 +0"));
+  const io::BvhFigure offset = requireAccepted(replaceLine(8, "\t\tOFFSET +0.5 -2 +0"));
   CHECK(offset.skeleton.joint(1).offset.translation.x == 0.5f);
 }
 

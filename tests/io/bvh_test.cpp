@@ -32,15 +32,15 @@ float rigSize(const Skeleton& skeleton) {
 }
 
 // Every joint of `a` that `b` has by name sits at the same world position in every frame.
-void requireSameMotion(const Skeleton& a, const Animation& animA, const Skeleton& b, const Animation& animB,
+void requireSameMotion(const Skeleton& a, const Animation& animationA, const Skeleton& b, const Animation& animationB,
                        float relativeTolerance) {
-  REQUIRE(animB.end() - animB.start() == doctest::Approx(animA.end() - animA.start()));
-  REQUIRE(animB.fps() == doctest::Approx(animA.fps()).epsilon(1e-9));
+  REQUIRE(animationB.end() - animationB.start() == doctest::Approx(animationA.end() - animationA.start()));
+  REQUIRE(animationB.fps() == doctest::Approx(animationA.fps()).epsilon(1e-9));
   const float tolerance = relativeTolerance * rigSize(a);
   int compared = 0;
-  for (double f = 0; f <= animA.end() - animA.start(); f += 1.0) {
-    const auto pa = worldPositions(a, samplePose(a, animA, animA.start() + f).params);
-    const auto pb = worldPositions(b, samplePose(b, animB, animB.start() + f).params);
+  for (double f = 0; f <= animationA.end() - animationA.start(); f += 1.0) {
+    const auto pa = worldPositions(a, samplePose(a, animationA, animationA.start() + f).params);
+    const auto pb = worldPositions(b, samplePose(b, animationB, animationB.start() + f).params);
     for (JointIndex i = 0; i < a.jointCount(); ++i) {
       const auto j = b.findJoint(a.joint(i).name);
       REQUIRE_MESSAGE(j, a.joint(i).name);
@@ -52,7 +52,7 @@ void requireSameMotion(const Skeleton& a, const Animation& animA, const Skeleton
   CHECK(compared > 0);
 }
 
-io::BvhClip requireBvh(const std::string& text, const io::BvhReadOptions& options = {}) {
+io::BvhFigure requireBvh(const std::string& text, const io::BvhReadOptions& options = {}) {
   auto result = io::readBvh(text, "test.bvh", options);
   if (!result) FAIL(result.error().toString());
   return std::move(result).value();
@@ -60,7 +60,7 @@ io::BvhClip requireBvh(const std::string& text, const io::BvhReadOptions& option
 
 Animation keyEveryFrame(const Skeleton& skeleton, int frames, double fps, unsigned seed) {
   std::mt19937 rng(seed);
-  Animation anim(skeleton, fps, 0.0, frames - 1);
+  Animation animation(skeleton, fps, 0.0, frames - 1);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
     const bool angle = skeleton.joint(skeleton.jointOfParam(p)).paramKind(p - skeleton.joint(skeleton.jointOfParam(p)).firstParam) == ParamKind::Angle;
@@ -69,9 +69,9 @@ Animation keyEveryFrame(const Skeleton& skeleton, int frames, double fps, unsign
     std::uniform_real_distribution<float> value(lo, hi);
     std::vector<Key> keys;
     for (int f = 0; f < frames; f += 3) keys.push_back(Key{static_cast<double>(f), value(rng), Interpolation::Cubic, {}, {}});
-    anim.setCurve(p, Curve(std::move(keys)));
+    animation.setCurve(p, Curve(std::move(keys)));
   }
-  return anim;
+  return animation;
 }
 
 }  // namespace
@@ -100,8 +100,8 @@ TEST_CASE("bvh: a hand-written file gives the joints, types and world positions 
       "Frame Time: 0.04\r\n"
       "0 0 0 0 0 0 0\r\n"
       "1 2 3 90 0 0 90\r\n";
-  const io::BvhClip clip = requireBvh(text);
-  const Skeleton& s = clip.skeleton;
+  const io::BvhFigure animation = requireBvh(text);
+  const Skeleton& s = animation.skeleton;
   REQUIRE(s.jointCount() == 3);
   CHECK(s.joint(0).name == std::string("hips"));
   CHECK((s.joint(0).type == JointType::Free));
@@ -110,16 +110,16 @@ TEST_CASE("bvh: a hand-written file gives the joints, types and world positions 
   CHECK((s.joint(1).type == JointType::Revolute));
   CHECK(s.joint(2).name == "knee_end");
   CHECK((s.joint(2).type == JointType::Fixed));
-  CHECK(clip.animation.fps() == doctest::Approx(25.0));
-  CHECK(clip.animation.end() == 1.0);
+  CHECK(animation.animation.fps() == doctest::Approx(25.0));
+  CHECK(animation.animation.end() == 1.0);
 
-  const auto rest = worldPositions(s, samplePose(s, clip.animation, 0).params);
+  const auto rest = worldPositions(s, samplePose(s, animation.animation, 0).params);
   CHECK(test::maxDifference(rest[1], {0, -2, 0}) < 1e-6f);
   CHECK(test::maxDifference(rest[2], {0, -2, 1}) < 1e-6f);
   // Frame 1: hips at (1,2,3) turned 90 about z: the knee offset (0,-2,0) maps to (2, 0, 0).
   // The knee turns 90 about x: the end site's (0,0,1) becomes (0,-1,0) in hips space, then
   // (1, 0, 0) after the hips' turn.
-  const auto moved = worldPositions(s, samplePose(s, clip.animation, 1).params);
+  const auto moved = worldPositions(s, samplePose(s, animation.animation, 1).params);
   CHECK(test::maxDifference(moved[0], {1, 2, 3}) < 1e-6f);
   CHECK(test::maxDifference(moved[1], {3, 2, 3}) < 1e-5f);
   CHECK(test::maxDifference(moved[2], {4, 2, 3}) < 1e-5f);
@@ -134,10 +134,10 @@ TEST_CASE("bvh: the rotation listing composes left to right, so our order is the
       "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n"
       " JOINT b\n {\n  OFFSET 0 0 1\n  CHANNELS 0\n }\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.5\n90 90 0\n";
-  const io::BvhClip clip = requireBvh(text);
-  CHECK((clip.skeleton.joint(0).type == JointType::Spherical));
-  CHECK((clip.skeleton.joint(0).order == EulerOrder::YXZ));
-  const auto p = worldPositions(clip.skeleton, samplePose(clip.skeleton, clip.animation, 0).params);
+  const io::BvhFigure animation = requireBvh(text);
+  CHECK((animation.skeleton.joint(0).type == JointType::Spherical));
+  CHECK((animation.skeleton.joint(0).order == EulerOrder::YXZ));
+  const auto p = worldPositions(animation.skeleton, samplePose(animation.skeleton, animation.animation, 0).params);
   CHECK(test::maxDifference(p[1], {1, 0, 0}) < 1e-6f);
 }
 
@@ -164,25 +164,25 @@ TEST_CASE("bvh: a spherical joint in each of the six orders exports and re-impor
     tip.offset.translation = {0.0f, 0.3f, 0.1f};
     builder.addJoint(tip);
     const Skeleton skeleton = builder.build();
-    const Animation anim = keyEveryFrame(skeleton, 20, 30.0, 11u + static_cast<unsigned>(order));
+    const Animation animation = keyEveryFrame(skeleton, 20, 30.0, 11u + static_cast<unsigned>(order));
 
-    const std::string text = io::writeBvh(skeleton, anim);
+    const std::string text = io::writeBvh(skeleton, animation);
     // The listing is our order reversed: for "XYZ", "Zrotation Yrotation Xrotation".
     const std::string name(toString(order));
     const std::string listing = std::string(1, name[2]) + "rotation " + name[1] + "rotation " + name[0] + "rotation";
     CHECK(text.find("CHANNELS 3 " + listing) != std::string::npos);
 
-    const io::BvhClip back = requireBvh(text);
+    const io::BvhFigure back = requireBvh(text);
     CHECK((back.skeleton.joint(*back.skeleton.findJoint("ball")).order == order));
     CHECK((back.skeleton.joint(*back.skeleton.findJoint("ball")).type == JointType::Spherical));
     // No rest rotation, so the angles are written as they are: the re-imported curves hold the
     // same values (to float rounding through degrees).
     for (double f = 0; f < 20; f += 1) {
-      const Pose a = samplePose(skeleton, anim, f);
+      const Pose a = samplePose(skeleton, animation, f);
       const Pose b = samplePose(back.skeleton, back.animation, f);
       for (int p = 0; p < skeleton.paramCount(); ++p) CHECK(b.params[static_cast<std::size_t>(p)] == doctest::Approx(a.params[static_cast<std::size_t>(p)]).epsilon(1e-6));
     }
-    requireSameMotion(skeleton, anim, back.skeleton, back.animation, 1e-5f);
+    requireSameMotion(skeleton, animation, back.skeleton, back.animation, 1e-5f);
   }
 }
 
@@ -190,9 +190,9 @@ TEST_CASE("bvh: the human rig with every DOF animated round-trips to the same wo
   auto rig = io::loadRigFile(POSEKIT_SOURCE_DIR "/assets/rigs/human.json");
   REQUIRE(rig);
   const Skeleton& skeleton = rig.value();
-  const Animation anim = keyEveryFrame(skeleton, 40, 24.0, 5u);
-  const io::BvhClip back = requireBvh(io::writeBvh(skeleton, anim));
-  requireSameMotion(skeleton, anim, back.skeleton, back.animation, 1e-5f);
+  const Animation animation = keyEveryFrame(skeleton, 40, 24.0, 5u);
+  const io::BvhFigure back = requireBvh(io::writeBvh(skeleton, animation));
+  requireSameMotion(skeleton, animation, back.skeleton, back.animation, 1e-5f);
   // The jaw is a free joint that is not the root: six channels, OFFSET 0 0 0.
   const JointIndex jaw = *back.skeleton.findJoint("jaw");
   CHECK((back.skeleton.joint(jaw).type == JointType::Free));
@@ -205,15 +205,15 @@ TEST_CASE("bvh: rest rotations, prismatic and off-axis joints are baked in (the 
   auto rig = io::loadRigFile(POSEKIT_SOURCE_DIR "/assets/rigs/robot_arm.json");
   REQUIRE(rig);
   const Skeleton& skeleton = rig.value();
-  const Animation anim = keyEveryFrame(skeleton, 30, 30.0, 9u);
-  const std::string text = io::writeBvh(skeleton, anim);
-  const io::BvhClip back = requireBvh(text);
-  requireSameMotion(skeleton, anim, back.skeleton, back.animation, 1e-5f);
+  const Animation animation = keyEveryFrame(skeleton, 30, 30.0, 9u);
+  const std::string text = io::writeBvh(skeleton, animation);
+  const io::BvhFigure back = requireBvh(text);
+  requireSameMotion(skeleton, animation, back.skeleton, back.animation, 1e-5f);
 
   // Blender's reading: position channels replace OFFSET. Since every joint with position channels
   // is written with OFFSET 0 0 0, both readings agree.
-  const io::BvhClip blender = requireBvh(text, {.scale = 1.0, .positionsReplaceOffset = true});
-  requireSameMotion(skeleton, anim, blender.skeleton, blender.animation, 1e-5f);
+  const io::BvhFigure blender = requireBvh(text, {.scale = 1.0, .positionsReplaceOffset = true});
+  requireSameMotion(skeleton, animation, blender.skeleton, blender.animation, 1e-5f);
 }
 
 TEST_CASE("bvh: a pose exports as one frame at the given frame rate") {
@@ -224,7 +224,7 @@ TEST_CASE("bvh: a pose exports as one frame at the given frame rate") {
   pose.params[10] = -0.7f;
   const std::string text = io::writeBvh(rig.value(), pose, 60.0);
   CHECK(text.find("Frames: 1\n") != std::string::npos);
-  const io::BvhClip back = requireBvh(text);
+  const io::BvhFigure back = requireBvh(text);
   CHECK(back.animation.fps() == doctest::Approx(60.0));
   const auto a = worldPositions(rig.value(), pose.params);
   const auto b = worldPositions(back.skeleton, samplePose(back.skeleton, back.animation, 0).params);
@@ -238,7 +238,7 @@ TEST_CASE("bvh: scale multiplies offsets and positions; replace-offset drops OFF
       "HIERARCHY\nROOT r\n{\n OFFSET 10 20 30\n CHANNELS 3 Xposition Yposition Zposition\n"
       " JOINT c\n {\n  OFFSET 0 100 0\n  CHANNELS 3 Xrotation Yrotation Zrotation\n"
       "  End Site\n  {\n   OFFSET 0 50 0\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 0 0 0\n";
-  const io::BvhClip added = requireBvh(text, {.scale = 0.01});
+  const io::BvhFigure added = requireBvh(text, {.scale = 0.01});
   auto p = worldPositions(added.skeleton, samplePose(added.skeleton, added.animation, 0).params);
   CHECK(test::maxDifference(p[0], {0.11f, 0.22f, 0.33f}) < 1e-6f);
   CHECK(test::maxDifference(p[1], {0.11f, 1.22f, 0.33f}) < 1e-6f);
@@ -246,7 +246,7 @@ TEST_CASE("bvh: scale multiplies offsets and positions; replace-offset drops OFF
   CHECK((added.skeleton.joint(0).type == JointType::Free));  // positions only: rotations locked
   CHECK(added.skeleton.paramLimit(3).max == 0.0f);
 
-  const io::BvhClip replaced = requireBvh(text, {.scale = 1.0, .positionsReplaceOffset = true});
+  const io::BvhFigure replaced = requireBvh(text, {.scale = 1.0, .positionsReplaceOffset = true});
   p = worldPositions(replaced.skeleton, samplePose(replaced.skeleton, replaced.animation, 0).params);
   CHECK(test::maxDifference(p[0], {1, 2, 3}) < 1e-6f);
   CHECK(test::maxDifference(p[1], {1, 102, 3}) < 1e-5f);
@@ -261,8 +261,8 @@ TEST_CASE("bvh: writing what was read gives the same text again") {
       "\tJOINT leg\n\t{\n\t\tOFFSET 0 -1 0\n\t\tCHANNELS 3 Yrotation Xrotation Zrotation\n"
       "\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 -1 0\n\t\t}\n\t}\n}\n"
       "MOTION\nFrames: 2\nFrame Time: 0.25\n0 1 0 10 20 30 -5 6 7\n0.5 1 0 11 21 31 -4 5 6\n";
-  const io::BvhClip clip = requireBvh(text);
-  CHECK(io::writeBvh(clip.skeleton, clip.animation) == text);
+  const io::BvhFigure animation = requireBvh(text);
+  CHECK(io::writeBvh(animation.skeleton, animation.animation) == text);
 }
 
 TEST_CASE("bvh: a 100,000-frame clip imports whole, its last row in the last key") {
@@ -273,11 +273,11 @@ TEST_CASE("bvh: a 100,000-frame clip imports whole, its last row in the last key
   for (int f = 0; f < 100000; ++f) {
     text += std::to_string(f % 100) + " 0 " + std::to_string(f / 1000) + " 0 0 0 " + std::to_string(f % 360 - 180) + " 0 0\n";
   }
-  const io::BvhClip clip = requireBvh(text);
-  CHECK(clip.animation.end() == 99999.0);
-  const Pose last = samplePose(clip.skeleton, clip.animation, 99999.0);
+  const io::BvhFigure animation = requireBvh(text);
+  CHECK(animation.animation.end() == 99999.0);
+  const Pose last = samplePose(animation.skeleton, animation.animation, 99999.0);
   CHECK(last.params[0] == 99.0f);   // hips tx: 99999 % 100
   CHECK(last.params[2] == 99.0f);   // hips tz: 99999 / 1000
-  const int spineZ = clip.skeleton.joint(*clip.skeleton.findJoint("spine")).firstParam + 2;
+  const int spineZ = animation.skeleton.joint(*animation.skeleton.findJoint("spine")).firstParam + 2;
   CHECK(last.params[static_cast<std::size_t>(spineZ)] == doctest::Approx(glm::radians(99999.0 - 360.0 * 277 - 180.0)));
 }

@@ -26,7 +26,7 @@
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
@@ -62,7 +62,7 @@ Animation loadWave(const Skeleton& skeleton) {
 
 // Every DOF keyed every 5 frames with random in-limit values (cubic), `quaternion` joints
 // slerped; frames `start` .. `end`.
-Animation makeKeyedClip(const Skeleton& skeleton, double fps, double start, double end, bool quaternion) {
+Animation makeKeyedAnimation(const Skeleton& skeleton, double fps, double start, double end, bool quaternion) {
   std::mt19937 rng(1234);
   Animation animation(skeleton, fps, start, end);
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
@@ -532,7 +532,7 @@ TEST_CASE("gltf: every DOF keyed, quaternion joints, a start above 0 and a fract
     for (const char* rig : {"human", "robot_arm"}) {
       CAPTURE(std::string(rig));
       const Skeleton skeleton = loadRig(rig);
-      const Animation animation = makeKeyedClip(skeleton, 24.0, 7.0, 47.5, quaternion);
+      const Animation animation = makeKeyedAnimation(skeleton, 24.0, 7.0, 47.5, quaternion);
       const tinygltf::Model model = readGlb(io::writeGlb(skeleton, defaultPose(skeleton), &animation));
       checkAnimation(skeleton, animation, model);
       // Every moving joint has its channels: rotation for revolute, spherical and free joints,

@@ -51,8 +51,8 @@ TEST_CASE("anim render: a rendered frame equals the render of the pose sampled a
   const fs::path dir = freshDir("sampled");
   const std::string pose = (dir / "pose.json").string();
   REQUIRE(test::runCli({"sample", kHuman, "--anim", kWave, "--frame", "20", "--out", pose}).code == kExitOk);
-  const std::string fromAnim = (dir / "anim-%d.png").string();
-  REQUIRE(test::runCli({"render", kHuman, "--anim", kWave, "--frames", "20:20", "--size", "160x120", "--out", fromAnim})
+  const std::string fromAnimation = (dir / "anim-%d.png").string();
+  REQUIRE(test::runCli({"render", kHuman, "--anim", kWave, "--frames", "20:20", "--size", "160x120", "--out", fromAnimation})
               .code == kExitOk);
   REQUIRE(test::runCli({"render", kHuman, "--pose", pose, "--size", "160x120", "--out", (dir / "pose.png").string()})
               .code == kExitOk);

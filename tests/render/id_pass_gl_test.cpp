@@ -49,8 +49,8 @@ Centroid centroidOf(const scene::Image& ids, JointIndex joint) {
 // Where a world point lands in a width x height image, y down from the top row, as the renderer
 // maps it: clipFromWorld, the perspective divide, then the viewport.
 glm::vec2 project(const scene::OrbitCamera& camera, const glm::vec3& world, int width, int height) {
-  const glm::vec4 clip = camera.clipFromWorld(float(width) / float(height)) * glm::vec4(world, 1.0f);
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  const glm::vec4 animation = camera.clipFromWorld(float(width) / float(height)) * glm::vec4(world, 1.0f);
+  const glm::vec2 ndc = glm::vec2(animation) / animation.w;
   return {(0.5f * ndc.x + 0.5f) * width, (0.5f - 0.5f * ndc.y) * height};
 }
 

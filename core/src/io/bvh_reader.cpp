@@ -437,7 +437,7 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   return motion;
 }
 
-BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
+BvhFigure buildAnimation(std::vector<BvhJoint>& joints, const Motion& motion,
                   const BvhReadOptions& options, std::string_view displayName) {
   nameEndSites(joints);
   SkeletonBuilder builder(std::string(std::filesystem::path(displayName).stem().string()));
@@ -482,7 +482,7 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
   const double fps = 1.0 / motion.frameTime;
   const double last = static_cast<double>(std::max<long>(motion.frameCount - 1, 0));
   Animation animation(skeleton, fps, 0.0, last);
-  if (motion.frameCount == 0) return BvhClip{std::move(skeleton), std::move(animation)};
+  if (motion.frameCount == 0) return BvhFigure{std::move(skeleton), std::move(animation)};
 
   const std::size_t rows = static_cast<std::size_t>(motion.frameCount);
   std::size_t column = 0;
@@ -503,14 +503,14 @@ BvhClip buildClip(std::vector<BvhJoint>& joints, const Motion& motion,
       animation.setCurve(firstParam + mappings[j].channelParam[c], Curve(std::move(keys)));
     }
   }
-  return BvhClip{std::move(skeleton), std::move(animation)};
+  return BvhFigure{std::move(skeleton), std::move(animation)};
 }
 
 }  // namespace
 
-LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
+LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
   const auto error = [&](Location where, std::string message) {
-    return LoadResult<BvhClip>(LoadError{std::string(displayName), where.line, where.column, {}, std::move(message)});
+    return LoadResult<BvhFigure>(LoadError{std::string(displayName), where.line, where.column, {}, std::move(message)});
   };
   if (!std::isfinite(options.scale) || !(options.scale > 0.0)) {
     return error({}, "scale must be a finite number above 0, got " + std::to_string(options.scale));
@@ -524,8 +524,8 @@ LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
       for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
     }
     const Motion motion = parseMotion(in, limits, warnings, displayName);
-    BvhClip clip = buildClip(hierarchy.joints, motion, options, displayName);
-    return LoadResult<BvhClip>(std::move(clip), std::move(warnings));
+    BvhFigure animation = buildAnimation(hierarchy.joints, motion, options, displayName);
+    return LoadResult<BvhFigure>(std::move(animation), std::move(warnings));
   } catch (const ParseError& e) {
     return error(e.where, e.message);
   } catch (const std::bad_alloc&) {
@@ -535,7 +535,7 @@ LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
   }
 }
 
-LoadResult<BvhClip> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
+LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
   auto text = readTextFile(path);
   if (!text) return text.error();
   return readBvh(text.value(), path.string(), options);

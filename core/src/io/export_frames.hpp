@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/pose/pose.hpp"
 

@@ -61,10 +61,10 @@ LoadResult<ImportedFigure> importFigure(const std::filesystem::path& path, const
     std::vector<std::string> warnings = robot.warnings();
     return LoadResult<ImportedFigure>(ImportedFigure{std::move(robot).value(), std::nullopt}, std::move(warnings));
   }
-  auto clip = loadBvhFile(path, options.bvh);
-  if (!clip) return clip.error();
-  std::vector<std::string> warnings = clip.warnings();
-  BvhClip value = std::move(clip).value();
+  auto animation = loadBvhFile(path, options.bvh);
+  if (!animation) return animation.error();
+  std::vector<std::string> warnings = animation.warnings();
+  BvhFigure value = std::move(animation).value();
   return LoadResult<ImportedFigure>(ImportedFigure{std::move(value.skeleton), std::move(value.animation)}, std::move(warnings));
 }
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
@@ -27,7 +27,7 @@ bool isHelp(std::string_view arg);
 struct FigureArgs {
   std::optional<std::string> rigPath;
   std::optional<std::string> posePath;
-  std::optional<std::string> animPath;
+  std::optional<std::string> animationPath;
   std::optional<double> frame;
   std::optional<double> time;
   std::vector<std::string_view> sets;

@@ -43,8 +43,8 @@ struct Recovery {
   std::optional<io::BvhReadOptions> bvh;  // how the rig was imported, when it is a BVH clip
   std::filesystem::path posePath;  // may be empty
   std::string poseJson;            // a posekit-pose document
-  std::filesystem::path animPath;  // may be empty
-  std::string animJson;            // a posekit-anim document; empty when the animation was saved
+  std::filesystem::path animationPath;  // may be empty
+  std::string animationJson;            // a posekit-anim document; empty when the animation was saved
 };
 
 // `bvh`: the options the rig was imported with, when the rig path is a BVH clip.

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/pose/mirror.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -24,7 +24,7 @@ struct Document {
   Pose pose;
   std::filesystem::path posePath;  // empty until the pose is saved or opened
   std::optional<Animation> animation;  // nullopt: the editor starts an empty one (24 fps, 0..48)
-  std::filesystem::path animPath;      // empty until the animation is saved or opened
+  std::filesystem::path animationPath;      // empty until the animation is saved or opened
 };
 
 // One undoable step: the pose (and, for key edits, the animation) before and after, and a label

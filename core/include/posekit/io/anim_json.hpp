@@ -22,7 +22,7 @@
 #include <string>
 #include <string_view>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/io/load_error.hpp"
 
 namespace posekit::io {

@@ -32,7 +32,7 @@
 #include <string>
 #include <string_view>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/io/load_error.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -47,16 +47,16 @@ struct BvhReadOptions {
   bool positionsReplaceOffset = false;
 };
 
-struct BvhClip {
+struct BvhFigure {
   Skeleton skeleton;
   Animation animation;  // one key per frame; frames 0 .. Frames - 1
 };
 
 // Errors name the line and column: "walk.bvh:57:3: expected "OFFSET", found "CHANNELS"". Frame-row
 // errors point at the offending value, or just past a row's last value when values are missing.
-LoadResult<BvhClip> readBvh(std::string_view text, std::string_view displayName,
+LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayName,
                             const BvhReadOptions& options = {});
-LoadResult<BvhClip> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {});
+LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 // Every frame from the animation's start to its end, in whole frames (start, start + 1, ...), each
 // clamped to the joint limits as the app plays it.

@@ -19,7 +19,7 @@
 #include <string>
 #include <string_view>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 

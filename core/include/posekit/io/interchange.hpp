@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/load_error.hpp"
 #include "posekit/io/urdf_import.hpp"

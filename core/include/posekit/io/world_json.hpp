@@ -17,7 +17,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
@@ -50,7 +50,7 @@ inline std::vector<float> randomPose(const Skeleton& skeleton, std::mt19937& rng
 
 // Frames 0 .. lastFrame at `fps`, every DOF keyed every `keyStep` frames from 0 (cubic keys,
 // random values from `seed`).
-inline Animation keyedClip(const Skeleton& skeleton, int lastFrame, int keyStep, unsigned seed, double fps = 30.0) {
+inline Animation keyedAnimation(const Skeleton& skeleton, int lastFrame, int keyStep, unsigned seed, double fps = 30.0) {
   std::mt19937 rng(seed);
   Animation animation(skeleton, fps, 0.0, lastFrame);
   for (const JointDesc& joint : skeleton.joints()) {

@@ -11,7 +11,7 @@
 #include <doctest/doctest.h>
 #include <glm/gtc/quaternion.hpp>
 
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/math/euler.hpp"
 #include "support/fixtures.hpp"
 

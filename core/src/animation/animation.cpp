@@ -1,4 +1,4 @@
-#include "posekit/animation/clip.hpp"
+#include "posekit/animation/animation.hpp"
 
 #include <algorithm>
 #include <array>
