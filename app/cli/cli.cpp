@@ -6,7 +6,6 @@
 #include <optional>
 #include <ostream>
 #include <string>
-#include <vector>
 
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/file.hpp"

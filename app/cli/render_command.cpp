@@ -1,7 +1,6 @@
 // posekit render: the posed figure drawn headless through OSMesa into a PNG.
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>

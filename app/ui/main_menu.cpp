@@ -236,7 +236,7 @@ void handleShortcuts(Context& context) {
   if (pressed(GLFW_KEY_KP_7)) applyPreset(view, session, CameraPreset::Top);
   if (pressed(GLFW_KEY_KP_9)) applyPreset(view, session, CameraPreset::ThreeQuarter);
   if (pressed(GLFW_KEY_KP_5)) view.camera.orthographic = !view.camera.orthographic;
-  if (pressed(GLFW_KEY_ESCAPE)) editor.select(std::nullopt);
+  if (pressed(GLFW_KEY_ESCAPE) && !context.ui.escapeTaken) editor.select(std::nullopt);
 }
 
 }  // namespace posekit::ui

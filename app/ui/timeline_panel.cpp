@@ -1,8 +1,5 @@
-#include <cmath>
 #include <algorithm>
-#include <cstdio>
-#include <string>
-#include <vector>
+#include <cmath>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>

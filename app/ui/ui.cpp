@@ -14,6 +14,7 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
       static_cast<int>(layout.leftWidth * pixelRatio), static_cast<int>(layout.menuHeight * pixelRatio),
       std::max(1, static_cast<int>((io.DisplaySize.x - layout.leftWidth - layout.rightWidth) * pixelRatio)),
       std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight - layout.timelineHeight) * pixelRatio))};
+  context.ui.escapeTaken = false;
   context.view.hovered.reset();  // set again below by the viewport or a panel row under the mouse
   handleViewportInput(context, pixelRatio);
   drawMainMenu(context);

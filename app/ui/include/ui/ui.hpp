@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "editor/app_files.hpp"
+#include "editor/gizmo.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "ui/file_dialog.hpp"
@@ -61,6 +62,9 @@ struct UiState {
   // The widgets' own state.
   FileDialog dialog;
   ViewportDrag viewportDrag;
+  editor::RingDrag ringDrag;                // a drag of the rotate gizmo's ring
+  std::optional<std::size_t> hoveredRing;   // the gizmo ring under the cursor
+  bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
   std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
