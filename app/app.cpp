@@ -44,9 +44,8 @@ std::vector<std::filesystem::path> findPresets(const std::filesystem::path& fold
 
 // 4x multisampling, except on software GL (llvmpipe), where it would cost most of each frame.
 // POSEKIT_SAMPLES overrides.
-int sceneSamples() {
+int sceneSamples(const std::string& gl) {
   if (const char* env = std::getenv("POSEKIT_SAMPLES")) return std::atoi(env);
-  const std::string gl = render::glDescription();
   const bool software = gl.find("llvmpipe") != std::string::npos || gl.find("softpipe") != std::string::npos;
   return software ? 0 : 4;
 }
@@ -120,11 +119,7 @@ std::optional<int> App::init(const AppOptions& options) {
   s.configFolder = editor::configDirectory();
   s.session.emplace(editor::makeDocument(std::move(figure).value(), options.rigPath), s.configFolder / "recovery.posekit");
   editor::Session& session = *s.session;
-  if (!openWarnings.empty()) {  // an imported file's warnings show in the window too
-    session.setStatus("warning: " + openWarnings.front() +
-                          (openWarnings.size() > 1 ? " (and " + std::to_string(openWarnings.size() - 1) + " more)" : ""),
-                      true);
-  }
+  if (!openWarnings.empty()) session.setStatus(editor::warningSummary(openWarnings), true);  // shown in the window too
   s.settings = editor::loadSettings(s.configFolder / "settings.ini");
   editor::addRecentFile(s.settings.recentFiles, options.rigPath);
   session.setRecentFiles(s.settings.recentFiles);
@@ -147,8 +142,8 @@ std::optional<int> App::init(const AppOptions& options) {
   s.window = std::make_unique<platform::GlfwWindow>(windowTitle(session), s.settings.windowWidth, s.settings.windowHeight);
   s.window->setUiSettingsFile((s.configFolder / "imgui.ini").string());
   s.renderer = std::make_unique<render::BoxRenderer>();
-  s.samples = sceneSamples();
   s.ui.glDescription = render::glDescription();
+  s.samples = sceneSamples(s.ui.glDescription);
   s.reportFrames = std::getenv("POSEKIT_REPORT_FRAMES") != nullptr;
 
   const auto writeImage = [](const std::string& path, const scene::Image& image) { return scene::writePng(path, image); };

@@ -30,6 +30,7 @@
 #include "bench_animations.hpp"
 #include "kdl_fk.hpp"
 #include "naive_fk.hpp"
+#include "posekit/math/conventions.hpp"
 #include "posekit/fk/fk_targets.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -45,7 +46,6 @@ using posekit::bench::NaiveRig;
 constexpr unsigned kSeed = 20240611u;
 constexpr int kTreeJoints = 1000;
 constexpr int kBatchPoses = 1000;
-constexpr float kPiF = std::numbers::pi_v<float>;
 
 [[noreturn]] void fail(const std::string& message) { bench::fail("fk_bench", message); }
 Skeleton loadHuman() { return bench::loadHuman("fk_bench"); }

@@ -54,17 +54,9 @@ std::pair<std::string, glm::vec3> parseJointTriple(std::string_view option, std:
   const auto equals = text.find('=');
   const std::string usageMessage = std::string(option) + " wants JOINT=X,Y,Z, not '" + std::string(text) + "'";
   if (equals == std::string_view::npos || equals == 0) throw UsageError{usageMessage, kIkUsage};
-  glm::vec3 values(0.0f);
-  std::string_view rest = text.substr(equals + 1);
-  for (int k = 0; k < 3; ++k) {
-    const auto comma = rest.find(',');
-    if ((k < 2) == (comma == std::string_view::npos)) throw UsageError{usageMessage, kIkUsage};
-    const auto number = io::parseNumber(rest.substr(0, comma));
-    if (!number) throw UsageError{usageMessage, kIkUsage};
-    values[k] = static_cast<float>(*number);
-    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
-  }
-  return {std::string(text.substr(0, equals)), values};
+  double values[3];
+  if (!io::parseNumbers(text.substr(equals + 1), values)) throw UsageError{usageMessage, kIkUsage};
+  return {std::string(text.substr(0, equals)), glm::vec3(values[0], values[1], values[2])};
 }
 
 // The joint named `name`, or nullopt after printing the error (exit 1).
@@ -74,13 +66,8 @@ std::optional<JointIndex> findJoint(const Skeleton& skeleton, const std::string&
   return joint;
 }
 
-// kNoParent (the world) is everyone's ancestor.
 bool isAncestorOrSelf(const Skeleton& skeleton, JointIndex ancestor, JointIndex joint) {
-  if (ancestor == kNoParent) return true;
-  for (JointIndex j = joint; j != kNoParent; j = skeleton.parents()[j]) {
-    if (j == ancestor) return true;
-  }
-  return false;
+  return ancestor == joint || skeleton.isAncestor(ancestor, joint);
 }
 
 std::string fixed(double value, int digits) {

@@ -9,15 +9,10 @@
 #include "posekit/io/rig_json.hpp"
 
 namespace posekit::editor {
-namespace {
-
-// "warning: FIRST (and N more)" for a file's warnings.
 std::string warningSummary(const std::vector<std::string>& warnings) {
   return "warning: " + warnings.front() +
          (warnings.size() > 1 ? " (and " + std::to_string(warnings.size() - 1) + " more)" : "");
 }
-
-}  // namespace
 
 Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path) {
   auto skeleton = std::make_shared<const Skeleton>(std::move(figure.skeleton));

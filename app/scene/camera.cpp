@@ -30,18 +30,9 @@ std::optional<CameraPreset> parseCameraPreset(std::string_view name) {
 
 std::optional<CameraView> parseCameraView(std::string_view text) {
   if (const auto preset = parseCameraPreset(text)) return CameraView{preset};
-  CameraView view;
-  float* parts[] = {&view.yawDegrees, &view.pitchDegrees, &view.distance};
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = text.find(',');
-    if ((k < 2) == (comma == std::string_view::npos)) return std::nullopt;  // exactly two commas
-    const auto value = io::parseNumber(text.substr(0, comma));
-    if (!value) return std::nullopt;
-    *parts[k] = static_cast<float>(*value);
-    text = k < 2 ? text.substr(comma + 1) : std::string_view();
-  }
-  if (!(view.distance > 0)) return std::nullopt;
-  return view;
+  double parts[3];
+  if (!io::parseNumbers(text, parts) || !(parts[2] > 0)) return std::nullopt;
+  return CameraView{std::nullopt, static_cast<float>(parts[0]), static_cast<float>(parts[1]), static_cast<float>(parts[2])};
 }
 
 void OrbitCamera::look(const CameraView& view, const Bounds& bounds, float aspect) {

@@ -9,15 +9,15 @@ using editor::PendingAction;
 using editor::SaveStep;
 
 // Goes on with a "save, then continue": where the pose or the animation has no file name yet,
-// asks for one and saves under it. A cancelled dialog leaves everything open and unsaved.
-void followSaveStep(Context& context, SaveStep step) {
+// asks for one and saves under it. A cancelled dialog leaves everything open and unsaved. The
+// dialog's callback runs in a later frame, so it holds the session and the UI state, which live
+// as long as the window, not the frame's Context.
+void followSaveStep(editor::Session& session, UiState& ui, SaveStep step) {
   if (step != SaveStep::NeedPosePath && step != SaveStep::NeedAnimationPath) return;
-  editor::Session& session = context.session;
   const bool pose = step == SaveStep::NeedPosePath;
-  context.ui.dialog.open(FileDialog::Mode::Save, pose ? "Save pose as" : "Save animation as", std::filesystem::current_path(),
-                         {".json"},
-                         [&context](const std::filesystem::path& p) { followSaveStep(context, context.session.saveAs(p)); },
-                         session.skeleton().name() + (pose ? "-pose.json" : "-anim.json"));
+  ui.dialog.open(FileDialog::Mode::Save, pose ? "Save pose as" : "Save animation as", std::filesystem::current_path(), {".json"},
+                 [&session, &ui](const std::filesystem::path& p) { followSaveStep(session, ui, session.saveAs(p)); },
+                 session.skeleton().name() + (pose ? "-pose.json" : "-anim.json"));
 }
 
 void drawUnsavedPrompt(Context& context) {
@@ -39,7 +39,7 @@ void drawUnsavedPrompt(Context& context) {
     ImGui::CloseCurrentPopup();
     // The waiting action runs once everything is written; a failed save or a cancelled
     // dialog leaves the document open.
-    followSaveStep(context, session.saveThenContinue());
+    followSaveStep(session, context.ui, session.saveThenContinue());
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard changes")) {

@@ -31,7 +31,6 @@ Coupling couplingOf(const Skeleton& skeleton, JointIndex follower) {
   return {desc.firstParam, skeleton.joint(desc.mimic->leader).firstParam, desc.mimic->multiplier, desc.mimic->offset};
 }
 
-constexpr float kPiF = static_cast<float>(kPi);
 constexpr double kMaxDamping = 1e12;   // beyond this no step lowers the cost: a local minimum
 constexpr double kMinDamping = 1e-12;
 constexpr double kStall = 1e-2;       // a step gaining less than this fraction of the cost...

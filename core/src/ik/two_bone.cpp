@@ -18,18 +18,10 @@
 namespace posekit {
 namespace {
 
-constexpr float kPiF = static_cast<float>(kPi);
 // Below this sine of the angle between the pole and the upper-joint-to-target line, the chain may
 // turn about that line by at most pi * sine / kSwivelBlend per solve, instead of all the way to
 // the pole's plane (about 30 degrees).
 constexpr float kSwivelBlend = 0.5f;
-
-bool isAncestor(const Skeleton& skeleton, JointIndex ancestor, JointIndex joint) {
-  for (JointIndex j = skeleton.parents()[joint]; j != kNoParent; j = skeleton.parents()[j]) {
-    if (j == ancestor) return true;
-  }
-  return false;
-}
 
 // Rotation taking unit vector a onto unit vector b by the smallest angle; about a perpendicular
 // of a (`fallback` made perpendicular, if it can be) when they are opposite.
@@ -85,7 +77,7 @@ TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, 
   const JointDesc& upper = skeleton.joint(chain.upper);
   const JointDesc& middle = skeleton.joint(chain.middle);
   if ((upper.type != JointType::Spherical && upper.type != JointType::Free) || middle.type != JointType::Revolute ||
-      !isAncestor(skeleton, chain.upper, chain.middle) || !isAncestor(skeleton, chain.middle, chain.end)) {
+      !skeleton.isAncestor(chain.upper, chain.middle) || !skeleton.isAncestor(chain.middle, chain.end)) {
     throw std::invalid_argument("solveTwoBone: '" + upper.name + "', '" + middle.name + "', '" +
                                 skeleton.joint(chain.end).name +
                                 "' is not a spherical or free joint, a revolute descendant and a descendant of that");

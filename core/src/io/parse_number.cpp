@@ -14,4 +14,17 @@ std::optional<double> parseNumber(std::string_view text) {
   return value;
 }
 
+bool parseNumbers(std::string_view text, std::span<double> out) {
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const std::size_t comma = text.find(',');
+    const bool last = k + 1 == out.size();
+    if (last != (comma == std::string_view::npos)) return false;  // exactly out.size() - 1 commas
+    const auto value = parseNumber(text.substr(0, comma));
+    if (!value) return false;
+    out[k] = *value;
+    text = last ? std::string_view() : text.substr(comma + 1);
+  }
+  return true;
+}
+
 }  // namespace posekit::io

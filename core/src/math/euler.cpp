@@ -19,7 +19,6 @@ constexpr bool isEvenPermutation(EulerOrder order) {
   return order == EulerOrder::XYZ || order == EulerOrder::YZX || order == EulerOrder::ZXY;
 }
 
-constexpr float kPiF = static_cast<float>(kPi);
 
 }  // namespace
 

@@ -27,6 +27,9 @@ using Clock = std::chrono::steady_clock;
 // frame. The animation counts as saved: its file still holds it.
 Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& path);
 
+// "warning: FIRST (and N more)" for a file's warnings (at least one).
+std::string warningSummary(const std::vector<std::string>& warnings);
+
 // A file action that waits for the user to answer "unsaved changes: save / discard / cancel".
 enum class PendingAction { None, Quit, OpenRig, OpenPose, OpenAnimation };
 

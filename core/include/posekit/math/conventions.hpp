@@ -13,6 +13,7 @@
 namespace posekit {
 
 inline constexpr double kPi = std::numbers::pi;
+inline constexpr float kPiF = std::numbers::pi_v<float>;
 // The size of a file's angle unit in radians, for code that scales by a unit (degrees here; a
 // rig file may choose radians, whose unit is 1).
 inline constexpr double kRadiansPerDegree = kPi / 180.0;

@@ -113,6 +113,15 @@ class Skeleton {
   std::span<const JointDesc> joints() const { return joints_; }
   // parents()[i] < i for every joint but the root, which holds kNoParent.
   std::span<const JointIndex> parents() const { return parents_; }
+  // True when `ancestor` lies on `joint`'s path to the root (`joint` itself excluded);
+  // kNoParent, the world, is every joint's ancestor.
+  bool isAncestor(JointIndex ancestor, JointIndex joint) const {
+    if (ancestor == kNoParent) return true;
+    for (JointIndex j = parents_[joint]; j != kNoParent; j = parents_[j]) {
+      if (j == ancestor) return true;
+    }
+    return false;
+  }
   // The joints as the FK kernel reads them, in skeleton order.
   std::span<const FkJoint> fkJoints() const { return fkJoints_; }
   // The children of joint i, in skeleton order.
