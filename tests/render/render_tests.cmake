@@ -8,6 +8,7 @@ if(POSEKIT_BUILD_GL_TESTS)
   add_executable(posekit_render_gl_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/support/doctest_main.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/image_compare.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/render/lsan_off.cpp
     ${POSEKIT_RENDER_GL_TEST_SOURCES})
   target_include_directories(posekit_render_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(posekit_render_gl_tests PRIVATE
