@@ -63,7 +63,7 @@ target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/edi
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 
 # posekit_script: `posekit --script` lines, parsed and run against the session layer.
-add_library(posekit_script script/script.cpp)
+add_library(posekit_script script/script.cpp script/probe.cpp)
 target_include_directories(posekit_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/script/include)
 target_link_libraries(posekit_script PUBLIC posekit_editor PRIVATE posekit_warnings)
 

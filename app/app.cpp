@@ -163,6 +163,7 @@ std::optional<int> App::init(const AppOptions& options) {
     target.readPixels(image);
     return writeImage(path, image);
   };
+  s.host.windowSize = [&s] { return script::WindowSize{s.window->windowWidth(), s.window->windowHeight(), s.window->pixelRatio()}; };
   s.host.exportPng = [&s](const std::string& path) -> std::optional<std::string> {
     s.ui.pngExportPath = path;  // drawn in this frame's render step
     return std::nullopt;

@@ -140,4 +140,21 @@ if(POSEKIT_BUILD_APP)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_test.py ${POSEKIT_EXE}
                    ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
   set_tests_properties("e2e: scripted window pose matches the offscreen render" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # Real mouse and keyboard input (xdotool) on the window, each case on its own Xvfb. The IK
+  # and pin cases skip until the window has IK drags and pins (the script's `pin` line).
+  foreach(case_and_name
+      "ring-rz|dragging a ring changes only its DOF (upper_arm_l.rz), by a plausible amount and sign"
+      "ring-ry|dragging a ring changes only its DOF (upper_arm_l.ry), by a plausible amount and sign"
+      "undo|ctrl+z after a ring drag restores the pose exactly"
+      "escape|Esc during a ring drag restores the values"
+      "ik|ctrl-dragging the hand brings it to the dragged point within a pixel's worth"
+      "pin|a pinned foot stays put while the hips are ctrl-dragged")
+    string(REPLACE "|" ";" parts "${case_and_name}")
+    list(GET parts 0 case)
+    list(GET parts 1 name)
+    add_test(NAME "e2e-mouse: ${name}"
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_mouse_test.py ${POSEKIT_EXE}
+                     ${PROJECT_SOURCE_DIR}/assets/rigs/human.json ${case})
+    set_tests_properties("e2e-mouse: ${name}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
 endif()

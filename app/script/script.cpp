@@ -5,11 +5,14 @@
 #include <sstream>
 
 #include "posekit/io/parse_number.hpp"
+#include "probe.hpp"
 
 namespace posekit::script {
 namespace {
 
 constexpr double kMaxWaitFrames = 100000;
+constexpr double kDefaultFileWaitSeconds = 60;
+constexpr double kMaxFileWaitSeconds = 3600;
 
 // Everything a line acts on. Runs return an error without the "FILE:LINE: " prefix.
 struct Env {
@@ -50,6 +53,18 @@ Result wholeFrames(const Line& line) {
   const auto frames = io::parseNumber(line.args[0]);
   if (frames && *frames >= 0 && *frames <= kMaxWaitFrames && *frames == std::floor(*frames)) return std::nullopt;
   return "wait: \"" + line.args[0] + "\" is not a whole number of frames from 0 to 100000";
+}
+
+Result fileWaitSeconds(const Line& line) {
+  const auto seconds = io::parseNumber(line.args[1]);
+  if (seconds && *seconds > 0 && *seconds <= kMaxFileWaitSeconds) return std::nullopt;
+  return "wait-file: \"" + line.args[1] + "\" is not a number of seconds above 0 and at most 3600";
+}
+
+Result probe(Env& env) {
+  if (!env.host.windowSize) return std::string("probe: there is no window to probe");
+  env.session.refresh();  // FK as the pose stands now
+  return writeProbe(env.arg(0), env.session, env.view, env.host.windowSize());
 }
 
 Result selected(const Env& env, std::string_view what, JointIndex& joint) {
@@ -140,6 +155,9 @@ constexpr Command kCommands[] = {
     {"save-anim", 1, nullptr, [](Env& e) { return e.check(e.session.saveAnimation(e.arg(0))); }},
     {"export", 1, nullptr, exportFile},
     {"save-rig", 1, nullptr, [](Env& e) { return e.check(e.session.saveRig(e.arg(0))); }},
+    {"wait-file", 1, nullptr, [](Env& e) -> Result { e.runner.waitForFile(e.arg(0), kDefaultFileWaitSeconds); return std::nullopt; }},
+    {"wait-file", 2, fileWaitSeconds, [](Env& e) -> Result { e.runner.waitForFile(e.arg(0), e.number(1)); return std::nullopt; }},
+    {"probe", 1, nullptr, probe},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.
@@ -183,9 +201,29 @@ std::variant<Script, std::string> parseScript(std::string_view text, std::string
   return script;
 }
 
+void Runner::waitForFile(std::string path, double seconds) {
+  const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  const int line = next_ > 0 ? script_.lines[next_ - 1].number : 0;
+  fileWait_ = FileWait{std::move(path), seconds, std::chrono::steady_clock::now() + limit, line};
+}
+
 std::optional<std::string> Runner::step(editor::Session& session, editor::View& view, const Host& host) {
   if (waitFrames_ > 0) {
     --waitFrames_;
+    return std::nullopt;
+  }
+  if (fileWait_) {  // one look a frame, so the window keeps taking input meanwhile
+    std::error_code ec;
+    if (std::filesystem::exists(fileWait_->path, ec)) {
+      fileWait_.reset();
+    } else if (std::chrono::steady_clock::now() >= fileWait_->deadline) {
+      std::ostringstream seconds;
+      seconds << fileWait_->seconds;
+      const std::string error = script_.path + ":" + std::to_string(fileWait_->line) + ": wait-file: " + fileWait_->path +
+                                " did not appear within " + seconds.str() + " s";
+      fileWait_.reset();
+      return error;
+    }
     return std::nullopt;
   }
   if (next_ >= script_.lines.size()) return std::nullopt;

@@ -85,6 +85,16 @@ TEST_CASE("script: every command the language names is accepted with its argumen
   CHECK(script.lines[17].number == 18);
 }
 
+TEST_CASE("script: wait-file takes a path and an optional limit in seconds; probe takes a path") {
+  const auto result = parseScript("wait-file go.flag\nwait-file go.flag 2.5\nprobe where.json\n", "w.pkscript");
+  REQUIRE(std::holds_alternative<Script>(result));
+  checkLines(std::get<Script>(result), {
+                                           {1, "wait-file", {"go.flag"}},
+                                           {2, "wait-file", {"go.flag", "2.5"}},
+                                           {3, "probe", {"where.json"}},
+                                       });
+}
+
 TEST_CASE("script: an empty script or one of comments only has no lines") {
   for (const char* text : {"", "\n\n", "# only\n#comments\n", "\r\n"}) {
     CAPTURE(text);
@@ -113,6 +123,16 @@ TEST_CASE("script: a bad line gives FILE:LINE: and what is wrong") {
       {"set with two numbers glued", "set elbow_l.angle 4,5\n", "t.pkscript:1: set: \"4,5\" is not a number"},
       {"wait with a word", "select hips\nwait soon\n", "t.pkscript:2: wait: \"soon\" is not a whole number of frames from 0 to 100000"},
       {"the first bad line wins", "bogus\nwait x\n", "t.pkscript:1: unknown command \"bogus\""},
+      {"wait-file with none", "wait-file\n", "t.pkscript:1: wait-file takes 1 argument, found 0"},
+      {"wait-file with three", "wait-file a b c\n", "t.pkscript:1: wait-file takes 1 argument, found 3"},
+      {"wait-file with a word for seconds", "wait-file go.flag soon\n",
+       "t.pkscript:1: wait-file: \"soon\" is not a number of seconds above 0 and at most 3600"},
+      {"wait-file with no time", "wait-file go.flag 0\n",
+       "t.pkscript:1: wait-file: \"0\" is not a number of seconds above 0 and at most 3600"},
+      {"wait-file with over an hour", "wait-file go.flag 3601\n",
+       "t.pkscript:1: wait-file: \"3601\" is not a number of seconds above 0 and at most 3600"},
+      {"probe with none", "probe\n", "t.pkscript:1: probe takes 1 argument, found 0"},
+      {"probe with two", "probe a.json b.json\n", "t.pkscript:1: probe takes 1 argument, found 2"},
       {"a bad line after good ones", "open r.json\nset hips.tx 1\nundo\nset hips.tx\n",
        "t.pkscript:4: set takes 2 arguments, found 1"},
   };

@@ -1,0 +1,147 @@
+#include "probe.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include "editor/gizmo.hpp"
+#include "posekit/math/transform.hpp"
+
+namespace posekit::script {
+namespace {
+
+// Enough digits that a float read back is the float written.
+void number(std::ostream& out, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  out << text;
+}
+
+void vec(std::ostream& out, const float* v, int n) {
+  out << '[';
+  for (int i = 0; i < n; ++i) {
+    if (i) out << ',';
+    number(out, v[i]);
+  }
+  out << ']';
+}
+
+void matrix(std::ostream& out, const glm::mat4& m) {
+  out << '[';
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (c || r) out << ',';
+      number(out, m[c][r]);
+    }
+  }
+  out << ']';
+}
+
+// Joint names come from rig files; quotes and backslashes are escaped, control characters dropped.
+void string(std::ostream& out, const std::string& text) {
+  out << '"';
+  for (char c : text) {
+    if (c == '"' || c == '\\') out << '\\' << c;
+    else if (static_cast<unsigned char>(c) >= 0x20) out << c;
+  }
+  out << '"';
+}
+
+}  // namespace
+
+std::optional<std::string> writeProbe(const std::string& path, const editor::Session& session,
+                                      const editor::View& view, const WindowSize& window) {
+  const Skeleton& skeleton = session.skeleton();
+  const auto& world = session.fk().world;
+  const editor::ViewportRect& vp = view.viewport;
+  const float ratio = window.pixelRatio > 0.0f ? window.pixelRatio : 1.0f;
+  // Viewport pixels (framebuffer, from the viewport's corner) to window pixels.
+  const auto toWindow = [&](glm::vec2 p) {
+    const glm::vec2 w((p.x + static_cast<float>(vp.x)) / ratio, (p.y + static_cast<float>(vp.y)) / ratio);
+    return w;
+  };
+
+  std::ostringstream out;
+  out << "{\n\"window\": {\"width\": " << window.width << ", \"height\": " << window.height << ", \"pixelRatio\": ";
+  number(out, ratio);
+  out << "},\n\"viewport\": {\"x\": ";
+  number(out, vp.x / ratio);
+  out << ", \"y\": ";
+  number(out, vp.y / ratio);
+  out << ", \"width\": ";
+  number(out, vp.width / ratio);
+  out << ", \"height\": ";
+  number(out, vp.height / ratio);
+  const glm::vec3 eye = view.camera.eye();
+  out << "},\n\"camera\": {\"eye\": ";
+  vec(out, &eye.x, 3);
+  out << ", \"worldFromClip\": ";
+  matrix(out, glm::inverse(view.camera.clipFromWorld(vp.aspect())));
+  out << "},\n\"selected\": ";
+  const auto selected = session.editor().selected();
+  if (selected) string(out, skeleton.joint(*selected).name);
+  else out << "null";
+
+  out << ",\n\"joints\": [";
+  for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
+    const JointDesc& joint = skeleton.joint(i);
+    const glm::vec3 origin(world[i][3]);
+    const glm::vec2 onWindow = toWindow(editor::projectToViewport(view.camera, vp, origin));
+    out << (i ? ",\n " : "\n ") << "{\"name\": ";
+    string(out, joint.name);
+    out << ", \"world\": ";
+    vec(out, &origin.x, 3);
+    out << ", \"window\": ";
+    vec(out, &onWindow.x, 2);
+    out << ", \"metresPerPixel\": ";
+    number(out, ratio / editor::pixelsPerUnit(view.camera, vp, origin));
+    out << ", \"box\": ";
+    const ProxyBox& box = joint.proxy;
+    if (box.size.x > 0.0f && box.size.y > 0.0f && box.size.z > 0.0f) {
+      out << "{\"worldFromBox\": ";
+      matrix(out, world[i] * toMat4(box.jointFromBox()));
+      out << ", \"size\": ";
+      vec(out, &box.size.x, 3);
+      out << '}';
+    } else {
+      out << "null";
+    }
+    out << '}';
+  }
+  out << "],\n\"rings\": [";
+  if (selected) {
+    const auto rings = editor::gizmoRings(session.editor(), world, *selected, view.camera, vp,
+                                          editor::kGizmoRadiusPixels * ratio);  // as the viewport draws them
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      out << (r ? ",\n " : "\n ") << "{\"dof\": ";
+      string(out, editor::paramLabel(skeleton, rings[r].param));
+      out << ", \"param\": " << rings[r].param << ", \"axis\": " << rings[r].axis
+          << ", \"enabled\": " << (rings[r].enabled ? "true" : "false") << ", \"points\": [";
+      const auto points = editor::ringOnScreen(rings[r], view.camera, vp);
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        if (p) out << ',';
+        const glm::vec2 w = toWindow(points[p]);
+        vec(out, &w.x, 2);
+      }
+      out << "]}";
+    }
+  }
+  out << "]\n}\n";
+
+  // Whole or not at all: a test polls for the file and must never read half of it.
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream file(temporary, std::ios::binary);
+    if (!(file << out.str()) || !file.flush()) return "probe: cannot write " + temporary;
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) return "probe: cannot rename " + temporary + " to " + path + ": " + ec.message();
+  return std::nullopt;
+}
+
+}  // namespace posekit::script

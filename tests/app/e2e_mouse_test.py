@@ -1,0 +1,578 @@
+#!/usr/bin/env python3
+"""End-to-end with real mouse and keyboard input: the posekit window under its own Xvfb, driven
+by xdotool as a user would drive it, checked through the files the window saves.
+
+Each case runs `posekit --script` with a script that opens the bundled human rig, looks from a
+fixed camera, saves the start pose and writes a probe (where joints and gizmo rings are on the
+screen, scripts/README: `probe`), then waits for this test's signal files (`wait-file`) while the
+window keeps taking input. Meanwhile the test presses, drags and types with xdotool at the
+probed places, signals, and the script saves what the window holds and quits.
+
+Cases:
+  ring-rz, ring-ry  drag one of upper_arm_l's rings: that DOF alone changes, by a plausible
+                    amount and sign (the elbow goes where that turn sends it)
+  undo              drag a ring, ctrl+z: the pose is the start pose exactly
+  escape            Esc in the middle of a drag: the values go back, nothing changed is saved
+  ik                ctrl-drag wrist_l's box: the wrist follows the cursor on the camera-facing
+                    plane through the grabbed point, within a pixel's worth of distance
+  pin               pin ankle_l, ctrl-drag the hips: the foot stays within 1e-4 m
+The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
+`pin` line is their sign.
+
+usage: e2e_mouse_test.py POSEKIT RIG CASE
+Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool is missing or the
+case's feature is not built yet. POSEKIT_E2E_SCREENSHOTS=DIR saves the screen just before each
+release into DIR (needs ImageMagick's `import`; for looking at what the test does, not checked).
+"""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+# A fixed view, three-quarter from the figure's front left, a little from above.
+CAMERA = "35,15,4.5"
+SCREEN = "1600x900x24"
+STEPS, STEP_SECONDS = 20, 0.03    # ImGui 1.86 reads the mouse once a frame: move in visible steps
+KEY_HOLD_SECONDS = 0.15            # an instant tap can fall between two frames and be missed
+PROBE_TIMEOUT_SECONDS = 120        # the first frame under ASan and llvmpipe is slow
+SKIP = 77
+
+
+class Fail(Exception):
+    pass
+
+
+class Skip(Exception):
+    pass
+
+
+def log(message):
+    print(f"e2e-mouse: {message}", flush=True)
+
+
+def wait_for(path, process, what, timeout=PROBE_TIMEOUT_SECONDS):
+    """Polls for `path`, failing early when posekit has exited."""
+    deadline = time.monotonic() + timeout
+    while not os.path.exists(path):
+        if process.poll() is not None:
+            out, err = process.communicate()
+            raise Fail(f"posekit exited {process.returncode} before {what}\n{out}\n{err}")
+        if time.monotonic() > deadline:
+            raise Fail(f"no {what} ({path}) after {timeout} s")
+        time.sleep(0.02)
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def touch(path):
+    with open(path, "w") as f:
+        f.write("go\n")
+
+
+class Display:
+    """An Xvfb of our own on a free display number (Xvfb picks it: -displayfd)."""
+
+    def __init__(self):
+        read_end, write_end = os.pipe()
+        self.process = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", SCREEN, "-nolisten", "tcp"],
+                                        pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        os.close(write_end)
+        number = b""
+        with os.fdopen(read_end, "rb") as f:
+            while not number.endswith(b"\n"):
+                chunk = f.read(1)
+                if not chunk:
+                    break
+                number += chunk
+        if not number.strip():
+            err = self.process.communicate(timeout=10)[1].decode(errors="replace")
+            raise Skip(f"Xvfb cannot run here:\n{err}")
+        self.name = ":" + number.decode().strip()
+
+    def close(self):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+
+
+class Window:
+    """posekit running a script, and xdotool pointed at its window."""
+
+    def __init__(self, posekit, display, work, script_text):
+        self.display, self.work = display, work
+        self.env = dict(os.environ, DISPLAY=display.name, POSEKIT_CONFIG_DIR=os.path.join(work, "config"))
+        # As in e2e_test.py: Mesa's GLX driver leaks a few bytes LeakSanitizer cannot attribute.
+        self.env["ASAN_OPTIONS"] = (self.env.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+        script = os.path.join(work, "script.txt")
+        with open(script, "w") as f:
+            f.write(script_text)
+        self.process = subprocess.Popen([posekit, "--script", script], env=self.env, stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, text=True)
+        self.window_id = None
+
+    def xdotool(self, *args):
+        run = subprocess.run(["xdotool", *map(str, args)], env=self.env, capture_output=True, text=True, timeout=30)
+        if run.returncode != 0:
+            raise Fail(f"xdotool {' '.join(map(str, args))} exited {run.returncode}: {run.stderr}")
+        return run.stdout
+
+    def find(self):
+        """The posekit window's id (its title ends in "- posekit"), focused for the keyboard."""
+        ids = self.xdotool("search", "--sync", "--onlyvisible", "--name", "posekit").split()
+        if not ids:
+            raise Fail("xdotool found no posekit window")
+        self.window_id = ids[0]
+        self.xdotool("windowfocus", "--sync", self.window_id)
+
+    def move(self, x, y):
+        # Window pixels, relative to the window's top-left corner, as the probe gives them.
+        self.xdotool("mousemove", "--window", self.window_id, round(x), round(y))
+
+    def drag(self, start, end, button=1, before_release=None, ctrl=False):
+        """Moves to `start`, presses, moves to `end` in STEPS steps, calls before_release, releases."""
+        self.move(*start)
+        time.sleep(0.1)  # a few frames: the hover is seen before the press
+        if ctrl:
+            self.xdotool("keydown", "ctrl")
+            time.sleep(0.05)
+        self.xdotool("mousedown", button)
+        time.sleep(STEP_SECONDS)
+        for i in range(1, STEPS + 1):
+            t = i / STEPS
+            self.move(start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1]))
+            time.sleep(STEP_SECONDS)
+        time.sleep(0.1)  # the last position seen before the release
+        if before_release:
+            before_release()
+        self.xdotool("mouseup", button)
+        time.sleep(0.1)
+        if ctrl:
+            self.xdotool("keyup", "ctrl")
+
+    def key(self, *keys):
+        """Holds `keys` down in order for KEY_HOLD_SECONDS, then lets go in reverse order."""
+        for k in keys:
+            self.xdotool("keydown", k)
+            time.sleep(0.03)
+        time.sleep(KEY_HOLD_SECONDS)
+        for k in reversed(keys):
+            self.xdotool("keyup", k)
+            time.sleep(0.03)
+
+    def screenshot(self, name):
+        folder = os.environ.get("POSEKIT_E2E_SCREENSHOTS")
+        if folder and shutil.which("import"):
+            os.makedirs(folder, exist_ok=True)
+            subprocess.run(["import", "-window", "root", os.path.join(folder, name + ".png")], env=self.env, timeout=30)
+
+    def finish(self):
+        try:
+            out, err = self.process.communicate(timeout=120)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            out, err = self.process.communicate()
+            raise Fail(f"posekit did not quit\n{out}\n{err}")
+        if self.process.returncode != 0:
+            raise Fail(f"posekit --script exited {self.process.returncode}\n{out}\n{err}")
+
+    def kill(self):
+        if self.process.poll() is None:
+            self.process.kill()
+            self.process.communicate()
+
+
+# ---- geometry on the probe ----
+
+def joint(probe, name):
+    for j in probe["joints"]:
+        if j["name"] == name:
+            return j
+    raise Fail(f"the probe has no joint {name}")
+
+
+def ring(probe, dof):
+    for r in probe["rings"]:
+        if r["dof"] == dof:
+            return r
+    raise Fail(f"the probe has no ring {dof}; rings: {[r['dof'] for r in probe['rings']]}")
+
+
+def distance_to_polyline(p, points):
+    best = math.inf
+    for a, b in zip(points, points[1:]):
+        ax, ay, bx, by = a[0], a[1], b[0], b[1]
+        dx, dy = bx - ax, by - ay
+        length2 = dx * dx + dy * dy
+        t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((p[0] - ax) * dx + (p[1] - ay) * dy) / length2))
+        best = min(best, math.hypot(p[0] - ax - t * dx, p[1] - ay - t * dy))
+    return best
+
+
+def grab_point(probe, dof, prefer):
+    """A point on ring `dof`, at least 12 window pixels from every other ring (so the press can
+    only pick this one), the best by `prefer(point)`."""
+    others = [r["points"] for r in probe["rings"] if r["dof"] != dof]
+    candidates = [p for p in ring(probe, dof)["points"] if all(distance_to_polyline(p, o) > 12 for o in others)]
+    if not candidates:
+        raise Fail(f"every point of ring {dof} is within 12 px of another ring")
+    return max(candidates, key=prefer)
+
+
+def mat_vec(m, v):
+    """Column-major 4x4 times a 4-vector."""
+    return [sum(m[4 * c + r] * v[c] for c in range(4)) for r in range(4)]
+
+
+def ray(probe, x, y):
+    """The camera's ray through window pixel (x, y): origin and unit direction, world space."""
+    vp = probe["viewport"]
+    ndc = [(x - vp["x"]) / vp["width"] * 2 - 1, 1 - (y - vp["y"]) / vp["height"] * 2]
+    far = mat_vec(probe["camera"]["worldFromClip"], [ndc[0], ndc[1], 1.0, 1.0])
+    far = [c / far[3] for c in far[:3]]
+    eye = probe["camera"]["eye"]
+    d = [f - e for f, e in zip(far, eye)]
+    n = math.sqrt(sum(c * c for c in d))
+    return eye, [c / n for c in d]
+
+
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def scale(a, s):
+    return [x * s for x in a]
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def norm(a):
+    return math.sqrt(dot(a, a))
+
+
+def ray_box(origin, direction, box):
+    """Distance along the ray to where it enters `box` (worldFromBox, rigid; size), or None."""
+    m, size = box["worldFromBox"], box["size"]
+    axes = [m[0:3], m[4:7], m[8:11]]  # columns: the box's axes in world space, unit length
+    local_origin = [dot(sub(origin, m[12:15]), a) for a in axes]
+    local_dir = [dot(direction, a) for a in axes]
+    near, far = -math.inf, math.inf
+    for o, d, half in zip(local_origin, local_dir, [s / 2 for s in size]):
+        if abs(d) < 1e-12:
+            if abs(o) > half:
+                return None
+            continue
+        t1, t2 = (-half - o) / d, (half - o) / d
+        near, far = max(near, min(t1, t2)), min(far, max(t1, t2))
+    return near if near <= far and far > 0 else None
+
+
+def pick(probe, x, y):
+    """The joint whose box the ray through (x, y) enters first, and the world point it enters at."""
+    origin, direction = ray(probe, x, y)
+    hits = [(t, j["name"]) for j in probe["joints"] if j["box"] for t in [ray_box(origin, direction, j["box"])] if t]
+    if not hits:
+        return None, None
+    t, name = min(hits)
+    return name, add(origin, scale(direction, t))
+
+
+def camera_forward(probe):
+    vp = probe["viewport"]
+    return ray(probe, vp["x"] + vp["width"] / 2, vp["y"] + vp["height"] / 2)[1]
+
+
+def on_plane(probe, x, y, point, normal):
+    """Where the ray through (x, y) meets the plane through `point` facing `normal`."""
+    origin, direction = ray(probe, x, y)
+    t = dot(sub(point, origin), normal) / dot(direction, normal)
+    return add(origin, scale(direction, t))
+
+
+# ---- pose files ----
+
+def pose_values(path):
+    return read_json(path)["values"]
+
+
+def changed(start, end):
+    """Every (joint, dof, before, after) that differs between two saved poses."""
+    out = []
+    for j in sorted(set(start) | set(end)):
+        a, b = start.get(j, {}), end.get(j, {})
+        for d in sorted(set(a) | set(b)):
+            if a.get(d) != b.get(d):
+                out.append((j, d, a.get(d), b.get(d)))
+    return out
+
+
+# ---- the cases ----
+
+def script(rig, work, body, setup=""):
+    return f"""wait 2
+open {rig}
+camera {CAMERA}
+{setup}
+wait 3
+save-pose {work}/start.json
+probe {work}/probe.json
+{body}
+quit
+"""
+
+
+def ring_case(posekit, rig, display, work, dof_name):
+    dof = f"upper_arm_l.{dof_name}"
+    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
+wait 2
+save-pose {work}/end.json
+probe {work}/end-probe.json""", setup="select upper_arm_l"))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        if probe["window"]["pixelRatio"] != 1:
+            log(f"note: pixel ratio {probe['window']['pixelRatio']}")
+        centre = joint(probe, "upper_arm_l")["window"]
+        if dof_name == "rz":
+            # rz turns the arm (along +x) up towards +y. The ring faces the camera: grab it on
+            # the arm's side (rightmost on screen) and drag it 40 px up.
+            start = grab_point(probe, dof, lambda p: p[0])
+            end = (start[0], start[1] - 40)
+        else:
+            # ry turns about +y, taking +z (the near side, lowest on screen from above) towards
+            # +x (screen right from this camera). Grab the near side and drag it 40 px right.
+            start = grab_point(probe, dof, lambda p: p[1])
+            end = (start[0] + 40, start[1])
+        log(f"{dof}: press at ({start[0]:.1f}, {start[1]:.1f}), ring centre ({centre[0]:.1f}, {centre[1]:.1f}), "
+            f"drag to ({end[0]:.1f}, {end[1]:.1f})")
+        win.drag(start, end, before_release=lambda: win.screenshot(f"ring-{dof_name}-before-release"))
+        touch(f"{work}/released.flag")
+        win.finish()
+    finally:
+        win.kill()
+
+    diffs = changed(pose_values(f"{work}/start.json"), pose_values(f"{work}/end.json"))
+    if [(j, d) for j, d, _, _ in diffs] != [("upper_arm_l", dof_name)]:
+        raise Fail(f"dragging ring {dof} should change exactly {dof}; changed: {diffs}")
+    _, _, before, after = diffs[0]
+    turn = after - before
+    # 40 px at the grab point of an 80 px ring: about atan(40 / 80) = 27 degrees on a ring that
+    # faces the camera, 40 / 80 rad = 29 degrees along the tangent of one seen edge-on; either way,
+    # perspective and the grab point's place on the ring keep it well within 8..50.
+    if not 8 <= turn <= 50:
+        raise Fail(f"{dof} turned by {turn:.2f} degrees for a 40 px drag; expected a positive 8..50")
+    # The sign, from where the elbow went (FK of the saved pose, not the gizmo's maths).
+    elbow0 = joint(probe, "elbow_l")["world"]
+    elbow1 = joint(read_json(f"{work}/end-probe.json"), "elbow_l")["world"]
+    if dof_name == "rz" and not elbow1[1] > elbow0[1] + 0.02:
+        raise Fail(f"raising rz should lift the elbow: y {elbow0[1]:.4f} -> {elbow1[1]:.4f}")
+    if dof_name == "ry" and not elbow1[2] < elbow0[2] - 0.02:
+        raise Fail(f"raising ry should swing the elbow back (-z): z {elbow0[2]:.4f} -> {elbow1[2]:.4f}")
+    log(f"ok: only {dof} changed, {before} -> {after} degrees; elbow {elbow0} -> {elbow1}")
+
+
+def undo_case(posekit, rig, display, work):
+    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
+wait 2
+save-pose {work}/dragged.json
+wait-file {work}/undone.flag
+wait 2
+save-pose {work}/end.json""", setup="select upper_arm_l"))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        start = grab_point(probe, "upper_arm_l.rz", lambda p: p[0])
+        win.drag(start, (start[0], start[1] - 40))
+        touch(f"{work}/released.flag")
+        wait_for(f"{work}/dragged.json", win.process, "the dragged pose")
+        win.key("ctrl", "z")
+        touch(f"{work}/undone.flag")
+        win.finish()
+    finally:
+        win.kill()
+    start_values = pose_values(f"{work}/start.json")
+    dragged = changed(start_values, pose_values(f"{work}/dragged.json"))
+    if not dragged:
+        raise Fail("the drag changed nothing, so undo has nothing to show")
+    back = changed(start_values, pose_values(f"{work}/end.json"))
+    if back:
+        raise Fail(f"after ctrl+z the pose should be the start pose exactly; differs in {back}")
+    log(f"ok: the drag changed {dragged}; ctrl+z restored every value exactly")
+
+
+def escape_case(posekit, rig, display, work):
+    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/held.flag
+save-pose {work}/held.json
+wait-file {work}/released.flag
+wait 2
+save-pose {work}/end.json""", setup="select upper_arm_l"))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        start = grab_point(probe, "upper_arm_l.rz", lambda p: p[0])
+
+        def escape_while_held():
+            touch(f"{work}/held.flag")  # the pose as it is mid-drag, button still down
+            wait_for(f"{work}/held.json", win.process, "the mid-drag pose")
+            win.screenshot("escape-before-esc")
+            win.key("Escape")
+
+        win.drag(start, (start[0], start[1] - 40), before_release=escape_while_held)
+        touch(f"{work}/released.flag")
+        win.finish()
+    finally:
+        win.kill()
+    start_values = pose_values(f"{work}/start.json")
+    held = changed(start_values, pose_values(f"{work}/held.json"))
+    if [(j, d) for j, d, _, _ in held] != [("upper_arm_l", "rz")]:
+        raise Fail(f"mid-drag, exactly upper_arm_l.rz should have changed; changed: {held}")
+    after = changed(start_values, pose_values(f"{work}/end.json"))
+    if after:
+        raise Fail(f"Esc during the drag should restore the values; the saved pose differs in {after}")
+    log(f"ok: mid-drag {held}; after Esc and the release, every value is the start's")
+
+
+def require_feature(posekit, work):
+    """Skips unless the script language knows `pin` (the IK drag and pins land together)."""
+    probe_script = os.path.join(work, "feature.txt")
+    with open(probe_script, "w") as f:
+        f.write("pin ankle_l\nquit\n")
+    # Without a display the window cannot open, but the script is parsed before it would.
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    env["POSEKIT_CONFIG_DIR"] = os.path.join(work, "feature-config")
+    env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+    run = subprocess.run([posekit, "--script", probe_script], env=env, capture_output=True, text=True, timeout=120)
+    if 'unknown command "pin"' in run.stderr:
+        raise Skip("the window has no IK drag or pins yet (`pin` is not a script command); "
+                   "this case switches on when they land")
+
+
+def ik_case(posekit, rig, display, work):
+    require_feature(posekit, work)
+    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
+wait 2
+save-pose {work}/end.json
+probe {work}/end-probe.json"""))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        wrist = joint(probe, "wrist_l")
+        # Press on the hand's box near the wrist: a third of the way from the wrist's pixel to the
+        # hand tip's, and check (by a ray-box test here) that it is the hand's box we press.
+        tip = joint(probe, "hand_tip_l")["window"]
+        press = (wrist["window"][0] + (tip[0] - wrist["window"][0]) / 3, wrist["window"][1] + (tip[1] - wrist["window"][1]) / 3)
+        grabbed_joint, grabbed = pick(probe, round(press[0]), round(press[1]))
+        if grabbed_joint != "wrist_l":
+            raise Fail(f"the press at {press} would grab {grabbed_joint}'s box, not wrist_l's")
+        release = (round(press[0]) + 60, round(press[1]) - 50)
+        win.drag((round(press[0]), round(press[1])), release, ctrl=True,
+                 before_release=lambda: win.screenshot("ik-before-release"))
+        touch(f"{work}/released.flag")
+        win.finish()
+    finally:
+        win.kill()
+    # The grabbed point follows the cursor on the camera-facing plane through it, the wrist
+    # keeping its offset from that point: the wrist's origin ends at its start plus how far the
+    # plane point under the cursor moved from the grabbed point.
+    forward = camera_forward(probe)
+    target = on_plane(probe, release[0], release[1], grabbed, forward)
+    expected = add(wrist["world"], sub(target, grabbed))
+    end_wrist = joint(read_json(f"{work}/end-probe.json"), "wrist_l")["world"]
+    miss = norm(sub(end_wrist, expected))
+    pixel = wrist["metresPerPixel"]  # one window pixel at the wrist's depth
+    if miss > pixel:
+        raise Fail(f"the wrist ended {miss * 1000:.2f} mm from the dragged point, more than a pixel's worth "
+                   f"({pixel * 1000:.2f} mm): at {end_wrist}, expected {expected}")
+    log(f"ok: the wrist ended {miss * 1000:.2f} mm from the dragged point (a pixel is {pixel * 1000:.2f} mm there)")
+
+
+def pin_case(posekit, rig, display, work):
+    require_feature(posekit, work)
+    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
+wait 2
+save-pose {work}/end.json
+probe {work}/end-probe.json""", setup="pin ankle_l"))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        hips = joint(probe, "hips")
+        press = (round(hips["window"][0]), round(hips["window"][1]))
+        grabbed_joint, _ = pick(probe, *press)
+        if grabbed_joint != "hips":
+            raise Fail(f"the press at {press} would grab {grabbed_joint}'s box, not the hips'")
+        win.drag(press, (press[0] + 25, press[1] + 30), ctrl=True,
+                 before_release=lambda: win.screenshot("pin-before-release"))
+        touch(f"{work}/released.flag")
+        win.finish()
+    finally:
+        win.kill()
+    end = read_json(f"{work}/end-probe.json")
+    hips_moved = norm(sub(joint(end, "hips")["world"], hips["world"]))
+    if hips_moved < 10 * hips["metresPerPixel"]:
+        raise Fail(f"the hips moved only {hips_moved * 1000:.2f} mm for a 39 px drag")
+    foot0, foot1 = joint(probe, "ankle_l")["world"], joint(end, "ankle_l")["world"]
+    slip = norm(sub(foot1, foot0))
+    if slip > 1e-4:
+        raise Fail(f"the pinned foot moved {slip * 1000:.3f} mm (allowed 0.1 mm): {foot0} -> {foot1}")
+    log(f"ok: the hips moved {hips_moved * 1000:.1f} mm, the pinned foot {slip * 1000:.4f} mm")
+
+
+CASES = {
+    "ring-rz": lambda p, r, d, w: ring_case(p, r, d, w, "rz"),
+    "ring-ry": lambda p, r, d, w: ring_case(p, r, d, w, "ry"),
+    "undo": undo_case,
+    "escape": escape_case,
+    "ik": ik_case,
+    "pin": pin_case,
+}
+
+
+def main():
+    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
+        print(f"usage: e2e_mouse_test.py POSEKIT RIG CASE   (CASE: {', '.join(CASES)})")
+        return 2
+    posekit, rig, case = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+    for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
+        if shutil.which(tool) is None:
+            print(f"e2e-mouse: SKIP: {tool} is not installed (scripts/setup installs {package})")
+            return SKIP
+    work = tempfile.mkdtemp(prefix=f"posekit_e2e_mouse_{case}_")
+    display = None
+    try:
+        display = Display()
+        CASES[case](posekit, rig, display, work)
+    except Skip as skip:
+        print(f"e2e-mouse: SKIP: {skip}")
+        return SKIP
+    except Fail as failure:
+        print(f"e2e-mouse: FAIL: {failure}\n(files kept in {work})")
+        return 1
+    finally:
+        if display:
+            display.close()
+    shutil.rmtree(work)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
