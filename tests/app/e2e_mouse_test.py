@@ -37,8 +37,7 @@ import time
 # A fixed view, three-quarter from the figure's front left, a little from above.
 CAMERA = "35,15,4.5"
 SCREEN = "1600x900x24"
-STEPS, STEP_SECONDS = 20, 0.03    # ImGui 1.86 reads the mouse once a frame: move in visible steps
-KEY_HOLD_SECONDS = 0.15            # an instant tap can fall between two frames and be missed
+STEPS, STEP_SECONDS = 20, 0.03    # a drag in small steps over several frames, as a hand moves
 PROBE_TIMEOUT_SECONDS = 120        # the first frame under ASan and llvmpipe is slow
 SKIP = 77
 
@@ -138,36 +137,41 @@ class Window:
         # Window pixels, relative to the window's top-left corner, as the probe gives them.
         self.xdotool("mousemove", "--window", self.window_id, round(x), round(y))
 
+    def sync(self, name):
+        """Signals `name` and waits for the script's answer (sync_lines): the window has run two
+        frames, taking every input sent before the signal, and saved the pose as NAME.json."""
+        touch(os.path.join(self.work, name + ".flag"))
+        wait_for(os.path.join(self.work, name + ".json"), self.process, f"the pose at {name}")
+
     def drag(self, start, end, button=1, before_release=None, ctrl=False):
-        """Moves to `start`, presses, moves to `end` in STEPS steps, calls before_release, releases."""
+        """Moves to `start`, presses (sync "pressed"), moves to `end` in STEPS steps as a hand
+        would (sync "held"), calls before_release, releases (sync "released"). The script runs
+        drag_lines()."""
         self.move(*start)
-        time.sleep(0.1)  # a few frames: the hover is seen before the press
         if ctrl:
             self.xdotool("keydown", "ctrl")
-            time.sleep(0.05)
         self.xdotool("mousedown", button)
-        time.sleep(STEP_SECONDS)
+        self.sync("pressed")
         for i in range(1, STEPS + 1):
             t = i / STEPS
             self.move(start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1]))
             time.sleep(STEP_SECONDS)
-        time.sleep(0.1)  # the last position seen before the release
+        self.sync("held")
         if before_release:
             before_release()
         self.xdotool("mouseup", button)
-        time.sleep(0.1)
         if ctrl:
             self.xdotool("keyup", "ctrl")
+        self.sync("released")
 
-    def key(self, *keys):
-        """Holds `keys` down in order for KEY_HOLD_SECONDS, then lets go in reverse order."""
+    def key(self, name, *keys):
+        """Holds `keys` down in order, syncs `name` while they are down (an instant tap can fall
+        between two frames and be missed), then lets go in reverse order."""
         for k in keys:
             self.xdotool("keydown", k)
-            time.sleep(0.03)
-        time.sleep(KEY_HOLD_SECONDS)
+        self.sync(name)
         for k in reversed(keys):
             self.xdotool("keyup", k)
-            time.sleep(0.03)
 
     def screenshot(self, name):
         folder = os.environ.get("POSEKIT_E2E_SCREENSHOTS")
@@ -323,6 +327,16 @@ def changed(start, end):
 
 # ---- the cases ----
 
+def sync_lines(work, *names):
+    """The script's side of Window.sync: for each name, wait for its flag, let two frames take
+    the input sent before it, and save the pose as NAME.json."""
+    return "".join(f"wait-file {work}/{n}.flag\nwait 2\nsave-pose {work}/{n}.json\n" for n in names)
+
+
+def drag_lines(work):
+    return sync_lines(work, "pressed", "held", "released")
+
+
 def script(rig, work, body, setup=""):
     return f"""wait 2
 open {rig}
@@ -338,10 +352,8 @@ quit
 
 def ring_case(posekit, rig, display, work, dof_name):
     dof = f"upper_arm_l.{dof_name}"
-    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
-wait 2
-save-pose {work}/end.json
-probe {work}/end-probe.json""", setup="select upper_arm_l"))
+    win = Window(posekit, display, work, script(rig, work, drag_lines(work) + f"probe {work}/end-probe.json",
+                                                setup="select upper_arm_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
@@ -362,14 +374,19 @@ probe {work}/end-probe.json""", setup="select upper_arm_l"))
         log(f"{dof}: press at ({start[0]:.1f}, {start[1]:.1f}), ring centre ({centre[0]:.1f}, {centre[1]:.1f}), "
             f"drag to ({end[0]:.1f}, {end[1]:.1f})")
         win.drag(start, end, before_release=lambda: win.screenshot(f"ring-{dof_name}-before-release"))
-        touch(f"{work}/released.flag")
         win.finish()
     finally:
         win.kill()
 
-    diffs = changed(pose_values(f"{work}/start.json"), pose_values(f"{work}/end.json"))
+    start_values = pose_values(f"{work}/start.json")
+    if changed(start_values, pose_values(f"{work}/pressed.json")):
+        raise Fail(f"pressing on the ring alone changed {changed(start_values, pose_values(f'{work}/pressed.json'))}")
+    diffs = changed(start_values, pose_values(f"{work}/released.json"))
     if [(j, d) for j, d, _, _ in diffs] != [("upper_arm_l", dof_name)]:
         raise Fail(f"dragging ring {dof} should change exactly {dof}; changed: {diffs}")
+    held = changed(start_values, pose_values(f"{work}/held.json"))
+    if held != diffs:
+        raise Fail(f"the release should keep the value shown before it: held {held}, released {diffs}")
     _, _, before, after = diffs[0]
     turn = after - before
     # 40 px at the grab point of an 80 px ring: about atan(40 / 80) = 27 degrees on a ring that
@@ -388,41 +405,32 @@ probe {work}/end-probe.json""", setup="select upper_arm_l"))
 
 
 def undo_case(posekit, rig, display, work):
-    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
-wait 2
-save-pose {work}/dragged.json
-wait-file {work}/undone.flag
-wait 2
-save-pose {work}/end.json""", setup="select upper_arm_l"))
+    win = Window(posekit, display, work, script(rig, work, drag_lines(work) + sync_lines(work, "ctrl-z", "undone"),
+                                                setup="select upper_arm_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
         probe = read_json(f"{work}/probe.json")
         start = grab_point(probe, "upper_arm_l.rz", lambda p: p[0])
         win.drag(start, (start[0], start[1] - 40))
-        touch(f"{work}/released.flag")
-        wait_for(f"{work}/dragged.json", win.process, "the dragged pose")
-        win.key("ctrl", "z")
-        touch(f"{work}/undone.flag")
+        win.key("ctrl-z", "ctrl", "z")
+        win.sync("undone")
         win.finish()
     finally:
         win.kill()
     start_values = pose_values(f"{work}/start.json")
-    dragged = changed(start_values, pose_values(f"{work}/dragged.json"))
+    dragged = changed(start_values, pose_values(f"{work}/released.json"))
     if not dragged:
         raise Fail("the drag changed nothing, so undo has nothing to show")
-    back = changed(start_values, pose_values(f"{work}/end.json"))
+    back = changed(start_values, pose_values(f"{work}/undone.json"))
     if back:
         raise Fail(f"after ctrl+z the pose should be the start pose exactly; differs in {back}")
     log(f"ok: the drag changed {dragged}; ctrl+z restored every value exactly")
 
 
 def escape_case(posekit, rig, display, work):
-    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/held.flag
-save-pose {work}/held.json
-wait-file {work}/released.flag
-wait 2
-save-pose {work}/end.json""", setup="select upper_arm_l"))
+    win = Window(posekit, display, work, script(rig, work, sync_lines(work, "pressed", "held", "escape", "released"),
+                                                setup="select upper_arm_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
@@ -430,13 +438,10 @@ save-pose {work}/end.json""", setup="select upper_arm_l"))
         start = grab_point(probe, "upper_arm_l.rz", lambda p: p[0])
 
         def escape_while_held():
-            touch(f"{work}/held.flag")  # the pose as it is mid-drag, button still down
-            wait_for(f"{work}/held.json", win.process, "the mid-drag pose")
             win.screenshot("escape-before-esc")
-            win.key("Escape")
+            win.key("escape", "Escape")
 
         win.drag(start, (start[0], start[1] - 40), before_release=escape_while_held)
-        touch(f"{work}/released.flag")
         win.finish()
     finally:
         win.kill()
@@ -444,10 +449,11 @@ save-pose {work}/end.json""", setup="select upper_arm_l"))
     held = changed(start_values, pose_values(f"{work}/held.json"))
     if [(j, d) for j, d, _, _ in held] != [("upper_arm_l", "rz")]:
         raise Fail(f"mid-drag, exactly upper_arm_l.rz should have changed; changed: {held}")
-    after = changed(start_values, pose_values(f"{work}/end.json"))
-    if after:
-        raise Fail(f"Esc during the drag should restore the values; the saved pose differs in {after}")
-    log(f"ok: mid-drag {held}; after Esc and the release, every value is the start's")
+    for name in ("escape", "released"):
+        after = changed(start_values, pose_values(f"{work}/{name}.json"))
+        if after:
+            raise Fail(f"Esc during the drag should restore the values; at {name} the pose differs in {after}")
+    log(f"ok: mid-drag {held}; with Esc down and after the release, every value is the start's")
 
 
 def require_feature(posekit, work):
@@ -467,10 +473,7 @@ def require_feature(posekit, work):
 
 def ik_case(posekit, rig, display, work):
     require_feature(posekit, work)
-    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
-wait 2
-save-pose {work}/end.json
-probe {work}/end-probe.json"""))
+    win = Window(posekit, display, work, script(rig, work, drag_lines(work) + f"probe {work}/end-probe.json"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
@@ -486,7 +489,6 @@ probe {work}/end-probe.json"""))
         release = (round(press[0]) + 60, round(press[1]) - 50)
         win.drag((round(press[0]), round(press[1])), release, ctrl=True,
                  before_release=lambda: win.screenshot("ik-before-release"))
-        touch(f"{work}/released.flag")
         win.finish()
     finally:
         win.kill()
@@ -507,10 +509,8 @@ probe {work}/end-probe.json"""))
 
 def pin_case(posekit, rig, display, work):
     require_feature(posekit, work)
-    win = Window(posekit, display, work, script(rig, work, f"""wait-file {work}/released.flag
-wait 2
-save-pose {work}/end.json
-probe {work}/end-probe.json""", setup="pin ankle_l"))
+    win = Window(posekit, display, work, script(rig, work, drag_lines(work) + f"probe {work}/end-probe.json",
+                                                setup="pin ankle_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
@@ -522,7 +522,6 @@ probe {work}/end-probe.json""", setup="pin ankle_l"))
             raise Fail(f"the press at {press} would grab {grabbed_joint}'s box, not the hips'")
         win.drag(press, (press[0] + 25, press[1] + 30), ctrl=True,
                  before_release=lambda: win.screenshot("pin-before-release"))
-        touch(f"{work}/released.flag")
         win.finish()
     finally:
         win.kill()
