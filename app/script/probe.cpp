@@ -61,8 +61,7 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
   const float ratio = window.pixelRatio > 0.0f ? window.pixelRatio : 1.0f;
   // Viewport pixels (framebuffer, from the viewport's corner) to window pixels.
   const auto toWindow = [&](glm::vec2 p) {
-    const glm::vec2 w((p.x + static_cast<float>(vp.x)) / ratio, (p.y + static_cast<float>(vp.y)) / ratio);
-    return w;
+    return glm::vec2((p.x + static_cast<float>(vp.x)) / ratio, (p.y + static_cast<float>(vp.y)) / ratio);
   };
 
   std::ostringstream out;

@@ -15,7 +15,7 @@ Cases:
   escape            Esc in the middle of a drag: the values go back, nothing changed is saved
   ik                ctrl-drag wrist_l's box: the wrist follows the cursor on the camera-facing
                     plane through the grabbed point, within a pixel's worth of distance
-  pin               pin ankle_l, ctrl-drag the hips: the foot stays within 1e-4 m
+  pin               select ankle_l, P to pin it, ctrl-drag the hips: the foot stays within 1e-4 m
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -492,9 +492,11 @@ def ik_case(posekit, rig, display, work):
         win.finish()
     finally:
         win.kill()
-    # The grabbed point follows the cursor on the camera-facing plane through it, the wrist
-    # keeping its offset from that point: the wrist's origin ends at its start plus how far the
-    # plane point under the cursor moved from the grabbed point.
+    # The contract this checks (it is the IK drag's to meet): the grabbed point G (where the
+    # press's ray enters the wrist's box) follows the cursor on the camera-facing plane through
+    # G, and the wrist's origin keeps its offset from it, so the origin ends at its start plus
+    # (the release point on that plane - G). Pressed a few centimetres from the origin, that
+    # differs from "the origin ends at the release point on the plane" by about that offset.
     forward = camera_forward(probe)
     target = on_plane(probe, release[0], release[1], grabbed, forward)
     expected = add(wrist["world"], sub(target, grabbed))
@@ -509,12 +511,14 @@ def ik_case(posekit, rig, display, work):
 
 def pin_case(posekit, rig, display, work):
     require_feature(posekit, work)
-    win = Window(posekit, display, work, script(rig, work, drag_lines(work) + f"probe {work}/end-probe.json",
-                                                setup="pin ankle_l"))
+    # The foot is pinned as a user pins it: selected, then P.
+    win = Window(posekit, display, work, script(rig, work, sync_lines(work, "pin") + drag_lines(work) +
+                                                f"probe {work}/end-probe.json", setup="select ankle_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
         probe = read_json(f"{work}/probe.json")
+        win.key("pin", "p")
         hips = joint(probe, "hips")
         press = (round(hips["window"][0]), round(hips["window"][1]))
         grabbed_joint, _ = pick(probe, *press)
