@@ -566,6 +566,7 @@ def main():
         CASES[case](posekit, rig, display, work)
     except Skip as skip:
         print(f"e2e-mouse: SKIP: {skip}")
+        shutil.rmtree(work)
         return SKIP
     except Fail as failure:
         print(f"e2e-mouse: FAIL: {failure}\n(files kept in {work})")
