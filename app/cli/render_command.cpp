@@ -17,6 +17,7 @@
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/math/conventions.hpp"
 #include "scene/camera.hpp"
+#include "scene/gizmo.hpp"
 #include "scene/image.hpp"
 
 namespace posekit::cli {
@@ -25,8 +26,8 @@ namespace {
 constexpr std::string_view kRenderUsage =
     "usage: posekit render RIG [--pose POSE | --anim ANIM (--frame N | --time S | --frames A:B)] [--set JOINT.DOF=VALUE ...]\n"
     "                      --out OUT.png [--size 1280x720]\n"
-    "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT] [--no-grid] [--ids]\n"
-    "                      [--verbose]\n";
+    "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT]\n"
+    "                      [--gizmo gimbal|local|none] [--no-grid] [--ids] [--verbose]\n";
 constexpr std::string_view kRenderHelp =
     "\n"
     "Draws the posed figure's proxy boxes headless (EGL, else OSMesa; no display or window system\n"
@@ -39,7 +40,11 @@ constexpr std::string_view kRenderHelp =
     "  --size WxH         image size in pixels (default 1280x720)\n"
     "  --camera VIEW      front, back, left, right (or side), top, three-quarter (default), or\n"
     "                     YAW,PITCH,DIST in degrees and metres; the view is framed on the figure\n"
-    "  --select JOINT     highlight a joint and show its local axes (x red, y green, z blue)\n"
+    "  --select JOINT     highlight a joint and show its local axes (x red, y green, z blue) and its\n"
+    "                     gizmo, as the window shows it (80 px across the rings at 720 px high, in\n"
+    "                     proportion at other sizes)\n"
+    "  --gizmo MODE       the selection's gizmo: gimbal (rings on its Euler axes, default), local\n"
+    "                     (rings on its frame's axes) or none\n"
     "  --bones            draw bone lines and joint dots\n"
     "  --no-grid          leave out the ground grid\n"
     "  --light            the light theme\n"
@@ -82,6 +87,7 @@ struct RenderArgs {
   std::pair<int, int> size{1280, 720};
   scene::CameraView camera{scene::CameraPreset::ThreeQuarter};
   std::optional<std::string> select;
+  std::optional<scene::GizmoMode> gizmo = scene::GizmoMode::Gimbal;  // nullopt: none
   scene::SceneOptions options;
   bool ids = false;
   bool verbose = false;
@@ -117,6 +123,14 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
       r.camera = *parsed;
     } else if (arg == "--select") {
       r.select = std::string(value());
+    } else if (arg == "--gizmo") {
+      const std::string_view text = value();
+      if (text == "none") {
+        r.gizmo.reset();
+      } else {
+        r.gizmo = scene::parseGizmoMode(text);
+        if (!r.gizmo) throw UsageError{"--gizmo " + std::string(text) + ": expected gimbal, local or none", kRenderUsage};
+      }
     } else if (arg == "--no-grid") {
       r.options.grid = false;
     } else if (arg == "--bones") {
@@ -156,6 +170,7 @@ class FrameWalk {
       : figure_(figure), animated_(frames.has_value()), first_(frames ? frames->first : 0),
         last_(frames ? frames->second : 0), fk_(figure.skeleton) {}
   int first() const { return first_; }
+  const Pose& pose() const { return figure_.pose; }
   int last() const { return last_; }
   std::span<const glm::mat4> at(int frame) {
     if (animated_) figure_.sampleAt(frame);
@@ -186,11 +201,20 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
     offscreen::OffscreenRenderer renderer(r.size.first, r.size.second);
     if (r.verbose) out << "GL " << renderer.description() << '\n';
     scene::Image image;
+    scene::Overlay gizmo;
+    const glm::vec2 size(static_cast<float>(r.size.first), static_cast<float>(r.size.second));
     std::vector<char> name(r.outPath.size() + 32);
     for (int frame = walk.first(); frame <= walk.last(); ++frame) {
       const auto world = walk.at(frame);
+      gizmo.clear();
+      if (r.options.selected && r.gizmo && !r.ids) {
+        // The window's size, in proportion to the image's height (the window's is about 720 px).
+        const float radius = scene::kGizmoRadiusPixels * size.y / 720.0f;
+        const scene::Gizmo g = scene::buildGizmo(skeleton, walk.pose(), world, *r.options.selected, *r.gizmo, camera, size, radius);
+        scene::drawGizmo(g, camera, size, std::nullopt, gizmo);
+      }
       if (r.ids) renderer.renderIds(skeleton, world, camera, image);
-      else renderer.render(skeleton, world, camera, r.options, image);
+      else renderer.render(skeleton, world, camera, r.options, image, gizmo.empty() ? nullptr : &gizmo);
       std::string path = r.outPath;
       if (r.frames) {
         std::snprintf(name.data(), name.size(), r.outPath.c_str(), frame);

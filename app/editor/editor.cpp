@@ -410,6 +410,20 @@ void Editor::dragParam(int param, float value) {
   }
 }
 
+void Editor::dragPose(const Pose& pose) {
+  if (pose.params.size() != static_cast<std::size_t>(skeleton().paramCount())) {
+    throw std::invalid_argument("Editor::dragPose: pose has " + std::to_string(pose.params.size()) +
+                                " parameters, skeleton has " + std::to_string(skeleton().paramCount()));
+  }
+  if (!dragBefore_) beginDrag("Drag pose");
+  Pose next = pose;
+  enforce(next);
+  if (next != document_.pose) {
+    document_.pose = std::move(next);
+    changed_ = true;
+  }
+}
+
 void Editor::endDrag() {
   if (!dragBefore_) return;
   Pose before = std::move(*dragBefore_);

@@ -17,9 +17,10 @@ std::string OffscreenRenderer::description() {
 
 void OffscreenRenderer::render(const Skeleton& skeleton, std::span<const glm::mat4> world,
                                const scene::OrbitCamera& camera, const scene::SceneOptions& options,
-                               scene::Image& out) {
+                               scene::Image& out, const scene::Overlay* screen) {
   list_.clear();
   scene::addFigureToDrawList(skeleton, world, options, list_);
+  if (screen) list_.screen = *screen;
   render(list_, camera, {width_, height_, 0, 0, options.grid, options.palette}, out);
 }
 

@@ -84,6 +84,7 @@ struct BoxRenderer::Gl {
   ShaderProgram idProgram{"box.vert", "box_id.frag"};
   ShaderProgram lineProgram{"line.vert", "line.frag"};
   ShaderProgram backgroundProgram{"background.vert", "background.frag"};
+  ShaderProgram overlayProgram{"overlay.vert", "overlay.frag"};
 
   GLuint cubeVertices = 0, cubeIndices = 0;
   GLsizei cubeIndexCount = 0;
@@ -97,6 +98,10 @@ struct BoxRenderer::Gl {
   GLsizei gridVertexCount = 0;
   scene::Palette gridPalette = scene::darkPalette();
   GLuint emptyVao = 0;
+  // The 2D overlay: its triangles, tessellated on the CPU into a vector that only grows.
+  GLuint overlayVao = 0, overlayBuffer = 0;
+  std::size_t overlayCapacity = 0;
+  std::vector<scene::OverlayVertex> overlayTriangles;
 
   Gl() {
     std::vector<CubeVertex> vertices;
@@ -151,6 +156,17 @@ struct BoxRenderer::Gl {
     setupLineAttributes();
     writeGrid(gridPalette);
 
+    glGenVertexArrays(1, &overlayVao);
+    glGenBuffers(1, &overlayBuffer);
+    glBindVertexArray(overlayVao);
+    glBindBuffer(GL_ARRAY_BUFFER, overlayBuffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(scene::OverlayVertex),
+                          reinterpret_cast<void*>(offsetof(scene::OverlayVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(scene::OverlayVertex),
+                          reinterpret_cast<void*>(offsetof(scene::OverlayVertex, color)));
+
     glGenVertexArrays(1, &emptyVao);
     glBindVertexArray(0);
   }
@@ -164,6 +180,8 @@ struct BoxRenderer::Gl {
     glDeleteBuffers(1, &lineBuffer);
     glDeleteVertexArrays(1, &gridVao);
     glDeleteBuffers(1, &gridBuffer);
+    glDeleteVertexArrays(1, &overlayVao);
+    glDeleteBuffers(1, &overlayBuffer);
     glDeleteVertexArrays(1, &emptyVao);
   }
 
@@ -262,6 +280,20 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
     glUseProgram(gl.boxProgram.id());
     glUniform1f(gl.boxProgram.uniform("uAmbient"), 0.55f);
     gl.drawBoxes(1, list.overlay.boxes());
+  }
+
+  // The 2D overlay last, over everything (no depth), blended.
+  if (!list.screen.empty()) {
+    scene::tessellateOverlay(list.screen, gl.overlayTriangles);
+    upload(gl.overlayBuffer, gl.overlayCapacity, gl.overlayTriangles.data(),
+           gl.overlayTriangles.size() * sizeof(scene::OverlayVertex));
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glUseProgram(gl.overlayProgram.id());
+    glUniform2f(gl.overlayProgram.uniform("uViewportSize"), static_cast<float>(frame.width), static_cast<float>(frame.height));
+    glBindVertexArray(gl.overlayVao);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(gl.overlayTriangles.size()));
   }
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);

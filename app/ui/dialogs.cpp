@@ -88,6 +88,8 @@ void drawShortcuts(UiState& ui) {
         {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
         {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open pose / save / save as"},
         {"Ctrl+click a slider", "type a value"},
+        {"Drag a gizmo handle", "turn or move the selection (Shift fine, Ctrl snap; Esc cancels)"},
+        {"L", "gizmo rings: gimbal (Euler axes) / local (joint frame)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

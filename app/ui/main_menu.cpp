@@ -147,6 +147,10 @@ void drawViewMenu(Context& context) {
   ImGui::MenuItem("Grid", nullptr, &view.scene.grid);
   if (ImGui::MenuItem("Bone lines", nullptr, &view.scene.bones)) view.scene.jointDots = view.scene.bones;
   ImGui::MenuItem("Local axes of the selection", nullptr, &view.localAxes);
+  bool localGizmo = view.gizmoMode == scene::GizmoMode::Local;
+  if (ImGui::MenuItem("Gizmo rings on the joint frame (local)", "L", &localGizmo)) {
+    view.gizmoMode = localGizmo ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;
+  }
   ImGui::MenuItem("Orthographic", "Numpad 5", &view.camera.orthographic);
   ImGui::Separator();
   if (ImGui::MenuItem("Front", "Numpad 1")) applyPreset(view, session, CameraPreset::Front);

@@ -15,12 +15,6 @@ inline const ImU32 kHandle = IM_COL32(200, 200, 255, 255);
 inline const ImU32 kHandleLine = IM_COL32(200, 200, 200, 160);
 inline const ImU32 kGuideLine = IM_COL32(128, 128, 128, 60);  // a dope sheet row, the curve's zero
 inline const ImU32 kDragMarker = IM_COL32(255, 255, 255, 255);
-// The rotate gizmo's rings: x red, y green, z blue like the axes; the grabbed or hovered one yellow.
-inline const ImU32 kRingX = IM_COL32(235, 80, 70, 255);
-inline const ImU32 kRingY = IM_COL32(110, 210, 80, 255);
-inline const ImU32 kRingZ = IM_COL32(80, 140, 255, 255);
-inline const ImU32 kRingActive = IM_COL32(255, 220, 60, 255);
-inline const ImU32 kRingDisabled = IM_COL32(128, 128, 128, 140);
 // Text.
 inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
 inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);

@@ -7,19 +7,54 @@
 #include "panels.hpp"
 #include "posekit/geometry/ray_box.hpp"
 #include "posekit/math/conventions.hpp"
+#include "scene/overlay.hpp"
 #include "theme.hpp"
 
 namespace posekit::ui {
 namespace {
 
-ImU32 ringColor(const editor::GizmoRing& ring, bool highlighted) {
-  if (!ring.enabled) return theme::kRingDisabled;
-  if (highlighted) return theme::kRingActive;
-  return ring.axis == 0 ? theme::kRingX : ring.axis == 1 ? theme::kRingY : theme::kRingZ;
+ImU32 toImColor(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+// The gizmo's 2D drawing through ImGui's draw list, from viewport pixels to window coordinates.
+void drawOverlay(ImDrawList* draw, const scene::Overlay& overlay, glm::vec2 origin, float pixelRatio) {
+  std::vector<ImVec2> points;
+  for (const scene::OverlayShape& shape : overlay.shapes()) {
+    points.clear();
+    for (const glm::vec2& p : overlay.points(shape)) points.emplace_back((p.x + origin.x) / pixelRatio, (p.y + origin.y) / pixelRatio);
+    const int count = static_cast<int>(points.size());
+    if (shape.kind == scene::OverlayShape::Kind::Polygon) {
+      draw->AddConvexPolyFilled(points.data(), count, toImColor(shape.color));
+    } else {
+      draw->AddPolyline(points.data(), count, toImColor(shape.color),
+                        shape.kind == scene::OverlayShape::Kind::ClosedPolyline ? ImDrawFlags_Closed : ImDrawFlags_None,
+                        shape.width / pixelRatio);
+    }
+  }
 }
 
-// The rotate gizmo of the selected joint: its rings over the 3D view, a drag of one of them, and
-// the value next to the cursor while dragging. Returns true while it has the mouse (a ring is
+// The gizmo mode's toggle in the viewport's top-left corner; true while the cursor is over it.
+bool drawGizmoToolbar(editor::View& view, float pixelRatio) {
+  const ImVec2 corner(static_cast<float>(view.viewport.x) / pixelRatio + 8.0f, static_cast<float>(view.viewport.y) / pixelRatio + 8.0f);
+  ImGui::SetNextWindowPos(corner);
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+  bool hovered = false;
+  if (ImGui::Begin("##gizmo mode", nullptr, flags)) {
+    int mode = view.gizmoMode == scene::GizmoMode::Gimbal ? 0 : 1;
+    if (ImGui::RadioButton("Gimbal", &mode, 0)) view.gizmoMode = scene::GizmoMode::Gimbal;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Rings on the joint's Euler axes: each ring turns one DOF (L toggles)");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Local", &mode, 1)) view.gizmoMode = scene::GizmoMode::Local;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Rings on the joint frame's x, y, z (L toggles)");
+    hovered = ImGui::IsWindowHovered();
+  }
+  ImGui::End();
+  return hovered;
+}
+
+// The gizmo of the selected joint: its handles over the 3D view, a drag of one of them, and the
+// values next to the cursor while dragging. Returns true while it has the mouse (a handle is
 // hovered or dragged), so the camera leaves the click alone.
 bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool overViewport) {
   editor::Session& session = context.session;
@@ -27,15 +62,23 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
   editor::View& view = context.view;
   UiState& ui = context.ui;
   const ImGuiIO& io = ImGui::GetIO();
-  editor::RingDrag& drag = ui.ringDrag;
-  ui.hoveredRing.reset();
+  editor::GizmoDrag& drag = ui.gizmoDrag;
+  ui.hoveredHandle.reset();
   if (!editor.selected()) {
     if (drag.active()) drag.cancel(editor);
     return false;
   }
-  const auto rings = editor::gizmoRings(editor, session.fk().world, *editor.selected(), view.camera, view.viewport,
-                                        editor::kGizmoRadiusPixels * pixelRatio);
-  if (rings.empty()) return false;
+  if (!drag.active() && !io.WantCaptureKeyboard && !io.WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_L, false)) {
+    view.gizmoMode = view.gizmoMode == scene::GizmoMode::Gimbal ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;
+  }
+  const scene::Gizmo gizmo = editor::editorGizmo(editor, session.fk().world, *editor.selected(), view.gizmoMode, view.camera,
+                                                 view.viewport, editor::kGizmoRadiusPixels * pixelRatio);
+  if (gizmo.empty()) {
+    if (drag.active()) drag.cancel(editor);
+    return false;
+  }
+  if (drag.active() && drag.joint() != gizmo.joint) drag.cancel(editor);  // the selection changed under it
+  const bool overToolbar = drawGizmoToolbar(view, pixelRatio);
   if (drag.active()) {
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsMouseClicked(1)) {
       drag.cancel(editor);  // the values it started from, and no undo step
@@ -45,29 +88,26 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
     } else {
       drag.update(editor, cursor, io.KeyShift, io.KeyCtrl);
     }
-  } else if (overViewport) {
-    ui.hoveredRing = editor::pickRing(rings, view.camera, view.viewport, cursor);
-    if (ui.hoveredRing && ImGui::IsMouseClicked(0)) drag.begin(editor, rings[*ui.hoveredRing], view.camera, view.viewport, cursor);
+  } else if (overViewport && !overToolbar) {
+    ui.hoveredHandle = scene::pickGizmoHandle(gizmo, view.camera, glm::vec2(view.viewport.width, view.viewport.height), cursor);
+    if (ui.hoveredHandle && ImGui::IsMouseClicked(0)) {
+      drag.begin(editor, session.fk().world, gizmo, *ui.hoveredHandle, view.camera, view.viewport, cursor);
+    }
   }
 
-  // Drawn over the figure (the panels' draw list is above the 3D view), in window coordinates.
+  // Drawn over the figure (the panels' draw list is above the 3D view), from the pose before this
+  // frame's drag step, as the boxes under it are.
+  const std::optional<std::size_t> lit = drag.active() ? std::optional(drag.handleIndex()) : ui.hoveredHandle;
+  scene::Overlay& overlay = ui.gizmoOverlay;
+  overlay.clear();
+  scene::drawGizmo(gizmo, view.camera, glm::vec2(view.viewport.width, view.viewport.height), lit, overlay);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  const glm::vec2 origin(static_cast<float>(view.viewport.x), static_cast<float>(view.viewport.y));
-  const auto toWindow = [&](glm::vec2 p) { return ImVec2((p.x + origin.x) / pixelRatio, (p.y + origin.y) / pixelRatio); };
-  for (std::size_t r = 0; r < rings.size(); ++r) {
-    const bool highlighted = (drag.active() && drag.param() == rings[r].param) || (!drag.active() && ui.hoveredRing == r);
-    std::vector<ImVec2> points;
-    for (const glm::vec2& p : editor::ringOnScreen(rings[r], view.camera, view.viewport)) points.push_back(toWindow(p));
-    draw->AddPolyline(points.data(), static_cast<int>(points.size()), ringColor(rings[r], highlighted), ImDrawFlags_Closed,
-                      highlighted ? 3.0f : 2.0f);
-  }
+  drawOverlay(draw, overlay, glm::vec2(view.viewport.x, view.viewport.y), pixelRatio);
   if (drag.active()) {
-    char label[96];
-    std::snprintf(label, sizeof label, "%s %.1f deg", editor::paramLabel(session.skeleton(), drag.param()).c_str(),
-                  static_cast<double>(radiansToDegrees(editor.pose().params[drag.param()])));
-    draw->AddText(ImVec2(io.MousePos.x + 16, io.MousePos.y + 4), theme::kRingActive, label);
+    const std::string label = drag.readout(editor);
+    draw->AddText(ImVec2(io.MousePos.x + 16, io.MousePos.y + 4), toImColor(scene::kGizmoActiveColor), label.c_str());
   }
-  return drag.active() || ui.hoveredRing.has_value();
+  return drag.active() || ui.hoveredHandle.has_value();
 }
 
 }  // namespace

@@ -113,6 +113,9 @@ TEST_CASE("cli render: bad --size, --camera or --select exit 2 with the usage li
        "YAW,PITCH,DIST\n"},
       {"select unknown", {"--select", "elbow_x"}, "posekit render: --select: unknown joint \"elbow_x\"\n"},
       {"select missing", {"--select"}, "posekit render: --select needs a value\n"},
+      {"gizmo unknown", {"--select", "hips", "--gizmo", "world"},
+       "posekit render: --gizmo world: expected gimbal, local or none\n"},
+      {"gizmo missing", {"--gizmo"}, "posekit render: --gizmo needs a value\n"},
   };
   for (const auto& row : kBad) {
     CAPTURE(row.name);

@@ -126,6 +126,10 @@ class Editor {
   // so the UI may call them in either order on a drag's first frame.
   void beginDrag(std::string label);
   void dragParam(int param, float value);
+  // Replaces the whole pose inside the current drag (a multi-DOF drag: the gizmo's local, view
+  // and trackball turns, IK), honouring limits and locks; starts a drag when none is under way.
+  // Throws std::invalid_argument when the pose's size is not the skeleton's parameter count.
+  void dragPose(const Pose& pose);
   void endDrag();
   // Ends the drag by putting back the values it started from (Esc during a drag): no undo step.
   void cancelDrag();

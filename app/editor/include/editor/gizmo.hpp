@@ -1,12 +1,14 @@
 #pragma once
-// The rotate gizmo's geometry and its drag, with no UI in it: rings drawn at the selected
-// joint's origin, sized in screen pixels, one per rotational DOF on the joint's own Euler axes
-// (Maya's "gimbal" mode: dragging ring k changes exactly DOF k), or the axis of a revolute
-// joint. The drag is a small state machine the UI feeds with cursor positions: begin, update,
-// commit or cancel; every drag is one undo step through the editor.
+// The gizmo's drags, with no UI in it. Its geometry and drawing are scene::Gizmo
+// (scene/gizmo.hpp: rings, view ring, trackball, arrows, planes, sized in screen pixels);
+// here they meet the editor: locks, the drag state machine the UI feeds with cursor positions
+// (begin, update, commit or cancel; every drag is one undo step), and the value readout.
+// The older ring-only API (gizmoRings, RingDrag: Maya's "gimbal" mode, ring k changing exactly
+// DOF k) stays for scripts and probes.
 
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -17,11 +19,12 @@
 #include "editor/view.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
+#include "scene/gizmo.hpp"
 
 namespace posekit::editor {
 
-inline constexpr float kGizmoRadiusPixels = 80.0f;  // the rings' radius on screen
-inline constexpr float kGizmoPickPixels = 7.0f;      // how near the cursor must be to grab a ring
+inline constexpr float kGizmoRadiusPixels = scene::kGizmoRadiusPixels;  // the rings' radius on screen
+inline constexpr float kGizmoPickPixels = scene::kGizmoPickPixels;      // how near the cursor must be to grab a ring
 
 // One ring: the DOF it turns, its axis in world space and where it sits.
 struct GizmoRing {
@@ -51,6 +54,26 @@ std::vector<glm::vec2> ringOnScreen(const GizmoRing& ring, const scene::OrbitCam
 std::optional<std::size_t> pickRing(std::span<const GizmoRing> rings, const scene::OrbitCamera& camera,
                                     const ViewportRect& viewport, glm::vec2 cursor);
 
+// The turn of a cursor dragged around a ring, from where it was grabbed. Where the ring faces
+// the camera enough, the turn is the angle, about the ring's centre, of where the cursor's ray
+// meets the ring's plane; seen nearly edge-on, the cursor's travel along the ring's tangent where
+// it was grabbed, one ring radius being one radian.
+class RingAngle {
+ public:
+  void begin(const GizmoRing& ring, const scene::OrbitCamera& camera, const ViewportRect& viewport, glm::vec2 cursor);
+  float step(glm::vec2 cursor);  // radians turned since the last call (or begin), right-handed about the normal
+
+ private:
+  GizmoRing ring_;
+  scene::OrbitCamera camera_;
+  ViewportRect viewport_;
+  bool onPlane_ = false;
+  float lastPlaneAngle_ = 0.0f;
+  glm::vec2 tangent_{1.0f, 0.0f};
+  float radiusPixels_ = 1.0f;
+  glm::vec2 lastCursor_{0.0f};
+};
+
 // A drag of one ring. Where the ring faces the camera enough, the grabbed point follows the
 // cursor: the turn is the angle, about the ring's centre, of where the cursor's ray meets the
 // ring's plane. Seen nearly edge-on, the turn follows the cursor along the ring's tangent where it
@@ -73,15 +96,83 @@ class RingDrag {
  private:
   bool active_ = false;
   GizmoRing ring_;
+  RingAngle turn_;
+  float startValue_ = 0.0f;
+  float angle_ = 0.0f;  // the turn so far, each stretch of travel scaled by its fine mode
+};
+
+// --- the full gizmo ---
+
+// The gizmo of `joint` with the editor's pose and locks (mimic followers disabled too).
+scene::Gizmo editorGizmo(const Editor& editor, std::span<const glm::mat4> world, JointIndex joint, scene::GizmoMode mode,
+                         const scene::OrbitCamera& camera, const ViewportRect& viewport,
+                         float radiusPixels = kGizmoRadiusPixels);
+
+// What a handle moves, for readouts and probes: "upper_arm_l.rx" (a DOF), "hips.ty+tz" (a plane),
+// "upper_arm_l local x", "upper_arm_l view", "upper_arm_l trackball".
+std::string handleLabel(const Skeleton& skeleton, const scene::Gizmo& gizmo, std::size_t handle);
+
+// The selected joint's handles as the screen shows them, each with its label (for probes and
+// end-to-end tests); empty when nothing is selected.
+struct HandleOnScreen {
+  std::string label;
+  scene::GizmoHandleKind kind;
+  bool enabled;
+  scene::GizmoShape shape;  // viewport pixels
+};
+std::vector<HandleOnScreen> gizmoOnScreen(const Editor& editor, std::span<const glm::mat4> world, scene::GizmoMode mode,
+                                          const scene::OrbitCamera& camera, const ViewportRect& viewport,
+                                          float radiusPixels = kGizmoRadiusPixels);
+
+// A drag of any handle. A DOF ring (gimbal mode, revolute) turns its DOF as RingDrag does. A
+// local ring turns about the joint frame's axis, the view ring about the view axis (the cursor's
+// angle about the centre), the trackball about the screen axis across the cursor's motion (one
+// ring radius of travel a radian); these turns apply to the joint's orientation at the start and
+// are re-solved each step into the Euler triple nearest the previous step's (rotateJoint), so
+// nothing jumps by a turn. An arrow moves its DOF by the travel of the cursor's ray along it; a
+// plane its two DOFs by where the ray meets it. Fine mode moves a tenth as far; snapping rounds
+// angles to 5 degrees (the trackball: each Euler angle) and distances to 1 cm. Limits and locks
+// apply as for every edit; the whole drag is one undo step.
+class GizmoDrag {
+ public:
+  // Starts dragging handle `handle` of `gizmo` (built from the editor's pose; `world` is its FK).
+  void begin(Editor& editor, std::span<const glm::mat4> world, const scene::Gizmo& gizmo, std::size_t handle,
+             const scene::OrbitCamera& camera, const ViewportRect& viewport, glm::vec2 cursor);
+  void update(Editor& editor, glm::vec2 cursor, bool fine, bool snap);
+  void commit(Editor& editor);  // one undo step
+  void cancel(Editor& editor);  // the pose it started from; no step
+  bool active() const { return active_; }
+  std::size_t handleIndex() const { return index_; }
+  const scene::GizmoHandle& handle() const { return handle_; }
+  JointIndex joint() const { return joint_; }
+  // The values being dragged: "elbow_l.angle 42.0 deg", "hips.tx 0.120 m", "hips ty 0.050 tz -0.010 m",
+  // "upper_arm_l rx 10.0 ry 2.0 rz -5.0 deg" (local, view and trackball show the three Euler values).
+  std::string readout(const Editor& editor) const;
+
+ private:
+  void rotateBy(Editor& editor, const glm::mat3& turn, bool snapAngles);
+  std::optional<float> alongArrow(glm::vec2 cursor) const;
+  std::optional<glm::vec3> onPlane(glm::vec2 cursor) const;
+
+  bool active_ = false;
+  std::size_t index_ = 0;
+  scene::GizmoHandle handle_;
+  JointIndex joint_ = 0;
+  glm::vec3 center_{0.0f};
+  float radius_ = 1.0f;  // world units of the rings
+  float radiusPixels_ = 1.0f;
   scene::OrbitCamera camera_;
   ViewportRect viewport_;
-  bool onPlane_ = false;           // the turn from the ray's hit on the ring's plane
-  float lastPlaneAngle_ = 0.0f;
-  glm::vec2 tangent_{1.0f, 0.0f};  // else: the screen direction of a positive turn at the grab point
-  float radiusPixels_ = 1.0f;
-  float startValue_ = 0.0f;
+  std::vector<glm::mat4> world_;  // FK at the start (the joint's parent does not move during the drag)
+  Pose start_;
+  RingAngle turn_;
+  float angle_ = 0.0f;          // rings: the turn so far
+  glm::mat3 trackball_{1.0f};   // trackball: the turn so far, world space
   glm::vec2 lastCursor_{0.0f};
-  float angle_ = 0.0f;  // the turn so far, each stretch of travel scaled by its fine mode
+  float lastAlong_ = 0.0f;      // arrow: where the ray met its line last
+  glm::vec3 lastHit_{0.0f};     // plane: where the ray met it last
+  glm::vec3 moved_{0.0f};       // arrows and planes: the travel so far (arrow: .x), metres
+  bool screenFallback_ = false; // arrow seen end-on: the cursor's travel along its screen direction
 };
 
 }  // namespace posekit::editor

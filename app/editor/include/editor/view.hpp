@@ -10,6 +10,7 @@
 
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
+#include "scene/gizmo.hpp"
 #include "scene/scene_style.hpp"
 
 namespace posekit::editor {
@@ -30,6 +31,7 @@ struct View {
   bool localAxes = true;      // show the selected joint's axes
   bool lightTheme = false;
   bool showKeys = false;      // the dope sheet and curve view under the timeline
+  scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
   ViewportRect viewport;
   std::optional<JointIndex> hovered;
 

@@ -25,9 +25,10 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  // The shaded frame (4x multisampled) and the ID pass (exact, pick id per pixel).
+  // The shaded frame (4x multisampled) and the ID pass (exact, pick id per pixel). `screen`, when
+  // given, is drawn over the figure (the gizmo), in pixels of this renderer's size.
   void render(const Skeleton& skeleton, std::span<const glm::mat4> world, const scene::OrbitCamera& camera,
-              const scene::SceneOptions& options, scene::Image& out);
+              const scene::SceneOptions& options, scene::Image& out, const scene::Overlay* screen = nullptr);
   void renderIds(const Skeleton& skeleton, std::span<const glm::mat4> world, const scene::OrbitCamera& camera,
                  scene::Image& out);
 

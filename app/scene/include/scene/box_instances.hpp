@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "posekit/skeleton/skeleton.hpp"
+#include "scene/overlay.hpp"
 #include "scene/scene_style.hpp"
 
 namespace posekit::scene {
@@ -51,18 +52,21 @@ struct LineVertex {
 };
 
 // Everything one frame draws, built on the CPU: the figure's boxes, overlay boxes drawn on top
-// (a joint's local axes), bone lines and joint dots. Reused frame after frame.
+// (a joint's local axes), bone lines and joint dots, and last of all 2D drawing in viewport
+// pixels over everything (the gizmo). Reused frame after frame.
 struct DrawList {
   BoxInstances boxes;
   BoxInstances overlay;
   std::vector<LineVertex> lines;
   std::vector<LineVertex> dots;
+  Overlay screen;
 
   void clear() {
     boxes.clear();
     overlay.clear();
     lines.clear();
     dots.clear();
+    screen.clear();
   }
 };
 

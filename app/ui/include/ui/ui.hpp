@@ -62,8 +62,9 @@ struct UiState {
   // The widgets' own state.
   FileDialog dialog;
   ViewportDrag viewportDrag;
-  editor::RingDrag ringDrag;                // a drag of the rotate gizmo's ring
-  std::optional<std::size_t> hoveredRing;   // the gizmo ring under the cursor
+  editor::GizmoDrag gizmoDrag;               // a drag of one of the gizmo's handles
+  std::optional<std::size_t> hoveredHandle;  // the gizmo handle under the cursor
+  scene::Overlay gizmoOverlay;               // its drawing, reused frame after frame
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
