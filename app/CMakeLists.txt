@@ -97,6 +97,7 @@ add_library(posekit_ui
   ui/hierarchy_panel.cpp
   ui/joint_panel.cpp
   ui/main_menu.cpp
+  ui/modal_input.cpp
   ui/pose_panel.cpp
   ui/status_bar.cpp
   ui/curve_view.cpp

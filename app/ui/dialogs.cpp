@@ -88,6 +88,8 @@ void drawShortcuts(UiState& ui) {
         {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
         {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open pose / save / save as"},
         {"Ctrl+click a slider", "type a value"},
+        {"R / G, then X / Y / Z", "rotate / move the selection; axis (again: world); type a value"},
+        {"Enter, click / Esc, right-click", "confirm / cancel R or G (shift: fine, ctrl: snap)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

@@ -40,6 +40,9 @@ void handleTimelineShortcuts(Context& context);
 // through the core's ray test against the proxy boxes. `pixelRatio` converts ImGui's window
 // coordinates to framebuffer pixels.
 void handleViewportInput(Context& context, float pixelRatio);
+// R and G over the viewport (Blender's modal rotate and move of the selected joint), drawn next
+// to the cursor; true while one runs and on the frame it starts or ends, so nothing else takes the mouse.
+bool handleModalTransform(Context& context, float pixelRatio);
 
 // One DOF slider in degrees or metres, clamped to its limits, ctrl+click to type; a drag is one
 // undo step.

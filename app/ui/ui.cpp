@@ -23,6 +23,7 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
   drawStatusBar(context, layout);
   drawTimelinePanel(context, layout);
   drawDialogs(context);
+  if (context.ui.modalTransform.active()) return;  // its keys (numpad digits, X, Y, Z) are its own
   handleShortcuts(context);
   if (!context.ui.dialog.isOpen()) handleTimelineShortcuts(context);
 }

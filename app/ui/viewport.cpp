@@ -73,6 +73,7 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
 }  // namespace
 
 void handleViewportInput(Context& context, float pixelRatio) {
+  if (handleModalTransform(context, pixelRatio)) return;  // R or G under way: it has the mouse and the keys
   editor::View& view = context.view;
   ViewportDrag& drag = context.ui.viewportDrag;
   const ImGuiIO& io = ImGui::GetIO();

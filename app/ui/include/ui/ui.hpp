@@ -11,6 +11,7 @@
 
 #include "editor/app_files.hpp"
 #include "editor/gizmo.hpp"
+#include "editor/modal_transform.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "ui/file_dialog.hpp"
@@ -64,6 +65,7 @@ struct UiState {
   ViewportDrag viewportDrag;
   editor::RingDrag ringDrag;                // a drag of the rotate gizmo's ring
   std::optional<std::size_t> hoveredRing;   // the gizmo ring under the cursor
+  editor::ModalTransform modalTransform;    // R or G under way
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
