@@ -90,6 +90,8 @@ void drawShortcuts(UiState& ui) {
         {"Ctrl+click a slider", "type a value"},
         {"Drag a gizmo handle", "turn or move the selection (Shift fine, Ctrl snap; Esc cancels)"},
         {"L", "gizmo rings: gimbal (Euler axes) / local (joint frame)"},
+        {"R / G, then X / Y / Z", "rotate / move the selection; axis (again: world); type a value"},
+        {"Enter, click / Esc, right-click", "confirm / cancel R or G (shift: fine, ctrl: snap)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

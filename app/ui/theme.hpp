@@ -15,6 +15,8 @@ inline const ImU32 kHandle = IM_COL32(200, 200, 255, 255);
 inline const ImU32 kHandleLine = IM_COL32(200, 200, 200, 160);
 inline const ImU32 kGuideLine = IM_COL32(128, 128, 128, 60);  // a dope sheet row, the curve's zero
 inline const ImU32 kDragMarker = IM_COL32(255, 255, 255, 255);
+inline const ImU32 kCursorLabel = IM_COL32(255, 220, 60, 255);  // the R and G keys' label: the gizmo's active yellow
+inline const ImU32 kCursorLabelBackground = IM_COL32(0, 0, 0, 150);  // behind the R and G keys' label
 // Text.
 inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
 inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);

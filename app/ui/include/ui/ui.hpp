@@ -11,6 +11,7 @@
 
 #include "editor/app_files.hpp"
 #include "editor/gizmo.hpp"
+#include "editor/modal_transform.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "ui/file_dialog.hpp"
@@ -65,6 +66,7 @@ struct UiState {
   editor::GizmoDrag gizmoDrag;               // a drag of one of the gizmo's handles
   std::optional<std::size_t> hoveredHandle;  // the gizmo handle under the cursor
   scene::Overlay gizmoOverlay;               // its drawing, reused frame after frame
+  editor::ModalTransform modalTransform;    // R or G under way
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
