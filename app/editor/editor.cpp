@@ -46,7 +46,8 @@ void Editor::replaceDocument(Document document) {
   savedAnimation_ = document_.animation;
   frame_ = document_.animation->start();
   selected_.reset();
-  locked_.assign(document_.skeleton->paramCount(), false);
+  locked_.assign(document_.skeleton->paramCount(), 0);
+  pinned_.assign(document_.skeleton->jointCount(), 0);
   undo_.clear();
   redo_.clear();
   undoBytes_ = 0;
@@ -408,6 +409,26 @@ void Editor::dragParam(int param, float value) {
     document_.pose = std::move(next);
     changed_ = true;
   }
+}
+
+void Editor::dragPose(const Pose& pose) {
+  if (pose.params.size() != document_.pose.params.size()) {
+    throw std::invalid_argument("Editor::dragPose: the pose has " + std::to_string(pose.params.size()) +
+                                " values, the skeleton has " + std::to_string(document_.pose.params.size()) +
+                                " parameters");
+  }
+  if (!dragBefore_) beginDrag("Edit pose");
+  // In place, unlike enforce() on a copy: an IK drag calls this every frame.
+  for (std::size_t p = 0; p < pose.params.size(); ++p) {
+    if (locked_[p] != 0 || document_.pose.params[p] == pose.params[p]) continue;
+    document_.pose.params[p] = pose.params[p];
+    changed_ = true;
+  }
+  clampToLimits(skeleton(), document_.pose);
+}
+
+bool Editor::anyPinned() const {
+  return std::any_of(pinned_.begin(), pinned_.end(), [](std::uint8_t pin) { return pin != 0; });
 }
 
 void Editor::endDrag() {

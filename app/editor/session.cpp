@@ -1,6 +1,7 @@
 #include "editor/session.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
@@ -167,6 +168,40 @@ bool Session::setDof(std::string_view jointDotDof, double value) {
   const JointDesc& desc = skeleton.joint(*joint);
   editor_.setParam(*param, io::paramFromFileUnits(desc.paramKind(*param - desc.firstParam), value));
   return true;
+}
+
+bool Session::setPinned(std::string_view joint, bool pinned) {
+  const auto index = editor_.skeleton().findJoint(joint);
+  if (!index) {
+    setStatus("no joint named \"" + std::string(joint) + "\"", true);
+    return false;
+  }
+  editor_.setPinned(*index, pinned);
+  return true;
+}
+
+bool Session::ikTo(std::string_view joint, const glm::vec3& target) {
+  const auto index = editor_.skeleton().findJoint(joint);
+  if (!index) {
+    setStatus("no joint named \"" + std::string(joint) + "\"", true);
+    return false;
+  }
+  ikDrag_.begin(editor_, *index, glm::vec3(0.0f));
+  ikDrag_.moveTo(editor_, target);
+  const bool reached = ikDrag_.reached();
+  const float distance = ikDrag_.distance();
+  ikDrag_.commit(editor_);
+  char text[200];
+  if (reached) {
+    std::snprintf(text, sizeof text, "IK %s: reached (%.6f m from the target)", std::string(joint).c_str(),
+                  static_cast<double>(distance));
+  } else {
+    std::snprintf(text, sizeof text,
+                  "IK %s: not reached, %.6f m from the target (tolerance %g m); the closest pose found is applied",
+                  std::string(joint).c_str(), static_cast<double>(distance), static_cast<double>(kIkDragTolerance));
+  }
+  setStatus(text, !reached);
+  return reached;
 }
 
 void Session::requestQuit() {

@@ -20,6 +20,7 @@ Palette darkPalette() {
       .boxLeft = {0.52f, 0.68f, 0.90f},
       .boxRight = {0.92f, 0.62f, 0.54f},
       .selected = {1.00f, 0.62f, 0.12f},
+      .chain = {0.35f, 0.90f, 0.80f},
       .bones = {0.95f, 0.95f, 0.95f, 0.9f},
   };
 }
@@ -36,6 +37,7 @@ Palette lightPalette() {
       .boxLeft = {0.42f, 0.58f, 0.85f},
       .boxRight = {0.88f, 0.52f, 0.44f},
       .selected = {1.00f, 0.55f, 0.05f},
+      .chain = {0.05f, 0.65f, 0.55f},
       .bones = {0.10f, 0.10f, 0.12f, 0.9f},
   };
 }
@@ -53,8 +55,11 @@ void BoxInstances::addFigure(const Skeleton& skeleton, std::span<const glm::mat4
       case Side::Left: color = palette.boxLeft; break;
       case Side::Right: color = palette.boxRight; break;
     }
+    const bool highlighted = static_cast<std::size_t>(i) < options.highlighted.size() && options.highlighted[i] != 0;
     if (options.selected == i) {
       color = palette.selected;
+    } else if (highlighted) {
+      color = glm::mix(color, palette.chain, 0.7f);
     } else if (options.hovered == i) {
       color = glm::mix(color, glm::vec3(1.0f), 0.45f);
     }

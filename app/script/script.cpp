@@ -52,6 +52,18 @@ Result wholeFrames(const Line& line) {
   return "wait: \"" + line.args[0] + "\" is not a whole number of frames from 0 to 100000";
 }
 
+Result secondIsPoint(const Line& line) {
+  double xyz[3];
+  if (io::parseNumbers(line.args[1], xyz)) return std::nullopt;
+  return line.command + ": expected X,Y,Z in metres, found \"" + line.args[1] + "\"";
+}
+
+Result ik(Env& env) {
+  double xyz[3];
+  io::parseNumbers(env.arg(1), xyz);  // checked when parsed
+  return env.check(env.session.ikTo(env.arg(0), glm::vec3(xyz[0], xyz[1], xyz[2])));
+}
+
 Result selected(const Env& env, std::string_view what, JointIndex& joint) {
   if (const auto s = env.editor().selected()) {
     joint = *s;
@@ -140,6 +152,9 @@ constexpr Command kCommands[] = {
     {"save-anim", 1, nullptr, [](Env& e) { return e.check(e.session.saveAnimation(e.arg(0))); }},
     {"export", 1, nullptr, exportFile},
     {"save-rig", 1, nullptr, [](Env& e) { return e.check(e.session.saveRig(e.arg(0))); }},
+    {"ik", 2, secondIsPoint, ik},
+    {"pin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), true)); }},
+    {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

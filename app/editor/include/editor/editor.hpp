@@ -4,10 +4,12 @@
 // runner only read this state and call its commands, so everything a user can do is testable here.
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -126,6 +128,10 @@ class Editor {
   // so the UI may call them in either order on a drag's first frame.
   void beginDrag(std::string label);
   void dragParam(int param, float value);
+  // Sets the whole pose during a drag (an IK drag), starting one labelled "Edit pose" when none is
+  // under way: limits and locks apply as for every edit. `pose` must fit the skeleton (throws
+  // std::invalid_argument otherwise). Allocates nothing.
+  void dragPose(const Pose& pose);
   void endDrag();
   // Ends the drag by putting back the values it started from (Esc during a drag): no undo step.
   void cancelDrag();
@@ -133,7 +139,15 @@ class Editor {
 
   // --- locks ---
   bool locked(int param) const { return locked_[param]; }
-  void setLocked(int param, bool locked) { locked_[param] = locked; }
+  void setLocked(int param, bool locked) { locked_[param] = locked ? 1 : 0; }
+  // One entry per parameter, non-zero when locked (IkSettings::locked takes it as it is).
+  std::span<const std::uint8_t> lockedParams() const { return locked_; }
+
+  // --- pins: joints an IK drag keeps in place. Editor state like locks: not undo steps, and
+  // cleared when a new document opens. ---
+  bool pinned(JointIndex joint) const { return pinned_.at(static_cast<std::size_t>(joint)) != 0; }
+  void setPinned(JointIndex joint, bool pinned) { pinned_.at(static_cast<std::size_t>(joint)) = pinned ? 1 : 0; }
+  bool anyPinned() const;
 
   // --- clipboard ---
   void copyJoint(JointIndex joint);
@@ -178,7 +192,8 @@ class Editor {
   Document document_;
   Pose savedPose_;
   std::optional<JointIndex> selected_;
-  std::vector<bool> locked_;
+  std::vector<std::uint8_t> locked_;  // per parameter
+  std::vector<std::uint8_t> pinned_;  // per joint
   std::deque<UndoStep> undo_;
   std::vector<UndoStep> redo_;
   std::size_t undoBytes_ = 0;  // the sum of undo_'s bytes

@@ -16,6 +16,7 @@
 
 #include "editor/app_files.hpp"
 #include "editor/editor.hpp"
+#include "editor/ik_drag.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/interchange.hpp"
 
@@ -81,6 +82,18 @@ class Session {
   bool selectJoint(std::string_view name);  // false (and a message) when there is no such joint
   // Sets JOINT.DOF (split at the last dot) to `value` in degrees or metres, as one undo step.
   bool setDof(std::string_view jointDotDof, double value);
+  // Pins or unpins the joint named `joint` (not an undo step); false when there is no such joint.
+  bool setPinned(std::string_view joint, bool pinned);
+  // Brings the origin of the joint named `joint` to `target` (world, metres) the way an IK drag
+  // of it would (its auto chain root, pins held, locks kept) as one undo step. False, with the
+  // reason in status(), for an unknown joint, or when the target is out of reach within
+  // kIkDragTolerance: the closest pose found is then applied all the same (as `posekit ik`
+  // writes it), so undo takes it back.
+  bool ikTo(std::string_view joint, const glm::vec3& target);
+
+  // The IK drag of the viewport; it keeps one solver workspace for the open rig.
+  IkDrag& ikDrag() { return ikDrag_; }
+  const IkDrag& ikDrag() const { return ikDrag_; }
 
   // --- unsaved changes before quit or open ---
   bool unsaved() const { return editor_.dirty() || editor_.animationDirty(); }
@@ -133,6 +146,7 @@ class Session {
 
   Editor editor_;
   FkBuffers fk_;
+  IkDrag ikDrag_;
   std::filesystem::path recoveryPath_;
   Clock::time_point lastRecoveryWrite_ = Clock::now();
   bool recoveryStale_ = false;  // edits since the recovery file was last written

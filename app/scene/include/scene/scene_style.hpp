@@ -1,7 +1,9 @@
 #pragma once
 // What the renderer draws besides the boxes, and in which colours.
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -21,6 +23,7 @@ struct Palette {
   glm::vec3 boxLeft;      // joints named _l, .L, Left...
   glm::vec3 boxRight;
   glm::vec3 selected;
+  glm::vec3 chain;        // the joints an IK drag moves
   glm::vec4 bones;
 
   bool operator==(const Palette&) const = default;
@@ -36,6 +39,9 @@ struct SceneOptions {
   std::optional<JointIndex> selected;
   std::optional<JointIndex> hovered;
   std::optional<JointIndex> axesJoint;  // draw this joint's local axes (x red, y green, z blue)
+  // Per joint, non-zero: tinted with palette.chain (an IK drag's chain). Empty: none. Assigned,
+  // not rebuilt, each frame, so its storage is reused.
+  std::vector<std::uint8_t> highlighted;
   Palette palette = darkPalette();
 };
 

@@ -8,6 +8,9 @@
 //   frame N (the playhead; "frame" alone frames the camera) | key | key-all | delete-key FRAME
 //   auto-key on|off | dope-sheet on|off | play | stop | open-anim ANIM | save-anim ANIM
 //   export FILE.{bvh,gltf,glb,json,csv,png} (File > Export) | save-rig RIG
+//   ik JOINT X,Y,Z (the joint's origin to a world point in metres, as an IK drag: auto chain root,
+//   pins held; not reaching it within 1e-5 m fails the line, the closest pose applied)
+//   pin JOINT | unpin JOINT
 // "open" takes a BVH file too (File > Import).
 // Blank lines and lines starting with # are skipped. Relative paths are relative to the
 // working directory.
