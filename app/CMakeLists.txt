@@ -95,6 +95,7 @@ add_library(posekit_ui
   ui/dof_slider.cpp
   ui/file_dialog.cpp
   ui/hierarchy_panel.cpp
+  ui/ik_input.cpp
   ui/joint_panel.cpp
   ui/main_menu.cpp
   ui/pose_panel.cpp

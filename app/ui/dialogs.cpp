@@ -88,6 +88,10 @@ void drawShortcuts(UiState& ui) {
         {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
         {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open pose / save / save as"},
         {"Ctrl+click a slider", "type a value"},
+        {"Ctrl+left drag a box", "IK: drag its chain (T: the IK tool, no Ctrl needed)"},
+        {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
+        {"Esc or right-click in a drag", "cancel it"},
+        {"P", "pin / unpin the selected joint (IK keeps it in place)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

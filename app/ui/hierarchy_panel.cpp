@@ -1,6 +1,7 @@
 #include <imgui.h>
 
 #include "panels.hpp"
+#include "theme.hpp"
 
 namespace posekit::ui {
 namespace {
@@ -36,6 +37,10 @@ void drawNode(Context& context, JointIndex joint, const ImGuiTextFilter& filter)
     context.view.hovered = joint;
     ImGui::SetTooltip("%s: %s joint, %d DOF%s", desc.name.c_str(), std::string(toString(desc.type)).c_str(),
                       desc.paramCount(), desc.paramCount() == 1 ? "" : "s");
+  }
+  if (editor.pinned(joint)) {
+    ImGui::SameLine();
+    ImGui::TextColored(theme::kPinText, "(pinned)");
   }
   if (open && !(flags & ImGuiTreeNodeFlags_NoTreePushOnOpen)) {
     for (JointIndex child : skeleton.children(joint)) drawNode(context, child, filter);

@@ -69,6 +69,10 @@ void drawJointPanel(Context& context, const Layout& layout) {
         if (ImGui::Button("Select mirror")) editor.select(other);
       }
     }
+    const bool pinned = editor.pinned(*selected);
+    if (joint.paramCount() > 0) ImGui::SameLine();
+    if (ImGui::Button(pinned ? "Unpin" : "Pin")) editor.setPinned(*selected, !pinned);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("P: an IK drag (ctrl+drag a box) keeps pinned joints where they are");
   } else {
     ImGui::TextDisabled("Click a box in the viewport or a joint in the hierarchy.");
   }

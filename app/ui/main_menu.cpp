@@ -199,6 +199,14 @@ void drawMainMenu(Context& context) {
   }
   if (ImGui::BeginMenu("Edit")) {
     drawEditMenu(context.session.editor());
+    ImGui::Separator();
+    ImGui::MenuItem("IK drag tool", "T", &context.ui.ikTool);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A left drag on a box moves its chain by IK (ctrl+drag does so always)");
+    editor::Editor& editor = context.session.editor();
+    const auto selected = editor.selected();
+    if (ImGui::MenuItem("Pin selected joint", "P", selected && editor.pinned(*selected), selected.has_value())) {
+      editor.setPinned(*selected, !editor.pinned(*selected));
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

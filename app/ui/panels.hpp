@@ -40,6 +40,14 @@ void handleTimelineShortcuts(Context& context);
 // through the core's ray test against the proxy boxes. `pixelRatio` converts ImGui's window
 // coordinates to framebuffer pixels.
 void handleViewportInput(Context& context, float pixelRatio);
+// The IK drag under the mouse (ik_input.cpp): ctrl+left drag on a box, or a plain left drag in
+// the IK tool, grabs the point under the cursor; wheel or PgUp/PgDn lengthen or shorten the
+// chain; release commits, Esc or right-click cancels. True while it has the mouse. `cursor` is
+// in viewport pixels.
+bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport);
+// T toggles the IK tool, P pins or unpins the selection; the chain's tint, the pin markers and
+// the drag's label over the view.
+void drawIkOverlay(Context& context, float pixelRatio);
 
 // One DOF slider in degrees or metres, clamped to its limits, ctrl+click to type; a drag is one
 // undo step.

@@ -33,6 +33,10 @@ void drawStatusBar(Context& context, const Layout& layout) {
   ImGui::Text("%s%s  |  rig %s  |  %d joints, %d DOFs  |  %.1f ms", session.editor().dirty() ? "* " : "", poseName.c_str(),
               doc.rigPath.filename().string().c_str(), session.skeleton().jointCount(), session.skeleton().paramCount(),
               context.ui.frameMilliseconds);
+  if (context.ui.ikTool) {
+    ImGui::SameLine();
+    ImGui::TextColored(theme::kRowSelected, "  IK tool (T)");
+  }
   if (const editor::Status& status = session.status(); !status.message.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(status.error ? theme::kStatusError : theme::kStatusOk, "  %s", status.message.c_str());

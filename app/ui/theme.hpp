@@ -21,6 +21,10 @@ inline const ImU32 kRingY = IM_COL32(110, 210, 80, 255);
 inline const ImU32 kRingZ = IM_COL32(80, 140, 255, 255);
 inline const ImU32 kRingActive = IM_COL32(255, 220, 60, 255);
 inline const ImU32 kRingDisabled = IM_COL32(128, 128, 128, 140);
+// The IK drag's label, and the pins' markers (in the viewport and the hierarchy).
+inline const ImU32 kChain = IM_COL32(90, 230, 205, 255);
+inline const ImU32 kPin = IM_COL32(255, 90, 160, 255);
+inline const ImVec4 kPinText(1.0f, 0.35f, 0.63f, 1.0f);
 // Text.
 inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
 inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);

@@ -17,6 +17,7 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
   context.ui.escapeTaken = false;
   context.view.hovered.reset();  // set again below by the viewport or a panel row under the mouse
   handleViewportInput(context, pixelRatio);
+  drawIkOverlay(context, pixelRatio);
   drawMainMenu(context);
   drawHierarchyPanel(context, layout);
   drawJointPanel(context, layout);

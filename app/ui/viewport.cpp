@@ -80,7 +80,10 @@ void handleViewportInput(Context& context, float pixelRatio) {
   const editor::ViewportRect& vp = view.viewport;
   const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse;
 
-  if (handleGizmo(context, pixelRatio, glm::vec2(mx - vp.x, my - vp.y), overViewport && !drag.active)) return;
+  const glm::vec2 cursor(mx - vp.x, my - vp.y);
+  const bool ikDragging = context.session.ikDrag().active(context.session.editor());
+  if (handleGizmo(context, pixelRatio, cursor, overViewport && !drag.active && !ikDragging)) return;
+  if (handleIkInput(context, cursor, overViewport && !drag.active)) return;
 
   // Hover: the box under the cursor, unless the camera is being dragged.
   if (overViewport && !(drag.active && drag.moved)) {

@@ -64,6 +64,7 @@ struct UiState {
   ViewportDrag viewportDrag;
   editor::RingDrag ringDrag;                // a drag of the rotate gizmo's ring
   std::optional<std::size_t> hoveredRing;   // the gizmo ring under the cursor
+  bool ikTool = false;                      // a plain left drag on a box is an IK drag (T)
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
