@@ -61,6 +61,17 @@ void IkDrag::begin(Editor& editor, JointIndex joint, const glm::vec3& localPoint
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
     if (editor.pinned(j) && j != joint) effectors_.push_back(pinEffector(world, j, false, j));
   }
+  // A free joint (the hips) dragged moves by its translation only: the point under the cursor
+  // follows it all the same, and the figure does not tip over to keep a pinned foot still (from
+  // a straight leg, turning the hips is the solver's first-order way to lower them; bending the
+  // knee is second-order).
+  const std::span<const std::uint8_t> locked = editor.lockedParams();
+  locked_.assign(locked.begin(), locked.end());
+  const JointDesc& desc = skeleton.joint(joint);
+  translatesOnly_ = desc.type == JointType::Free;
+  if (translatesOnly_) {
+    for (int a = 0; a < 3; ++a) locked_[static_cast<std::size_t>(desc.eulerParam() + a)] = 1;
+  }
   chain_.assign(static_cast<std::size_t>(skeleton.jointCount()), 0);
   setChainRoot(autoChainRoot(skeleton, joint));
   editor.select(joint);
@@ -98,6 +109,8 @@ void IkDrag::setChainRoot(JointIndex root) {
   for (std::size_t e = 1; e < effectors_.size(); ++e) {
     const JointIndex pin = effectors_[e].joint;
     effectors_[e].chainRoot = isUnder(skeleton, root, pin) ? root : pin;
+    // Below a free joint that translates only, the pin's own limb keeps it (the leg bends).
+    if (translatesOnly_ && skeleton.isAncestor(joint_, pin)) effectors_[e].chainRoot = joint_;
   }
 }
 
@@ -120,7 +133,7 @@ void IkDrag::solve(Editor& editor) {
   effectors_[0].targetPosition = target_;
   IkSettings settings;
   settings.positionTolerance = kIkDragTolerance;
-  settings.locked = editor.lockedParams();
+  settings.locked = locked_;
   // From the last solution (the nearest start, so the figure moves smoothly), pulled part of the
   // way back to the drag's start pose: the redundant joints (an elbow's swing) settle back towards
   // where they began instead of drifting as the cursor circles, and with the cursor back at the

@@ -164,6 +164,13 @@ TEST_CASE("ik drag: a pinned foot stays planted while the hips are dragged down 
   CHECK(glm::length(worldPoint(skeleton, editor.pose(), hips) - target) < 1e-4f);
   CHECK(glm::length(worldPoint(skeleton, editor.pose(), ankle) - ankleBefore) < 1e-5f);
   CHECK_FALSE(jointUnchanged(skeleton, start, editor.pose(), jointNamed(session, "knee_l")));  // the leg bent
+  // The hips translated only: the figure stays upright, the spine and the other leg as they were.
+  const int hipsRotation = skeleton.joint(hips).eulerParam();
+  for (int a = 0; a < 3; ++a) CHECK(editor.pose().params[hipsRotation + a] == start.params[hipsRotation + a]);
+  for (const char* name : {"spine", "thigh_r", "knee_r"}) {
+    CAPTURE(name);
+    CHECK(jointUnchanged(skeleton, start, editor.pose(), jointNamed(session, name)));
+  }
   // The unpinned foot went along with the hips.
   const JointIndex otherAnkle = jointNamed(session, "ankle_r");
   CHECK(glm::length(worldPoint(skeleton, editor.pose(), otherAnkle) - worldPoint(skeleton, start, otherAnkle)) > 0.1f);

@@ -3,7 +3,8 @@
 // follows the cursor on a camera-facing plane through the grabbed point, solved every update with
 // the core solver (posekit/ik/ik_solver.hpp). The chain root starts at autoChainRoot (the hand
 // drags the arm from the shoulder) and can be lengthened or shortened during the drag. Pinned
-// joints (Editor::pinned) stay where they were when the drag began. Locked DOFs do not move. A
+// joints (Editor::pinned) stay where they were when the drag began. Locked DOFs do not move, and a
+// dragged free joint (the hips) only translates, its pinned descendants' limbs bending. A
 // drag is one undo step through the editor (auto-key keys what it changed), or cancelled with
 // nothing changed. The window, the script line `ik` and the tests drive the same class.
 
@@ -88,6 +89,8 @@ class IkDrag {
   glm::vec3 target_{0.0f};
   std::vector<IkEffector> effectors_;          // the grabbed point, then one per pin
   std::vector<std::uint8_t> chain_;
+  std::vector<std::uint8_t> locked_;           // the editor's locks, and a free joint's rotation
+  bool translatesOnly_ = false;                // the grabbed joint is free: it only translates
   Pose start_;                                 // the pose the drag began from
   Pose solution_;                              // the last solve's
   Pose trial_;                                 // the solve's scratch pose
