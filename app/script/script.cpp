@@ -67,6 +67,18 @@ Result probe(Env& env) {
   return writeProbe(env.arg(0), env.session, env.view, env.host.windowSize());
 }
 
+Result secondIsPoint(const Line& line) {
+  double xyz[3];
+  if (io::parseNumbers(line.args[1], xyz)) return std::nullopt;
+  return line.command + ": expected X,Y,Z in metres, found \"" + line.args[1] + "\"";
+}
+
+Result ik(Env& env) {
+  double xyz[3];
+  io::parseNumbers(env.arg(1), xyz);  // checked when parsed
+  return env.check(env.session.ikTo(env.arg(0), glm::vec3(xyz[0], xyz[1], xyz[2])));
+}
+
 Result selected(const Env& env, std::string_view what, JointIndex& joint) {
   if (const auto s = env.editor().selected()) {
     joint = *s;
@@ -158,6 +170,9 @@ constexpr Command kCommands[] = {
     {"wait-file", 1, nullptr, [](Env& e) -> Result { e.runner.waitForFile(e.arg(0), kDefaultFileWaitSeconds); return std::nullopt; }},
     {"wait-file", 2, fileWaitSeconds, [](Env& e) -> Result { e.runner.waitForFile(e.arg(0), e.number(1)); return std::nullopt; }},
     {"probe", 1, nullptr, probe},
+    {"ik", 2, secondIsPoint, ik},
+    {"pin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), true)); }},
+    {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

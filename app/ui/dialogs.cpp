@@ -92,6 +92,10 @@ void drawShortcuts(UiState& ui) {
         {"L", "gizmo rings: gimbal (Euler axes) / local (joint frame)"},
         {"R / G, then X / Y / Z", "rotate / move the selection; axis (again: world); type a value"},
         {"Enter, click / Esc, right-click", "confirm / cancel R or G (shift: fine, ctrl: snap)"},
+        {"Ctrl+left drag a box", "IK: drag its chain (T: the IK tool, no Ctrl needed)"},
+        {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
+        {"Esc or right-click in a drag", "cancel it"},
+        {"P", "pin / unpin the selected joint (IK keeps it in place)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

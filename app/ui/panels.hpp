@@ -43,6 +43,14 @@ void handleViewportInput(Context& context, float pixelRatio);
 // R and G over the viewport (Blender's modal rotate and move of the selected joint), drawn next
 // to the cursor; true while one runs and on the frame it starts or ends, so nothing else takes the mouse.
 bool handleModalTransform(Context& context, float pixelRatio);
+// The IK drag under the mouse (ik_input.cpp): ctrl+left drag on a box, or a plain left drag in
+// the IK tool, grabs the point under the cursor; wheel or PgUp/PgDn lengthen or shorten the
+// chain; release commits, Esc or right-click cancels. True while it has the mouse. `cursor` is
+// in viewport pixels.
+bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport);
+// T toggles the IK tool, P pins or unpins the selection; the chain's tint, the pin markers and
+// the drag's label over the view.
+void drawIkOverlay(Context& context, float pixelRatio);
 
 // One DOF slider in degrees or metres, clamped to its limits, ctrl+click to type; a drag is one
 // undo step.

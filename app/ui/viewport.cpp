@@ -90,6 +90,12 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
     }
   } else if (overViewport && !overToolbar) {
     ui.hoveredHandle = scene::pickGizmoHandle(gizmo, view.camera, glm::vec2(view.viewport.width, view.viewport.height), cursor);
+    // Ctrl (or the IK tool) over the inside of the rings drags the box there by IK: the trackball
+    // fills that inside, but a snapped trackball means nothing and ctrl-drag is IK everywhere else.
+    if (ui.hoveredHandle && gizmo.handles[*ui.hoveredHandle].kind == scene::GizmoHandleKind::Trackball &&
+        (io.KeyCtrl || ui.ikTool)) {
+      ui.hoveredHandle.reset();
+    }
     if (ui.hoveredHandle && ImGui::IsMouseClicked(0)) {
       drag.begin(editor, session.fk().world, gizmo, *ui.hoveredHandle, view.camera, view.viewport, cursor);
     }
@@ -121,7 +127,10 @@ void handleViewportInput(Context& context, float pixelRatio) {
   const editor::ViewportRect& vp = view.viewport;
   const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse;
 
-  if (handleGizmo(context, pixelRatio, glm::vec2(mx - vp.x, my - vp.y), overViewport && !drag.active)) return;
+  const glm::vec2 cursor(mx - vp.x, my - vp.y);
+  const bool ikDragging = context.session.ikDrag().active(context.session.editor());
+  if (handleGizmo(context, pixelRatio, cursor, overViewport && !drag.active && !ikDragging)) return;
+  if (handleIkInput(context, cursor, overViewport && !drag.active)) return;
 
   // Hover: the box under the cursor, unless the camera is being dragged.
   if (overViewport && !(drag.active && drag.moved)) {

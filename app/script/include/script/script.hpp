@@ -10,6 +10,9 @@
 //   export FILE.{bvh,gltf,glb,json,csv,png} (File > Export) | save-rig RIG
 //   wait-file PATH [SECONDS] (frame after frame until PATH exists; 60 s unless SECONDS says)
 //   probe JSON (where the window shows things: for tests that press the real mouse)
+//   ik JOINT X,Y,Z (the joint's origin to a world point in metres, as an IK drag: auto chain root,
+//   pins held; not reaching it within 1e-5 m fails the line, the closest pose applied)
+//   pin JOINT | unpin JOINT
 // "open" takes a BVH file too (File > Import).
 // Blank lines and lines starting with # are skipped. Relative paths are relative to the
 // working directory.

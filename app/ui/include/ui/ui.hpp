@@ -67,6 +67,7 @@ struct UiState {
   std::optional<std::size_t> hoveredHandle;  // the gizmo handle under the cursor
   scene::Overlay gizmoOverlay;               // its drawing, reused frame after frame
   editor::ModalTransform modalTransform;    // R or G under way
+  bool ikTool = false;                      // a plain left drag on a box is an IK drag (T)
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
