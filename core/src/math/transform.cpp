@@ -65,8 +65,10 @@ glm::mat3 orthonormalize(const glm::mat3& r) {
 }
 
 glm::mat3 axisAngleRotation(const glm::vec3& axis, float angle) {
-  const float c = std::cos(angle);
-  const float s = std::sin(angle);
+  return axisAngleRotation(axis, std::cos(angle), std::sin(angle));
+}
+
+glm::mat3 axisAngleRotation(const glm::vec3& axis, float c, float s) {
   const float k = 1.0f - c;
   const float x = axis.x, y = axis.y, z = axis.z;
   // Columns of R = c I + s [axis]x + (1 - c) axis axis^T.

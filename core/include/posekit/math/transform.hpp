@@ -45,5 +45,8 @@ glm::mat3 orthonormalize(const glm::mat3& r);
 
 // Rotation by `angle` radians about the unit vector `axis` (right-handed), Rodrigues' formula.
 glm::mat3 axisAngleRotation(const glm::vec3& axis, float angle);
+// The same from the angle's cosine and sine (c^2 + s^2 = 1), for callers that have them from
+// vectors (a dot and a cross product) and need no angle.
+glm::mat3 axisAngleRotation(const glm::vec3& axis, float cosAngle, float sinAngle);
 
 }  // namespace posekit
