@@ -637,6 +637,62 @@ TEST_CASE("ik: the two-bone solver points an out-of-reach chain at the target") 
   CHECK(result.distance == doctest::Approx(glm::length(target - shoulder) - 0.53f).epsilon(1e-4));
 }
 
+TEST_CASE("ik: the two-bone solver composes a posed path with every joint type and rotated rest offsets") {
+  // Moved ancestors of every type (free, spherical, prismatic, revolute), a spherical or free upper
+  // joint, a twist and a bent wrist between the middle joint and the end, an end point off the
+  // tip's origin; all rest offsets rotated. The target is where another pose of the upper and
+  // middle joints puts the end point, so it can be reached; the pole is that pose's elbow.
+  std::mt19937 rng(11);
+  int swivelChecks = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    CAPTURE(trial);
+    const JointType upperType = trial % 2 == 0 ? JointType::Spherical : JointType::Free;
+    const Skeleton chain = randomChain(rng,
+                                       {JointType::Free, JointType::Spherical, JointType::Prismatic, JointType::Revolute,
+                                        upperType, JointType::Revolute, JointType::Revolute, JointType::Spherical},
+                                       8, false);
+    const TwoBoneChain arm{4, 5, 8, randomUnit(rng) * 0.1f};
+    const std::vector<float> goal = randomPoseWithin(rng, chain);
+    const auto goalWorld = referenceWorld(chain, goal);
+    const glm::vec3 target = position(goalWorld[arm.end], arm.endPoint);
+    const glm::vec3 pole = position(goalWorld[arm.middle]) - position(goalWorld[arm.upper]);
+    // The start: the goal with the upper joint's angles (not a free one's translation) and the
+    // middle angle elsewhere.
+    std::vector<float> params = goal;
+    const std::vector<float> other = randomPoseWithin(rng, chain);
+    const JointDesc& upper = chain.joint(arm.upper);
+    const int firstAngle = upper.firstParam + (upperType == JointType::Free ? 3 : 0);
+    for (int p = firstAngle; p < firstAngle + 3; ++p) params[p] = other[p];
+    params[chain.joint(arm.middle).firstParam] = other[chain.joint(arm.middle).firstParam];
+    const std::vector<float> before = params;
+
+    const TwoBoneResult result = solveTwoBone(chain, arm, target, pole, params);
+    const auto world = referenceWorld(chain, params);
+    const float distance = glm::length(position(world[arm.end], arm.endPoint) - target);
+    CHECK(result.reached);
+    CHECK(distance < 1.5e-4f);
+    CHECK(std::abs(result.distance - distance) < 1e-5f);  // the solver's own check agrees with FK
+    for (int p = 0; p < chain.paramCount(); ++p) {
+      const bool solved = (p >= upper.firstParam && p < upper.firstParam + upper.paramCount()) ||
+                          p == chain.joint(arm.middle).firstParam;
+      // A free upper joint's translation is not the solver's to change.
+      const bool translation = upperType == JointType::Free && p >= upper.firstParam && p < upper.firstParam + 3;
+      if (!solved || translation) CHECK(params[p] == before[p]);
+    }
+    // Away from the pole axis the middle joint turns all the way to the pole's side.
+    const glm::vec3 shoulder = position(world[arm.upper]);
+    const glm::vec3 line = glm::normalize(target - shoulder);
+    const glm::vec3 polePerp = pole - glm::dot(pole, line) * line;
+    const glm::vec3 elbow = position(world[arm.middle]) - shoulder;
+    const glm::vec3 elbowPerp = elbow - glm::dot(elbow, line) * line;
+    if (glm::length(polePerp) > 0.6f * glm::length(pole) && glm::length(elbowPerp) > 1e-3f) {
+      ++swivelChecks;
+      CHECK(glm::dot(glm::normalize(elbowPerp), glm::normalize(polePerp)) > 0.999f);
+    }
+  }
+  CHECK(swivelChecks >= 20);
+}
+
 // ---- Auto IK chains ----------------------------------------------------------------------------
 
 TEST_CASE("ik: the Auto IK chain root is the nearest ancestor with more than one child") {
