@@ -238,9 +238,10 @@ def mat_vec(m, v):
 
 
 def ray(probe, x, y):
-    """The camera's ray through window pixel (x, y): origin and unit direction, world space."""
+    """The camera's ray through the centre of window pixel (x, y), as the app aims it: origin and
+    unit direction, world space."""
     vp = probe["viewport"]
-    ndc = [(x - vp["x"]) / vp["width"] * 2 - 1, 1 - (y - vp["y"]) / vp["height"] * 2]
+    ndc = [(x + 0.5 - vp["x"]) / vp["width"] * 2 - 1, 1 - (y + 0.5 - vp["y"]) / vp["height"] * 2]
     far = mat_vec(probe["camera"]["worldFromClip"], [ndc[0], ndc[1], 1.0, 1.0])
     far = [c / far[3] for c in far[:3]]
     eye = probe["camera"]["eye"]
@@ -298,7 +299,7 @@ def pick(probe, x, y):
 
 def camera_forward(probe):
     vp = probe["viewport"]
-    return ray(probe, vp["x"] + vp["width"] / 2, vp["y"] + vp["height"] / 2)[1]
+    return ray(probe, vp["x"] + vp["width"] / 2 - 0.5, vp["y"] + vp["height"] / 2 - 0.5)[1]  # the view's centre
 
 
 def on_plane(probe, x, y, point, normal):
@@ -471,6 +472,19 @@ def require_feature(posekit, work):
                    "this case switches on when they land")
 
 
+def box_local(world_from_box, point):
+    """`point` (world) in the frame of a rigid column-major 4x4: R^T (point - t)."""
+    m = world_from_box
+    d = sub(point, m[12:15])
+    return [sum(m[4 * c + r] * d[r] for r in range(3)) for c in range(3)]
+
+
+def box_point(world_from_box, local):
+    """A point of the frame of a rigid column-major 4x4, in the world: R local + t."""
+    m = world_from_box
+    return [sum(m[4 * c + r] * local[c] for c in range(3)) + m[12 + r] for r in range(3)]
+
+
 def ik_case(posekit, rig, display, work):
     require_feature(posekit, work)
     win = Window(posekit, display, work, script(rig, work, drag_lines(work) + f"probe {work}/end-probe.json"))
@@ -486,27 +500,27 @@ def ik_case(posekit, rig, display, work):
         grabbed_joint, grabbed = pick(probe, round(press[0]), round(press[1]))
         if grabbed_joint != "wrist_l":
             raise Fail(f"the press at {press} would grab {grabbed_joint}'s box, not wrist_l's")
-        release = (round(press[0]) + 60, round(press[1]) - 50)
+        # Up and in towards the body: the T-pose arm is stretched, so outwards is out of reach.
+        release = (round(press[0]) - 50, round(press[1]) - 60)
         win.drag((round(press[0]), round(press[1])), release, ctrl=True,
                  before_release=lambda: win.screenshot("ik-before-release"))
         win.finish()
     finally:
         win.kill()
-    # The contract this checks (it is the IK drag's to meet): the grabbed point G (where the
-    # press's ray enters the wrist's box) follows the cursor on the camera-facing plane through
-    # G, and the wrist's origin keeps its offset from it, so the origin ends at its start plus
-    # (the release point on that plane - G). Pressed a few centimetres from the origin, that
-    # differs from "the origin ends at the release point on the plane" by about that offset.
+    # The contract this checks: the grabbed point G (where the press's ray enters the wrist's box)
+    # is the IK effector, a point fixed in the wrist's frame, and it ends on the camera-facing
+    # plane through G under the release point. The box's frame rides with the wrist's, so G is
+    # carried from the start frame to the end frame through the box's worldFromBox.
     forward = camera_forward(probe)
     target = on_plane(probe, release[0], release[1], grabbed, forward)
-    expected = add(wrist["world"], sub(target, grabbed))
-    end_wrist = joint(read_json(f"{work}/end-probe.json"), "wrist_l")["world"]
-    miss = norm(sub(end_wrist, expected))
+    end_wrist = joint(read_json(f"{work}/end-probe.json"), "wrist_l")
+    carried = box_point(end_wrist["box"]["worldFromBox"], box_local(wrist["box"]["worldFromBox"], grabbed))
+    miss = norm(sub(carried, target))
     pixel = wrist["metresPerPixel"]  # one window pixel at the wrist's depth
     if miss > pixel:
-        raise Fail(f"the wrist ended {miss * 1000:.2f} mm from the dragged point, more than a pixel's worth "
-                   f"({pixel * 1000:.2f} mm): at {end_wrist}, expected {expected}")
-    log(f"ok: the wrist ended {miss * 1000:.2f} mm from the dragged point (a pixel is {pixel * 1000:.2f} mm there)")
+        raise Fail(f"the grabbed point ended {miss * 1000:.2f} mm from the dragged point, more than a pixel's worth "
+                   f"({pixel * 1000:.2f} mm): at {carried}, expected {target}")
+    log(f"ok: the grabbed point ended {miss * 1000:.2f} mm from the dragged point (a pixel is {pixel * 1000:.2f} mm there)")
 
 
 def pin_case(posekit, rig, display, work):
