@@ -187,18 +187,21 @@ bool Session::ikTo(std::string_view joint, const glm::vec3& target) {
     return false;
   }
   ikDrag_.begin(editor_, *index, glm::vec3(0.0f));
+  // As the window does with the mouse held still: each solve goes on from the last one.
   ikDrag_.moveTo(editor_, target);
+  for (int again = 0; again < 20 && !ikDrag_.reached(); ++again) ikDrag_.moveTo(editor_, target);
   const bool reached = ikDrag_.reached();
   const float distance = ikDrag_.distance();
   ikDrag_.commit(editor_);
   char text[200];
   if (reached) {
-    std::snprintf(text, sizeof text, "IK %s: reached (%.6f m from the target)", std::string(joint).c_str(),
-                  static_cast<double>(distance));
+    std::snprintf(text, sizeof text, "IK %s: reached (%.3f mm from the target)", std::string(joint).c_str(),
+                  1000.0 * static_cast<double>(distance));
   } else {
     std::snprintf(text, sizeof text,
-                  "IK %s: not reached, %.6f m from the target (tolerance %g m); the closest pose found is applied",
-                  std::string(joint).c_str(), static_cast<double>(distance), static_cast<double>(kIkDragTolerance));
+                  "IK %s: not reached, %.3f mm from the target (tolerance %g mm); the closest pose found is applied",
+                  std::string(joint).c_str(), 1000.0 * static_cast<double>(distance),
+                  1000.0 * static_cast<double>(kIkDragTolerance));
   }
   setStatus(text, !reached);
   return reached;

@@ -32,8 +32,9 @@ void drawOverlay(ImDrawList* draw, const scene::Overlay& overlay, glm::vec2 orig
   }
 }
 
-// The gizmo mode's toggle in the viewport's top-left corner; true while the cursor is over it.
-bool drawGizmoToolbar(editor::View& view, float pixelRatio) {
+// The viewport's tools in its top-left corner: the gizmo's mode and the IK tool; true while the
+// cursor is over them.
+bool drawViewportToolbar(editor::View& view, UiState& ui, float pixelRatio) {
   const ImVec2 corner(static_cast<float>(view.viewport.x) / pixelRatio + 8.0f, static_cast<float>(view.viewport.y) / pixelRatio + 8.0f);
   ImGui::SetNextWindowPos(corner);
   ImGui::SetNextWindowBgAlpha(0.55f);
@@ -47,6 +48,9 @@ bool drawGizmoToolbar(editor::View& view, float pixelRatio) {
     ImGui::SameLine();
     if (ImGui::RadioButton("Local", &mode, 1)) view.gizmoMode = scene::GizmoMode::Local;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Rings on the joint frame's x, y, z (L toggles)");
+    ImGui::SameLine();
+    ImGui::Checkbox("IK tool", &ui.ikTool);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A plain left drag on a box moves its chain by IK (T toggles; Ctrl+drag without it)");
     hovered = ImGui::IsWindowHovered();
   }
   ImGui::End();
@@ -78,7 +82,6 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
     return false;
   }
   if (drag.active() && drag.joint() != gizmo.joint) drag.cancel(editor);  // the selection changed under it
-  const bool overToolbar = drawGizmoToolbar(view, pixelRatio);
   if (drag.active()) {
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsMouseClicked(1)) {
       drag.cancel(editor);  // the values it started from, and no undo step
@@ -88,7 +91,7 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
     } else {
       drag.update(editor, cursor, io.KeyShift, io.KeyCtrl);
     }
-  } else if (overViewport && !overToolbar) {
+  } else if (overViewport) {
     ui.hoveredHandle = scene::pickGizmoHandle(gizmo, view.camera, glm::vec2(view.viewport.width, view.viewport.height), cursor);
     // Ctrl (or the IK tool) over the inside of the rings drags the box there by IK: the trackball
     // fills that inside, but a snapped trackball means nothing and ctrl-drag is IK everywhere else.
@@ -119,13 +122,14 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
 }  // namespace
 
 void handleViewportInput(Context& context, float pixelRatio) {
-  if (handleModalTransform(context, pixelRatio)) return;  // R or G under way: it has the mouse and the keys
   editor::View& view = context.view;
+  const bool overToolbar = drawViewportToolbar(view, context.ui, pixelRatio);
+  if (handleModalTransform(context, pixelRatio)) return;  // R or G under way: it has the mouse and the keys
   ViewportDrag& drag = context.ui.viewportDrag;
   const ImGuiIO& io = ImGui::GetIO();
   const float mx = io.MousePos.x * pixelRatio, my = io.MousePos.y * pixelRatio;
   const editor::ViewportRect& vp = view.viewport;
-  const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse;
+  const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse && !overToolbar;
 
   const glm::vec2 cursor(mx - vp.x, my - vp.y);
   const bool ikDragging = context.session.ikDrag().active(context.session.editor());

@@ -381,7 +381,7 @@ TEST_CASE("session ikTo: the joint's origin to a world point, one step; out of r
   CHECK_FALSE(session.ikTo("wrist_l", glm::vec3(0.0f, 5.0f, 0.0f)));
   CHECK(session.status().error);
   CHECK(session.status().message.starts_with("IK wrist_l: not reached, "));
-  CHECK(session.status().message.ends_with(" m from the target (tolerance 1e-05 m); the closest pose found is applied"));
+  CHECK(session.status().message.ends_with(" mm from the target (tolerance 0.01 mm); the closest pose found is applied"));
   CHECK(editor.pose() != before);  // reaching up as far as it goes
   CHECK(editor.undoDepth() == 2);
 
