@@ -241,6 +241,8 @@ bool App::frame() {
   }
 
   s.window->beginFrame();
+  s.ui.keys.presses.clear();  // this frame's, from the window's key callback (ImGui misses quick taps)
+  for (const platform::KeyDown& down : s.window->takeKeyDowns()) s.ui.keys.presses.push_back({down.key, down.mods, down.repeat});
   ui::Context context{session, s.view, s.ui};
   ui::drawUi(context, s.window->contentScale(), s.window->pixelRatio());
   if (session.consumeRigOpened()) editor::frameAll(s.view, session);  // a new figure, framed

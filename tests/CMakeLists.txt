@@ -10,7 +10,8 @@ file(GLOB POSEKIT_CORE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(posekit_core_tests support/doctest_main.cpp ${POSEKIT_CORE_TEST_SOURCES})
-target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# ui/key_presses.hpp is plain data (no ImGui, no GLFW): its include root alone, linking nothing.
+target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/ui/include)
 target_link_libraries(posekit_core_tests PRIVATE posekit_io posekit_editor posekit_script posekit_scene
   nlohmann_json::nlohmann_json doctest::doctest posekit_warnings)
 target_compile_definitions(posekit_core_tests PRIVATE
@@ -148,7 +149,8 @@ if(POSEKIT_BUILD_APP)
       "undo|ctrl+z after a ring drag restores the pose exactly"
       "escape|Esc during a ring drag restores the values"
       "ik|ctrl-dragging the hand brings it to the dragged point within a pixel's worth"
-      "pin|a pinned foot stays put while the hips are ctrl-dragged")
+      "pin|a pinned foot stays put while the hips are ctrl-dragged"
+      "taps|instant key taps (ctrl+z, K, I, R X 30 Enter) are none of them missed")
     string(REPLACE "|" ";" parts "${case_and_name}")
     list(GET parts 0 case)
     list(GET parts 1 name)

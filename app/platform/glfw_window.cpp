@@ -14,8 +14,6 @@
 namespace posekit::platform {
 namespace {
 
-void noteEvent(GLFWwindow* window) { *static_cast<bool*>(glfwGetWindowUserPointer(window)) = true; }
-
 std::string lastGlfwError() {
   const char* description = nullptr;
   glfwGetError(&description);
@@ -51,13 +49,22 @@ GlfwWindow::GlfwWindow(const std::string& title, int width, int height) {
   glfwGetWindowContentScale(window_, &xScale, &yScale);
   contentScale_ = std::max(1.0f, std::max(xScale, yScale));
 
-  // Callbacks that only note that something happened. Installed before ImGui's backend, which
-  // keeps and calls them, so the frame loop can tell input from a timeout.
-  glfwSetWindowUserPointer(window_, &eventSeen_);
+  // Callbacks that note that something happened, so the frame loop can tell input from a
+  // timeout, and the key callback keeps every key that goes down (GlfwWindow::takeKeyDowns).
+  // Installed before ImGui's backend, which keeps and calls them before its own.
+  glfwSetWindowUserPointer(window_, &inbox_);
+  static const auto inboxOf = [](GLFWwindow* w) -> Inbox& { return *static_cast<Inbox*>(glfwGetWindowUserPointer(w)); };
+  static const auto noteEvent = [](GLFWwindow* w) { inboxOf(w).eventSeen = true; };
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { noteEvent(w); });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { noteEvent(w); });
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { noteEvent(w); });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { noteEvent(w); });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    Inbox& inbox = inboxOf(w);
+    inbox.eventSeen = true;
+    if (key != GLFW_KEY_UNKNOWN && (action == GLFW_PRESS || action == GLFW_REPEAT)) {
+      inbox.keyDowns.push_back({key, mods, action == GLFW_REPEAT});
+    }
+  });
   glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int) { noteEvent(w); });
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { noteEvent(w); });
   glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { noteEvent(w); });
@@ -85,10 +92,10 @@ GlfwWindow::~GlfwWindow() {
 }
 
 bool GlfwWindow::waitEvents(double timeoutSeconds) {
-  eventSeen_ = false;
+  inbox_.eventSeen = false;
   if (timeoutSeconds <= 0.0) glfwPollEvents();
   else glfwWaitEventsTimeout(timeoutSeconds);
-  return eventSeen_;
+  return inbox_.eventSeen;
 }
 
 bool GlfwWindow::closeRequested() const { return glfwWindowShouldClose(window_); }
@@ -170,6 +177,12 @@ bool GlfwWindow::uiHadInput() {
   for (bool down : io.MouseDown) input = input || down;
   for (bool down : io.KeysDown) input = input || down;
   return input;
+}
+
+std::vector<KeyDown> GlfwWindow::takeKeyDowns() {
+  std::vector<KeyDown> taken;
+  taken.swap(inbox_.keyDowns);
+  return taken;
 }
 
 }  // namespace posekit::platform

@@ -111,7 +111,7 @@ void handleColumnEdits(Context& context, const Track& track) {
     }
   }
   if (dope.selection && ImGui::IsWindowFocused() &&
-      (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, false))) {
+      (context.ui.keys.pressed(GLFW_KEY_DELETE) || context.ui.keys.pressed(GLFW_KEY_BACKSPACE))) {
     editor.deleteKeys(dope.selection->joint, dope.selection->frame, dope.selection->param);
     dope.selection.reset();
   }

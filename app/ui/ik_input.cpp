@@ -35,14 +35,16 @@ bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport) {
   editor::IkDrag& drag = session.ikDrag();
   const ImGuiIO& io = ImGui::GetIO();
   if (drag.active(editor)) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsMouseClicked(1)) {
+    if (context.ui.keys.pressed(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(1)) {
       drag.cancel(editor);  // the pose it started from, and no undo step
       context.ui.escapeTaken = true;
     } else if (ImGui::IsMouseReleased(0)) {
       drag.commit(editor);
     } else {
-      if (io.MouseWheel > 0.0f || ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP)) drag.lengthen(editor);
-      if (io.MouseWheel < 0.0f || ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN)) drag.shorten(editor);
+      if (io.MouseWheel > 0.0f) drag.lengthen(editor);
+      if (io.MouseWheel < 0.0f) drag.shorten(editor);
+      for (int i = context.ui.keys.count(GLFW_KEY_PAGE_UP, 0, 0, true); i > 0; --i) drag.lengthen(editor);
+      for (int i = context.ui.keys.count(GLFW_KEY_PAGE_DOWN, 0, 0, true); i > 0; --i) drag.shorten(editor);
       drag.update(editor, cursor);  // every frame: a still cursor lets the pose settle (see IkDrag::update)
     }
     return true;
@@ -61,9 +63,9 @@ void drawIkOverlay(Context& context, float pixelRatio) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool active = drag.active(editor);
 
-  if (!io.WantTextInput && !io.WantCaptureKeyboard && !context.ui.dialog.isOpen() && !io.KeyCtrl) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_T, false)) context.ui.ikTool = !context.ui.ikTool;
-    if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && editor.selected()) {
+  if (!io.WantTextInput && !io.WantCaptureKeyboard && !context.ui.dialog.isOpen()) {
+    if (context.ui.keys.pressed(GLFW_KEY_T, 0, kModCtrl)) context.ui.ikTool = !context.ui.ikTool;
+    if (context.ui.keys.pressed(GLFW_KEY_P, 0, kModCtrl) && editor.selected()) {
       editor.setPinned(*editor.selected(), !editor.pinned(*editor.selected()));
     }
   }

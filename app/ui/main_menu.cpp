@@ -232,22 +232,28 @@ void handleShortcuts(Context& context) {
   editor::Editor& editor = session.editor();
   editor::View& view = context.view;
   using scene::CameraPreset;
-  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  if (ctrl && pressed(GLFW_KEY_Z)) shift ? editor.redo() : editor.undo();
-  if (ctrl && pressed(GLFW_KEY_Y)) editor.redo();
-  if (ctrl && io.KeyAlt && pressed(GLFW_KEY_S)) saveAnimationOrAsk(context);
-  else if (ctrl && pressed(GLFW_KEY_S)) shift ? savePoseAsDialog(context) : savePoseOrAsk(context);
-  if (ctrl && pressed(GLFW_KEY_O)) openPoseDialog(context);
-  if (ctrl && pressed(GLFW_KEY_Q)) session.requestQuit();
+  const KeyPresses& keys = context.ui.keys;  // with the modifiers held as each key went down
+  for (const KeyPress& press : keys.presses) {  // each press one step, in order
+    if (press.repeat || !(press.mods & kModCtrl)) continue;
+    if (press.key == GLFW_KEY_Z) (press.mods & kModShift) ? editor.redo() : editor.undo();
+    if (press.key == GLFW_KEY_Y) editor.redo();
+  }
+  if (keys.pressed(GLFW_KEY_S, kModCtrl | kModAlt)) saveAnimationOrAsk(context);
+  else if (keys.pressed(GLFW_KEY_S, kModCtrl | kModShift, kModAlt)) savePoseAsDialog(context);
+  else if (keys.pressed(GLFW_KEY_S, kModCtrl, kModShift | kModAlt)) savePoseOrAsk(context);
+  if (keys.pressed(GLFW_KEY_O, kModCtrl)) openPoseDialog(context);
+  if (keys.pressed(GLFW_KEY_Q, kModCtrl)) session.requestQuit();
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys
+  const auto pressed = [&keys](int key) { return keys.pressed(key); };
   if (pressed(GLFW_KEY_HOME)) frameAll(view, session);
   if (pressed(GLFW_KEY_F)) frameSelected(view, session);
-  if (pressed(GLFW_KEY_KP_1)) applyPreset(view, session, ctrl ? CameraPreset::Back : CameraPreset::Front);
-  if (pressed(GLFW_KEY_KP_3)) applyPreset(view, session, ctrl ? CameraPreset::Left : CameraPreset::Right);
+  if (keys.pressed(GLFW_KEY_KP_1, 0, kModCtrl)) applyPreset(view, session, CameraPreset::Front);
+  if (keys.pressed(GLFW_KEY_KP_1, kModCtrl)) applyPreset(view, session, CameraPreset::Back);
+  if (keys.pressed(GLFW_KEY_KP_3, 0, kModCtrl)) applyPreset(view, session, CameraPreset::Right);
+  if (keys.pressed(GLFW_KEY_KP_3, kModCtrl)) applyPreset(view, session, CameraPreset::Left);
   if (pressed(GLFW_KEY_KP_7)) applyPreset(view, session, CameraPreset::Top);
   if (pressed(GLFW_KEY_KP_9)) applyPreset(view, session, CameraPreset::ThreeQuarter);
-  if (pressed(GLFW_KEY_KP_5)) view.camera.orthographic = !view.camera.orthographic;
+  if (keys.count(GLFW_KEY_KP_5) % 2 == 1) view.camera.orthographic = !view.camera.orthographic;
   if (pressed(GLFW_KEY_ESCAPE) && !context.ui.escapeTaken) editor.select(std::nullopt);
 }
 

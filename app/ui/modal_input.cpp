@@ -62,16 +62,22 @@ bool handleModalTransform(Context& context, float pixelRatio) {
   const editor::ViewportRect& vp = view.viewport;
   const float mx = io.MousePos.x * pixelRatio, my = io.MousePos.y * pixelRatio;
   const glm::vec2 cursor(mx - static_cast<float>(vp.x), my - static_cast<float>(vp.y));
-  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  // The transform's keys: this frame's, or, in the frame R or G starts it, those after that key
+  // (quick taps of R, X, 3, 0, Enter may all land between two frames).
+  KeyPresses keys = ui.keys;
+  bool startedNow = false;
 
   if (!modal.active()) {
     const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse;
-    if (!overViewport || io.WantTextInput || io.KeyCtrl || io.KeyAlt || ui.dialog.isOpen() || ui.gizmoDrag.active() ||
+    if (!overViewport || io.WantTextInput || ui.dialog.isOpen() || ui.gizmoDrag.active() ||
         ui.viewportDrag.active || editor.dragging()) {
       return false;
     }
-    const bool rotate = pressed(GLFW_KEY_R);
-    if (!rotate && !pressed(GLFW_KEY_G)) return false;
+    const auto start = std::find_if(ui.keys.presses.begin(), ui.keys.presses.end(), [](const KeyPress& press) {
+      return (press.key == GLFW_KEY_R || press.key == GLFW_KEY_G) && !press.repeat && !(press.mods & (kModCtrl | kModAlt));
+    });
+    if (start == ui.keys.presses.end()) return false;
+    const bool rotate = start->key == GLFW_KEY_R;
     if (!editor.selected()) {
       session.setStatus(rotate ? "R turns the selected joint: click a box first" : "G moves the selected joint: click a box first");
       return false;
@@ -84,31 +90,33 @@ bool handleModalTransform(Context& context, float pixelRatio) {
     }
     session.setStatus(rotate ? "Rotate: X / Y / Z for an axis (again: world), type degrees, Enter or click confirms, Esc cancels"
                              : "Move: X / Y / Z for an axis (again: world), type metres, Enter or click confirms, Esc cancels");
-  } else {
-    if (editor.selected() != modal.joint()) {  // the selection changed under it (a script, an open)
-      modal.cancel(editor);
-      return false;
-    }
-    if (pressed(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(1)) {
-      modal.cancel(editor);  // every value back, and no undo step
-      ui.escapeTaken = true;  // Esc ends the transform and keeps the selection
-      session.setStatus({});
-      return true;
-    }
-    if (pressed(GLFW_KEY_X)) modal.setConstraint(0);
-    if (pressed(GLFW_KEY_Y)) modal.setConstraint(1);
-    if (pressed(GLFW_KEY_Z)) modal.setConstraint(2);
-    if (ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE, true)) modal.backspace();
-    for (const ImWchar c : io.InputQueueCharacters) {
-      if (c < 128) modal.typeChar(static_cast<char>(c));
-    }
-    modal.update(editor, cursor, io.KeyShift, io.KeyCtrl);
-    if (!modal.active()) return false;  // something else ended the editor's drag
-    if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER) || ImGui::IsMouseClicked(0)) {
-      modal.confirm(editor);
-      session.setStatus({});
-      return true;
-    }
+    keys.presses.assign(start + 1, ui.keys.presses.end());
+    startedNow = true;  // this frame's clicks were not meant for it
+  }
+
+  if (editor.selected() != modal.joint()) {  // the selection changed under it (a script, an open)
+    modal.cancel(editor);
+    return false;
+  }
+  if (keys.pressed(GLFW_KEY_ESCAPE) || (!startedNow && ImGui::IsMouseClicked(1))) {
+    modal.cancel(editor);  // every value back, and no undo step
+    ui.escapeTaken = true;  // Esc ends the transform and keeps the selection
+    session.setStatus({});
+    return true;
+  }
+  if (keys.pressed(GLFW_KEY_X)) modal.setConstraint(0);
+  if (keys.pressed(GLFW_KEY_Y)) modal.setConstraint(1);
+  if (keys.pressed(GLFW_KEY_Z)) modal.setConstraint(2);
+  for (int i = keys.count(GLFW_KEY_BACKSPACE, 0, 0, true); i > 0; --i) modal.backspace();
+  for (const ImWchar c : io.InputQueueCharacters) {
+    if (c < 128) modal.typeChar(static_cast<char>(c));  // the R or G itself is no number: ignored
+  }
+  modal.update(editor, cursor, io.KeyShift, io.KeyCtrl);
+  if (!modal.active()) return false;  // something else ended the editor's drag
+  if (keys.pressed(GLFW_KEY_ENTER) || keys.pressed(GLFW_KEY_KP_ENTER) || (!startedNow && ImGui::IsMouseClicked(0))) {
+    modal.confirm(editor);
+    session.setStatus({});
+    return true;
   }
   drawModal(context, pixelRatio);
   return true;

@@ -130,18 +130,18 @@ void handleTimelineShortcuts(Context& context) {
   if (io.WantTextInput || io.WantCaptureKeyboard) return;
   editor::Session& session = context.session;
   editor::Editor& editor = session.editor();
-  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  const KeyPresses& presses = context.ui.keys;  // with the modifiers held as each key went down
   const auto keys = editor.keyFrames(editor.selected());
-  if (pressed(GLFW_KEY_SPACE)) session.togglePlay(editor::Clock::now());
-  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) {
-    session.goToFrame(io.KeyShift ? (keys.empty() ? editor.animation().start() : keys.front()) : std::round(editor.frame()) - 1);
-  }
-  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) {
-    session.goToFrame(io.KeyShift ? (keys.empty() ? editor.animation().end() : keys.back()) : std::round(editor.frame()) + 1);
-  }
-  if (!io.KeyCtrl && (pressed(GLFW_KEY_K) || pressed(GLFW_KEY_I))) {
-    if (io.KeyShift) editor.keyAll();
-    else if (editor.selected()) editor.keyJoint(*editor.selected());
+  for (int i = presses.count(GLFW_KEY_SPACE); i > 0; --i) session.togglePlay(editor::Clock::now());
+  // The arrows step once per press and per auto-repeat; with shift, to the first / last key.
+  if (presses.count(GLFW_KEY_LEFT, kModShift, 0, true) > 0) session.goToFrame(keys.empty() ? editor.animation().start() : keys.front());
+  if (const int steps = presses.count(GLFW_KEY_LEFT, 0, kModShift, true)) session.goToFrame(std::round(editor.frame()) - steps);
+  if (presses.count(GLFW_KEY_RIGHT, kModShift, 0, true) > 0) session.goToFrame(keys.empty() ? editor.animation().end() : keys.back());
+  if (const int steps = presses.count(GLFW_KEY_RIGHT, 0, kModShift, true)) session.goToFrame(std::round(editor.frame()) + steps);
+  if (presses.pressed(GLFW_KEY_K, kModShift, kModCtrl) || presses.pressed(GLFW_KEY_I, kModShift, kModCtrl)) editor.keyAll();
+  if ((presses.pressed(GLFW_KEY_K, 0, kModCtrl | kModShift) || presses.pressed(GLFW_KEY_I, 0, kModCtrl | kModShift)) &&
+      editor.selected()) {
+    editor.keyJoint(*editor.selected());
   }
 }
 

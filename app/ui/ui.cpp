@@ -1,10 +1,14 @@
 #include <algorithm>
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "panels.hpp"
 
 namespace posekit::ui {
+
+static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL && kModAlt == GLFW_MOD_ALT &&
+              kModSuper == GLFW_MOD_SUPER, "ui/key_presses.hpp's modifier bits are GLFW's");
 
 void drawUi(Context& context, float contentScale, float pixelRatio) {
   const ImGuiIO& io = ImGui::GetIO();

@@ -72,7 +72,7 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
     if (drag.active()) drag.cancel(editor);
     return false;
   }
-  if (!drag.active() && !io.WantCaptureKeyboard && !io.WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_L, false)) {
+  if (!drag.active() && !io.WantCaptureKeyboard && !io.WantTextInput && ui.keys.pressed(GLFW_KEY_L)) {
     view.gizmoMode = view.gizmoMode == scene::GizmoMode::Gimbal ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;
   }
   const scene::Gizmo gizmo = editor::editorGizmo(editor, session.fk().world, *editor.selected(), view.gizmoMode, view.camera,
@@ -83,7 +83,7 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
   }
   if (drag.active() && drag.joint() != gizmo.joint) drag.cancel(editor);  // the selection changed under it
   if (drag.active()) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsMouseClicked(1)) {
+    if (ui.keys.pressed(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(1)) {
       drag.cancel(editor);  // the values it started from, and no undo step
       ui.escapeTaken = true;
     } else if (ImGui::IsMouseReleased(0)) {

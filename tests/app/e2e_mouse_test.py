@@ -16,6 +16,9 @@ Cases:
   ik                ctrl-drag wrist_l's box: the wrist follows the cursor on the camera-facing
                     plane through the grabbed point, within a pixel's worth of distance
   pin               select ankle_l, P to pin it, ctrl-drag the hips: the foot stays within 1e-4 m
+  taps              instant key taps (xdotool key, down and up at once, between two frames): ctrl+z
+                    after a `set` undoes it, K / I / K at three frames key all three, and R X 30
+                    Enter turns the joint 30 degrees about its own x
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -172,6 +175,11 @@ class Window:
         self.sync(name)
         for k in reversed(keys):
             self.xdotool("keyup", k)
+
+    def tap(self, *keys):
+        """Instant taps, as `xdotool key` sends them (down and up at once, no delay): often all
+        between two frames, so a window reading only each key's state at the frame misses them."""
+        self.xdotool("key", "--delay", "0", *keys)
 
     def screenshot(self, name):
         folder = os.environ.get("POSEKIT_E2E_SCREENSHOTS")
@@ -554,6 +562,61 @@ def pin_case(posekit, rig, display, work):
     log(f"ok: the hips moved {hips_moved * 1000:.1f} mm, the pinned foot {slip * 1000:.4f} mm")
 
 
+def taps_case(posekit, rig, display, work):
+    body = (f"set upper_arm_l.rz 30\nwait 2\nsave-pose {work}/set.json\n" + sync_lines(work, "ctrl-z") +
+            "".join(f"frame {f}\nwait 1\nsave-pose {work}/at-{f}.json\n" + sync_lines(work, f"key-{f}") for f in (5, 10, 15)) +
+            f"save-anim {work}/keys.json\n" + sync_lines(work, "rotate"))
+    win = Window(posekit, display, work, script(rig, work, body, setup="select upper_arm_l"))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        wait_for(f"{work}/set.json", win.process, "the pose after set")
+        win.tap("ctrl+z")
+        win.sync("ctrl-z")
+        for frame, key in ((5, "k"), (10, "i"), (15, "k")):
+            wait_for(f"{work}/at-{frame}.json", win.process, f"the playhead at frame {frame}")
+            win.tap(key)
+            win.sync(f"key-{frame}")
+        # R needs the cursor over the 3D view: low in its middle, between the feet.
+        vp = probe["viewport"]
+        win.move(vp["x"] + vp["width"] / 2, vp["y"] + vp["height"] * 0.9)
+        # One xdotool call: the five taps mostly land between the same two frames.
+        win.tap("r", "x", "3", "0", "Return")
+        win.sync("rotate")
+        win.finish()
+    finally:
+        win.kill()
+
+    # Every check runs (a failure names each missed tap), the set's first: without it nothing is shown.
+    start = pose_values(f"{work}/start.json")
+    set_diff = changed(start, pose_values(f"{work}/set.json"))
+    if [(j, d) for j, d, _, _ in set_diff] != [("upper_arm_l", "rz")]:
+        raise Fail(f"`set upper_arm_l.rz 30` should change that DOF alone; changed: {set_diff}")
+    missed = []
+    undone = changed(start, pose_values(f"{work}/ctrl-z.json"))
+    if undone:
+        missed.append(f"an instant ctrl+z after the set should give back the start pose; differs in {undone}")
+
+    channels = [c for c in read_json(f"{work}/keys.json")["channels"] if c["joint"] == "upper_arm_l"]
+    if not channels:
+        missed.append("the instant K / I / K taps keyed nothing on upper_arm_l")
+    for c in channels:
+        frames = [k["frame"] for k in c["keys"]]
+        if frames != [5, 10, 15]:
+            missed.append(f"upper_arm_l.{c['dof']} should have keys at frames 5, 10, 15 (K, I, K tapped there); has {frames}")
+
+    before = pose_values(f"{work}/ctrl-z.json")  # R's check stands apart from ctrl+z's
+    turned = changed(before, pose_values(f"{work}/rotate.json"))
+    rx = pose_values(f"{work}/rotate.json").get("upper_arm_l", {}).get("rx", 0) - before.get("upper_arm_l", {}).get("rx", 0)
+    if not turned or any(j != "upper_arm_l" for j, _, _, _ in turned) or abs(abs(rx) - 30) > 0.01:
+        missed.append(f"R X 30 Enter tapped should turn upper_arm_l alone, 30 degrees about its own x (rx); "
+                      f"rx moved {rx}; changed: {turned}")
+    if missed:
+        raise Fail("\n".join(missed))
+    log(f"ok: ctrl+z undid the set; K / I / K keyed {[c['dof'] for c in channels]} at 5, 10, 15; R X 30 Enter: {turned}")
+
+
 CASES = {
     "ring-rz": lambda p, r, d, w: ring_case(p, r, d, w, "rz"),
     "ring-ry": lambda p, r, d, w: ring_case(p, r, d, w, "ry"),
@@ -561,6 +624,7 @@ CASES = {
     "escape": escape_case,
     "ik": ik_case,
     "pin": pin_case,
+    "taps": taps_case,
 }
 
 

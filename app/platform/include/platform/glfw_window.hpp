@@ -4,12 +4,21 @@
 // backends. The only file that calls GLFW (the panels use its key codes).
 
 #include <string>
+#include <vector>
 
 #include "scene/image.hpp"
 
 struct GLFWwindow;
 
 namespace posekit::platform {
+
+// A key going down, as GLFW's key callback reports it: GLFW_KEY_*, the GLFW_MOD_* bits held then,
+// and whether it is the system's auto-repeat of a held key.
+struct KeyDown {
+  int key = 0;
+  int mods = 0;
+  bool repeat = false;
+};
 
 class GlfwWindow {
  public:
@@ -46,13 +55,21 @@ class GlfwWindow {
   // True when ImGui saw input this frame that may change what is drawn (mouse moved or held,
   // wheel, keys held, text typed): then draw again soon.
   bool uiHadInput();
+  // Every key that went down since the last call, in order. ImGui's backend keeps only each key's
+  // state at the frame, so a key pressed and released between two frames is seen only here.
+  std::vector<KeyDown> takeKeyDowns();
 
  private:
   GLFWwindow* window_ = nullptr;
   std::string uiSettingsFile_;
   float lastMouseX_ = -1, lastMouseY_ = -1;
   float contentScale_ = 1.0f;
-  bool eventSeen_ = false;  // set by the callbacks below ImGui's, which call them in turn
+  // Set by the callbacks installed before ImGui's, which call them in turn.
+  struct Inbox {
+    bool eventSeen = false;
+    std::vector<KeyDown> keyDowns;
+  };
+  Inbox inbox_;
 };
 
 }  // namespace posekit::platform

@@ -15,6 +15,7 @@
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "ui/file_dialog.hpp"
+#include "ui/key_presses.hpp"
 
 namespace posekit::ui {
 
@@ -55,6 +56,7 @@ struct UiState {
   std::string glDescription;  // for Help > About
   double frameMilliseconds = 0.0;
   std::optional<editor::Recovery> offeredRecovery;  // shown once at start after a crash
+  KeyPresses keys;  // the keys that went down since the last frame (every shortcut reads these)
 
   // Asked of the top layer, which clears them once done.
   std::filesystem::path screenshotPath;  // the window, at the end of the next frame
