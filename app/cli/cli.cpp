@@ -2,18 +2,23 @@
 
 #include "cli/cli_support.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "posekit/fk/forward_kinematics.hpp"
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/file_format.hpp"
 #include "posekit/io/interchange.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
+#include "posekit/text/number_text.hpp"
 
 #ifndef POSEKIT_ASSET_DIR
 #define POSEKIT_ASSET_DIR "assets"
@@ -31,7 +36,7 @@ constexpr std::string_view kMainUsage =
     "                                                    print world transforms as JSON\n"
     "  sample RIG --anim ANIM (--frame N | --time S) --out POSE.json\n"
     "                                                    write the pose an animation has at a frame\n"
-    "  validate FILE [--rig RIG]                         check a rig, pose, BVH or URDF file\n"
+    "  validate FILE [--rig RIG]                         check a rig, pose, animation, BVH or URDF file\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,gltf,glb,json,csv}\n"
     "                                                    write a pose or animation for other tools\n"
@@ -60,10 +65,12 @@ constexpr std::string_view kFkHelp =
 constexpr std::string_view kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
 constexpr std::string_view kValidateHelp =
     "\n"
-    "Checks a rig file, a pose file against its rig, or a BVH or URDF file as posekit import reads\n"
-    "it, and prints 'ok: ...' or the first error.\n"
-    "  FILE       a posekit-rig or posekit-pose file, or FILE.bvh or FILE.urdf\n"
-    "  --rig RIG  the rig a pose is checked against (default: the bundled rig the pose names)\n";
+    "Checks a rig file, a pose or animation file against its rig, or a BVH or URDF file as posekit\n"
+    "import reads it, and prints 'ok: ...' or the first error.\n"
+    "  FILE       a posekit-rig, posekit-pose or posekit-anim file, or FILE.bvh or FILE.urdf\n"
+    "  --rig RIG  the rig a pose or animation is checked against (default: the bundled rig the file\n"
+    "             names). An animation with no rig to check against is checked on its own: its\n"
+    "             joint and DOF names and key values are then not checked.\n";
 
 int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   FigureArgs figureArgs;
@@ -124,6 +131,74 @@ int runSample(std::span<const std::string_view> args, std::ostream& out, std::os
   return kExitOk;
 }
 
+// "1 key", "15 keys".
+std::string countText(std::size_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
+// "frames 0 to 48 at 24 fps": an animation's range, as validate prints it.
+std::string rangeText(double start, double end, double fps) {
+  return "frames " + formatForMessage(start) + " to " + formatForMessage(end) + " at " + formatForMessage(fps) + " fps";
+}
+
+// validate ANIM: against `rigPath` when there is one, otherwise on its own (exit 0 or 1).
+int validateAnimation(const std::string& filePath, const std::string& text, const std::optional<std::string>& rigPath,
+                      const std::string& noRigReason, std::ostream& out, std::ostream& err) {
+  if (!rigPath) {
+    const auto outline = io::readAnimationOutline(text, filePath);
+    if (!outline) {
+      err << outline.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    const io::AnimationOutline& o = outline.value();
+    out << "ok: animation of " << countText(static_cast<std::size_t>(o.channelCount), "curve") << " ("
+        << countText(static_cast<std::size_t>(o.keyCount), "key") << ") on " << countText(o.joints.size(), "joint")
+        << ", " << rangeText(o.start, o.end, o.fps) << "; " << noRigReason
+        << ", so joint and DOF names and key values are not checked (give --rig RIG)\n";
+    return kExitOk;
+  }
+  const auto rig = io::loadRigFile(*rigPath);
+  if (!rig) {
+    err << rig.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  const Skeleton& skeleton = rig.value();
+  const auto animation = io::readAnimation(text, filePath, skeleton);
+  if (!animation) {
+    err << animation.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  std::vector<std::string> warnings = animation.warnings();
+  std::vector<bool> animatedJoint(static_cast<std::size_t>(skeleton.jointCount()), false);
+  std::size_t keyCount = 0;
+  for (const Channel& channel : animation.value().channels()) {
+    const JointIndex joint = skeleton.jointOfParam(channel.param);
+    animatedJoint[static_cast<std::size_t>(joint)] = true;
+    keyCount += channel.curve.keys().size();
+    // Animations are not clamped (the loader keeps every key); a key past a limit is worth a word.
+    const JointDesc& desc = skeleton.joint(joint);
+    const int dof = channel.param - desc.firstParam;
+    const ParamKind kind = desc.paramKind(dof);
+    const ParamLimit& limit = skeleton.paramLimit(channel.param);
+    const std::string unit = kind == ParamKind::Angle ? " deg" : " m";
+    for (const Key& key : channel.curve.keys()) {
+      if (key.value >= limit.min && key.value <= limit.max) continue;
+      const bool below = key.value < limit.min;
+      warnings.push_back(filePath + ": " + desc.name + "." + std::string(desc.paramName(dof)) + ": the key on frame " +
+                         formatForMessage(key.frame) + " is " + formatForMessage(io::paramToFileUnits(kind, key.value)) +
+                         unit + ", " + (below ? "below the minimum " : "above the maximum ") +
+                         formatForMessage(io::paramToFileUnits(kind, below ? limit.min : limit.max)) + unit +
+                         " (animations are not clamped)");
+    }
+  }
+  printWarnings(warnings, err);
+  const Animation& a = animation.value();
+  out << "ok: animation of " << countText(a.channels().size(), "curve") << " (" << countText(keyCount, "key") << ") on "
+      << countText(static_cast<std::size_t>(std::count(animatedJoint.begin(), animatedJoint.end(), true)), "joint") << ", "
+      << rangeText(a.start(), a.end(), a.fps()) << ", for rig \"" << skeleton.name() << "\" (" << *rigPath << ")\n";
+  return kExitOk;
+}
+
 int runValidate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> filePath, rigPath;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -146,7 +221,7 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
   if (!filePath) throw UsageError{"missing FILE", kValidateUsage};
 
   if (io::importFormatOf(*filePath)) {  // BVH and URDF: what posekit import would make of it
-    if (rigPath) throw UsageError{"--rig applies to pose files", kValidateUsage};
+    if (rigPath) throw UsageError{"--rig applies to pose and animation files", kValidateUsage};
     const auto figure = io::importFigure(*filePath);
     if (!figure) {
       err << figure.error().toString() << '\n';
@@ -165,6 +240,25 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
     return kExitBadFile;
   }
   const io::FormatTag tag = io::sniffFormat(text.value());
+  // With --rig the file must be a pose or an animation: anything else is read as an animation,
+  // whose reader says what the file is instead.
+  if (tag.format == "posekit-anim" || (rigPath && tag.format != "posekit-pose")) {
+    std::string noRigReason;
+    if (!rigPath) {
+      if (tag.rig.empty()) {
+        noRigReason = "the animation names no rig";
+      } else {
+        const std::filesystem::path bundled = assetDirectory() / "rigs" / (tag.rig + ".json");
+        std::error_code ec;
+        if (std::filesystem::exists(bundled, ec)) {
+          rigPath = bundled.string();
+        } else {
+          noRigReason = "no bundled rig \"" + tag.rig + "\"";
+        }
+      }
+    }
+    return validateAnimation(*filePath, text.value(), rigPath, noRigReason, out, err);
+  }
   if (tag.format != "posekit-pose") {  // rigs, and anything else: the rig reader says what is wrong
     const auto rig = io::readRig(text.value(), *filePath);
     if (!rig) {

@@ -339,7 +339,7 @@ TEST_CASE("cli: --help on every command exits 0 and prints usage") {
       {{"fk", "-h"}, kFkUsage, "--pose POSE"},
       {{"fk", kHumanRig, "--set", "elbow_l.angle=1", "--help"}, kFkUsage, "--set JOINT.DOF=VALUE"},
       {{"validate", "--help"}, kValidateUsage, "--rig RIG"},
-      {{"validate", kHumanRig, "-h"}, kValidateUsage, "posekit-rig or posekit-pose"},
+      {{"validate", kHumanRig, "-h"}, kValidateUsage, "posekit-rig, posekit-pose or posekit-anim"},
   };
   for (const auto& row : rows) {
     CAPTURE(row.args.size());
@@ -486,4 +486,76 @@ TEST_CASE("cli: missing files and directories exit 1 naming the path") {
   const Run directory = run({"validate", std::string(POSEKIT_TEST_DATA_DIR)});
   CHECK(directory.code == cli::kExitBadFile);
   CHECK(directory.err == std::string(POSEKIT_TEST_DATA_DIR) + ": cannot read: is a directory\n");
+}
+
+TEST_CASE("cli: validate checks an animation against its rig, or on its own without one") {
+  // wave.json by hand: 4 channels (upper_arm_l.rz, elbow_l.angle, upper_arm_r.rz, spine.rz) on 4
+  // joints with 4 + 7 + 1 + 3 keys, frames 0 to 48 at 24 fps, rig "human".
+  const std::string wave = std::string(POSEKIT_SOURCE_DIR) + "/assets/anims/wave.json";
+  const std::string summary = "ok: animation of 4 curves (15 keys) on 4 joints, frames 0 to 48 at 24 fps";
+  TempDir dir;
+  const std::string header = R"({"format": "posekit-anim", "version": 1, )";
+  const std::string noRig = dir.write("norig.json", header + R"("fps": 30, "start": 0, "end": 10,
+ "channels": [
+  {"joint": "elbow_l", "dof": "angle", "keys": [{"frame": 10, "value": 20}, {"frame": 0, "value": 10}]},
+  {"joint": "tail", "dof": "rz", "keys": [{"frame": 5, "value": 5}]}]})");
+  const std::string tail = dir.write("tail.json", header + R"("rig": "human", "fps": 30, "start": 0, "end": 10,
+ "channels": [
+  {"joint": "elbow_l", "dof": "angle", "keys": [{"frame": 0, "value": 10}]},
+  {"joint": "tail", "dof": "rz", "keys": [{"frame": 0, "value": 5}]}]})");
+  const std::string giraffe = dir.write("giraffe.json", header + R"("rig": "giraffe", "fps": 25, "start": -5, "end": 7.5,
+ "channels": [{"joint": "neck", "dof": "rx", "keys": [{"frame": 0, "value": 1}]}]})");
+  const std::string twice = dir.write("twice.json", header + R"("fps": 30, "start": 0, "end": 10,
+ "channels": [
+  {"joint": "neck", "dof": "rx", "keys": [{"frame": 3, "value": 1},
+    {"frame": 3, "value": 2}]}]})");
+  const std::string tooFar = dir.write("toofar.json", header + R"("rig": "human", "fps": 30, "start": 0, "end": 10,
+ "channels": [{"joint": "elbow_l", "dof": "angle", "keys": [{"frame": 2, "value": 170}, {"frame": 4, "value": -10}]}]})");
+  const std::string unchecked = ", so joint and DOF names and key values are not checked (give --rig RIG)\n";
+
+  const struct {
+    const char* name;
+    std::vector<std::string> args;
+    int code;
+    std::string out;
+    std::string err;
+  } rows[] = {
+      {"good, --rig", {"validate", wave, "--rig", kHumanRig}, cli::kExitOk,
+       summary + ", for rig \"human\" (" + kHumanRig + ")\n", ""},
+      {"no rig named, no --rig: checked on its own", {"validate", noRig}, cli::kExitOk,
+       "ok: animation of 2 curves (3 keys) on 2 joints, frames 0 to 10 at 30 fps; the animation names no rig" + unchecked, ""},
+      {"no bundled rig, no --rig: checked on its own", {"validate", giraffe}, cli::kExitOk,
+       "ok: animation of 1 curve (1 key) on 1 joint, frames -5 to 7.5 at 25 fps; no bundled rig \"giraffe\"" + unchecked, ""},
+      {"two keys on one frame, no rig", {"validate", twice}, cli::kExitBadFile, "",
+       twice + ":4:15: channels[0].keys[1].frame: keys[0] and keys[1] are both on frame 3\n"},
+      {"joint the rig lacks, bundled rig", {"validate", tail}, cli::kExitBadFile, "",
+       tail + ":4:13: channels[1].joint: unknown joint \"tail\"\n"},
+      {"joint the rig lacks, --rig", {"validate", noRig, "--rig", kHumanRig}, cli::kExitBadFile, "",
+       noRig + ":4:13: channels[1].joint: unknown joint \"tail\"\n"},
+      {"keys past the limits warn, not clamped", {"validate", tooFar, "--rig", kHumanRig}, cli::kExitOk,
+       "ok: animation of 1 curve (2 keys) on 1 joint, frames 0 to 10 at 30 fps, for rig \"human\" (" + kHumanRig + ")\n",
+       "warning: " + tooFar + ": elbow_l.angle: the key on frame 2 is 170 deg, above the maximum 150 deg (animations are not clamped)\n"
+       "warning: " + tooFar + ": elbow_l.angle: the key on frame 4 is -10 deg, below the minimum 0 deg (animations are not clamped)\n"},
+      {"a rig where the animation goes", {"validate", kHumanRig, "--rig", kHumanRig}, cli::kExitBadFile, "",
+       kHumanRig + ":2:13: format: expected \"posekit-anim\", found \"posekit-rig\"\n"},
+      {"an animation where the rig goes", {"validate", wave, "--rig", wave}, cli::kExitBadFile, "",
+       wave + ":2:13: format: expected \"posekit-rig\", found \"posekit-anim\"\n"},
+      {"--rig without a value", {"validate", wave, "--rig"}, cli::kExitUsage, "",
+       std::string("posekit validate: --rig needs a value\n") + kValidateUsage},
+      {"--rig on a BVH file", {"validate", kData + "real/bvh/makehuman_walk1.bvh", "--rig", kHumanRig}, cli::kExitUsage, "",
+       std::string("posekit validate: --rig applies to pose and animation files\n") + kValidateUsage},
+  };
+  for (const auto& row : rows) {
+    CAPTURE(row.name);
+    const Run r = run(row.args);
+    CHECK(r.code == row.code);
+    CHECK(r.out == row.out);
+    CHECK(r.err == row.err);
+  }
+
+  const Run bundled = run({"validate", wave});  // the rig the file names, from the bundled assets
+  CHECK(bundled.code == cli::kExitOk);
+  CHECK(bundled.err.empty());
+  CHECK(bundled.out.starts_with(summary + ", for rig \"human\" ("));
+  CHECK(bundled.out.ends_with("rigs/human.json)\n"));
 }

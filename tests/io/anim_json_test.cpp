@@ -299,3 +299,42 @@ TEST_CASE("io: anim malformed files give one error with file, line, column and f
     CHECK(result.error().toString() == row.message);
   }
 }
+
+TEST_CASE("io: anim outline without a rig: counts, and the rig-free checks") {
+  const auto outline = io::readAnimationOutline(R"({"format": "posekit-anim", "version": 1, "rig": "x", "fps": 12,
+    "start": 2, "end": 9, "rotation_interpolation": {"anything": "quaternion"}, "channels": [
+    {"joint": "a", "dof": "rx", "keys": [{"frame": 3, "value": 1}, {"frame": 1, "value": 2}]},
+    {"joint": "b", "dof": "angle", "extrapolation": "cycle", "keys": [{"frame": 0, "value": 0}]},
+    {"joint": "a", "dof": "ry", "keys": [{"frame": 0, "value": 0}]}]})", "o.json");
+  REQUIRE(outline.ok());
+  CHECK(outline.value().rig == "x");
+  CHECK(outline.value().fps == 12.0);
+  CHECK(outline.value().start == 2.0);
+  CHECK(outline.value().end == 9.0);
+  CHECK(outline.value().channelCount == 3);
+  CHECK(outline.value().keyCount == 4);
+  CHECK(outline.value().joints == std::vector<std::string>{"a", "b"});
+
+  const struct {
+    const char* text;
+    const char* error;
+  } rows[] = {
+      {R"({"format": "posekit-rig", "version": 1})", "o.json:1:12: format: expected \"posekit-anim\", found \"posekit-rig\""},
+      {R"({"format": "posekit-anim", "version": 1, "fps": 0, "start": 0, "end": 1, "channels": []})",
+       "o.json:1:49: fps: must be above 0, found 0"},
+      {R"({"format": "posekit-anim", "version": 1, "fps": 1, "start": 0, "end": 1, "channels": [
+{"joint": "a", "dof": "rx", "keys": [{"frame": 0, "value": 0}]},
+{"joint": "a", "dof": "rx", "keys": [{"frame": 0, "value": 0}]}]})",
+       "o.json:3:1: channels[1]: a.rx is already animated by channels[0]"},
+      {R"({"format": "posekit-anim", "version": 1, "fps": 1, "start": 0, "end": 1, "channels": [
+{"joint": "a", "dof": "rx", "extrapolation": "bounce", "keys": [{"frame": 0, "value": 0}]}]})",
+       "o.json:2:46: channels[0].extrapolation: unknown extrapolation \"bounce\"; expected one of "},
+  };
+  for (const auto& row : rows) {
+    CAPTURE(row.text);
+    const auto bad = io::readAnimationOutline(row.text, "o.json");
+    REQUIRE_FALSE(bad.ok());
+    CAPTURE(bad.error().toString());
+    CHECK(bad.error().toString().starts_with(row.error));
+  }
+}

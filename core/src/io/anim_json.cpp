@@ -182,6 +182,68 @@ LoadResult<Animation> readAnimation(std::string_view text, std::string_view disp
   }
 }
 
+LoadResult<AnimationOutline> readAnimationOutline(std::string_view text, std::string_view displayName) {
+  auto parsed = detail::parseJson(text, displayName);
+  if (!parsed) return parsed.error();
+  try {
+    const Cursor root(parsed.value());
+    detail::expectHeader(root, "posekit-anim");
+    root.expectObject({"format", "version", "rig", "fps", "start", "end", "rotation_interpolation", "channels", "comment"});
+    AnimationOutline outline;
+    if (const auto rig = root.optionalField("rig")) outline.rig = rig->string();
+    const Cursor fpsField = root.field("fps");
+    outline.fps = fpsField.number();
+    if (!(outline.fps > 0.0)) fpsField.fail("must be above 0, found " + formatForMessage(outline.fps));
+    outline.start = root.field("start").number();
+    const Cursor endField = root.field("end");
+    outline.end = endField.number();
+    if (outline.end < outline.start) {
+      endField.fail(formatForMessage(outline.end) + " is before start " + formatForMessage(outline.start));
+    }
+    if (const auto rotationField = root.optionalField("rotation_interpolation")) {
+      if (!rotationField->json().is_object()) {
+        rotationField->fail("expected an object of joint names, found " + detail::describeType(rotationField->json()));
+      }
+      for (auto it = rotationField->json().begin(); it != rotationField->json().end(); ++it) {
+        const Cursor mode = rotationField->field(it.key());
+        const std::string name = mode.string();
+        if (!parseRotationInterpolation(name)) {
+          mode.fail("unknown rotation interpolation \"" + name + "\"; expected euler or quaternion");
+        }
+      }
+    }
+    const Cursor channels = root.field("channels");
+    channels.expectArray();
+    std::vector<std::pair<std::string, std::size_t>> animated;  // joint.dof, channel index
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const Cursor channel = channels.at(c);
+      channel.expectObject({"joint", "dof", "extrapolation", "keys", "comment"});
+      const std::string jointName = channel.field("joint").string();
+      const std::string dofName = channel.field("dof").string();
+      const std::string both = jointName + "." + dofName;
+      for (const auto& [name, index] : animated) {
+        if (name == both) channel.fail(both + " is already animated by channels[" + std::to_string(index) + "]");
+      }
+      animated.emplace_back(both, c);
+      if (const auto e = channel.optionalField("extrapolation")) {
+        const std::string name = e->string();
+        if (!parseExtrapolation(name)) {
+          e->fail("unknown extrapolation \"" + name + "\"; expected one of " + listNames(kAllExtrapolations));
+        }
+      }
+      // Without the rig the unit is unknown; the kind only scales values, which are not kept.
+      outline.keyCount += static_cast<int>(readKeys(channel.field("keys"), ParamKind::Length).size());
+      if (std::find(outline.joints.begin(), outline.joints.end(), jointName) == outline.joints.end()) {
+        outline.joints.push_back(jointName);
+      }
+    }
+    outline.channelCount = static_cast<int>(channels.size());
+    return outline;
+  } catch (const FieldError& e) {
+    return detail::toLoadError(e, text, displayName);
+  }
+}
+
 LoadResult<Animation> loadAnimationFile(const std::filesystem::path& path, const Skeleton& skeleton) {
   auto text = readTextFile(path);
   if (!text) return text.error();

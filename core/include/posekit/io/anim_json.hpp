@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "posekit/animation/animation.hpp"
 #include "posekit/io/load_error.hpp"
@@ -29,6 +30,23 @@ namespace posekit::io {
 
 LoadResult<Animation> readAnimation(std::string_view text, std::string_view displayName, const Skeleton& skeleton);
 LoadResult<Animation> loadAnimationFile(const std::filesystem::path& path, const Skeleton& skeleton);
+
+// What an animation file says without its rig (posekit validate with no rig to check against).
+struct AnimationOutline {
+  std::string rig;                  // the "rig" field, empty when absent
+  double fps = 0.0;
+  double start = 0.0;
+  double end = 0.0;
+  int channelCount = 0;
+  int keyCount = 0;
+  std::vector<std::string> joints;  // the joints the channels name, each once, in file order
+};
+
+// Checks everything readAnimation checks that needs no rig: the header and fields, fps > 0,
+// end >= start, every key (no two on one frame), interpolation and extrapolation names, and no
+// joint.dof animated twice. Joint and DOF names and the joints of "rotation_interpolation" are
+// not checked: that needs the rig.
+LoadResult<AnimationOutline> readAnimationOutline(std::string_view text, std::string_view displayName);
 
 // The animation as JSON text, channels in skeleton parameter order; reading it back gives an
 // equal animation (every key bit for bit).
