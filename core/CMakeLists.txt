@@ -44,6 +44,7 @@ add_library(posekit_io
   src/io/world_json.cpp
   src/io/file_format.cpp
   src/io/bvh_reader.cpp
+  src/io/import_scale.cpp
   src/io/bvh_writer.cpp
   src/io/interchange.cpp
   src/io/gltf_export.cpp

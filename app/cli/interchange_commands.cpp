@@ -8,8 +8,10 @@
 #include "cli/cli_support.hpp"
 #include "posekit/io/parse_number.hpp"
 #include "posekit/io/anim_json.hpp"
+#include "posekit/io/import_scale.hpp"
 #include "posekit/io/interchange.hpp"
 #include "posekit/io/rig_json.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit::cli {
 namespace {
@@ -43,6 +45,8 @@ constexpr std::string_view kImportHelp =
     "         warning), mimic joints following their leader (a rig's mimic field); turned from z up to\n"
     "         y up\n"
     "  --scale S                  BVH: multiplies lengths (a file in centimetres: 0.01)\n"
+    "  --scale auto               BVH: measures the rest figure; outside 0.3-3 units, scales it to about\n"
+    "                             1.7 m (0.01, 0.0254 or 0.001 when one is within 15%) and prints the factor\n"
     "  --positions-replace-offset BVH: position channels replace OFFSET instead of adding to it\n"
     "                             (as Blender reads and writes them)\n"
     "  --keep-z-up                URDF: keep the file's axes (z up) at the root\n"
@@ -96,7 +100,7 @@ int runExport(std::span<const std::string_view> args, std::ostream& out, std::os
 int runImport(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> inPath, rigOut, animationOut;
   io::ImportOptions options;
-  bool bvhOption = false, urdfOption = false;
+  bool bvhOption = false, urdfOption = false, autoScale = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
@@ -109,8 +113,16 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
       animationOut = takeValue(args, i, kImportUsage);
     } else if (arg == "--scale") {
       const std::string text = takeValue(args, i, kImportUsage);
+      bvhOption = true;
+      if (text == "auto") {
+        autoScale = true;
+        continue;
+      }
+      autoScale = false;
       const auto scale = io::parseNumber(text);
-      if (!scale || !(*scale > 0.0)) throw UsageError{"--scale needs a number above 0, got " + text, kImportUsage};
+      if (!scale || !(*scale > 0.0)) {
+        throw UsageError{"--scale needs a number above 0 or auto, got " + text, kImportUsage};
+      }
       options.bvh.scale = *scale;
       bvhOption = true;
     } else if (arg == "--positions-replace-offset") {
@@ -136,7 +148,17 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
   }
   if (*format == io::ImportFormat::Bvh && urdfOption) throw UsageError{"--keep-z-up applies to URDF files", kImportUsage};
 
-  const auto imported = io::importFigure(*inPath, options);
+  auto imported = io::importFigure(*inPath, options);
+  if (imported && autoScale) {  // measured at scale 1, then read again at the scale chosen
+    const double height = io::restHeight(imported.value().skeleton);
+    const double scale = io::chooseImportScale(height);
+    out << "scale " << formatForMessage(scale) << ": rest height " << formatForMessage(height) << " in the file, "
+        << formatForMessage(height * scale) << " m imported\n";
+    if (scale != 1.0) {
+      options.bvh.scale = scale;
+      imported = io::importFigure(*inPath, options);
+    }
+  }
   if (!imported) {
     err << imported.error().toString() << '\n';
     return kExitBadFile;

@@ -156,3 +156,23 @@ TEST_CASE("cli validate: BVH and URDF files are checked as import reads them") {
   CHECK(test::runCli({"validate", data + "/urdf/planar.urdf"}).code == kExitBadFile);
   CHECK(test::runCli({"validate", data + "/bvh/nan.bvh", "--rig", kHuman}).code == kExitUsage);
 }
+
+TEST_CASE("cli import: --scale auto picks centimetres for the DAZ clip, and reads it as --scale 0.01 does") {
+  // The clip stands 152.686 units tall at rest (its OFFSETs summed by hand down the hierarchy).
+  const std::string clip = std::string(POSEKIT_TEST_DATA_DIR) + "/real/bvh/cmu_02_02_dazfriendly.bvh";
+  test::TempDir dir;
+  const std::string autoRig = (dir / "auto.json").string(), cmRig = (dir / "cm.json").string();
+  const test::CliRun automatic = requireRun({"import", clip, "--scale", "auto", "--rig-out", autoRig});
+  CHECK(automatic.out == "scale 0.01: rest height 152.686 in the file, 1.52686 m imported\n"
+                         "imported " + clip + ": 57 joints, 132 DOFs, 299 frames at 120 fps\n");
+  requireRun({"import", clip, "--scale", "0.01", "--rig-out", cmRig});
+  std::ifstream a(autoRig), b(cmRig);
+  std::stringstream ta, tb;
+  ta << a.rdbuf();
+  tb << b.rdbuf();
+  CHECK(ta.str() == tb.str());
+
+  const test::CliRun bad = test::runCli({"import", clip, "--scale", "big", "--rig-out", autoRig});
+  CHECK(bad.code == kExitUsage);
+  CHECK(bad.err.starts_with("posekit import: --scale needs a number above 0 or auto, got big\n"));
+}
