@@ -1,44 +1,23 @@
 #include "editor/gizmo.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
-
-#include <cstdio>
 
 #include "editor/manipulate.hpp"
 #include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
+#include "posekit/math/transform.hpp"
 
 namespace posekit::editor {
 namespace {
 
 constexpr float kSnap = degreesToRadians(5.0f);
 
-// The right-handed turn by `angle` about the unit `axis`.
-glm::mat3 axisAngleMatrix(const glm::vec3& axis, float angle) {
-  const float c = std::cos(angle), s = std::sin(angle), t = 1.0f - c;
-  const glm::vec3& a = axis;
-  // Columns of Rodrigues' formula.
-  return glm::mat3(t * a.x * a.x + c, t * a.x * a.y + s * a.z, t * a.x * a.z - s * a.y,
-                   t * a.x * a.y - s * a.z, t * a.y * a.y + c, t * a.y * a.z + s * a.x,
-                   t * a.x * a.z + s * a.y, t * a.y * a.z - s * a.x, t * a.z * a.z + c);
-}
-
-// Any unit vector at right angles to `n`.
-glm::vec3 perpendicular(const glm::vec3& n) {
-  const glm::vec3 other = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-  return glm::normalize(glm::cross(n, other));
-}
-
-// The distance from `p` to the segment ab.
-float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 ab = b - a;
-  const float length2 = glm::dot(ab, ab);
-  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-  return glm::length(p - (a + t * ab));
-}
+using scene::distanceToSegment;
+using scene::perpendicular;
 
 // The angle about the ring's normal of where the cursor's ray meets the ring's plane; nullopt
 // when the ray runs along the plane.
@@ -77,8 +56,7 @@ std::vector<GizmoRing> gizmoRings(const Editor& editor, std::span<const glm::mat
   const glm::vec3 center(world[joint][3]);
   const float radius = radiusPixels / pixelsPerUnit(camera, viewport, center);
   // The joint's rest frame in world space: the parent's world, then the rest offset T0.
-  const glm::mat3 parent = desc.parent == kNoParent ? glm::mat3(1.0f) : glm::mat3(world[desc.parent]);
-  const glm::mat3 rest = parent * desc.parentFromRest.rotation;
+  const glm::mat3 rest = restFrameRotation(skeleton, world, joint);
   const bool follows = desc.mimic.has_value();
   std::vector<GizmoRing> rings;
   const auto add = [&](int param, int axis, const glm::vec3& normal) {
@@ -355,7 +333,7 @@ void GizmoDrag::update(Editor& editor, glm::vec2 cursor, bool fine, bool snap) {
         editor.dragParam(handle_.params[0], snap ? snapTo(start_.params[handle_.params[0]] + angle_, kSnap)
                                                  : start_.params[handle_.params[0]] + angle_);
       } else {
-        rotateBy(editor, axisAngleMatrix(handle_.direction, angle), false);
+        rotateBy(editor, axisAngleRotation(handle_.direction, angle), false);
       }
       break;
     }
@@ -367,7 +345,7 @@ void GizmoDrag::update(Editor& editor, glm::vec2 cursor, bool fine, bool snap) {
         // (about the screen's right); screen y grows downwards.
         const glm::mat3 worldFromView = glm::transpose(glm::mat3(camera_.viewFromWorld()));
         const glm::vec3 axis = glm::normalize(worldFromView[1] * delta.x + worldFromView[0] * delta.y);
-        trackball_ = axisAngleMatrix(axis, length / radiusPixels_) * trackball_;
+        trackball_ = axisAngleRotation(axis, length / radiusPixels_) * trackball_;
       }
       rotateBy(editor, trackball_, snap);
       break;

@@ -11,21 +11,8 @@
 namespace posekit::scene {
 namespace {
 
-constexpr float kTwoPi = 6.28318530718f;
+constexpr float kTwoPi = 2.0f * kPiF;
 constexpr float kArrowHeadHalfWidth = 6.0f;  // pixels
-
-// Any unit vector at right angles to `n`.
-glm::vec3 perpendicular(const glm::vec3& n) {
-  const glm::vec3 other = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-  return glm::normalize(glm::cross(n, other));
-}
-
-float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 ab = b - a;
-  const float length2 = glm::dot(ab, ab);
-  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-  return glm::length(p - (a + t * ab));
-}
 
 float distanceToPolyline(glm::vec2 p, std::span<const glm::vec2> points, bool closed) {
   float best = 1e30f;
@@ -97,6 +84,18 @@ glm::vec4 gizmoAxisColor(int axis) {
     case 2: return {0.31f, 0.55f, 1.0f, 1.0f};
     default: return {0.85f, 0.85f, 0.85f, 0.85f};
   }
+}
+
+glm::vec3 perpendicular(const glm::vec3& n) {
+  const glm::vec3 other = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  return glm::normalize(glm::cross(n, other));
+}
+
+float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 ab = b - a;
+  const float length2 = glm::dot(ab, ab);
+  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + t * ab));
 }
 
 glm::vec2 projectToScreen(const OrbitCamera& camera, glm::vec2 size, const glm::vec3& point) {

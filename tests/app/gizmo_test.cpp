@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../support/fixtures.hpp"
+#include "../support/human_session.hpp"
 #include "editor/gizmo.hpp"
 #include "editor/session.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
@@ -20,15 +21,9 @@ using namespace posekit;
 using editor::GizmoRing;
 using editor::RingDrag;
 using editor::Session;
+using test::humanSession;
 
 namespace {
-
-Session humanSession() {
-  const std::filesystem::path rig = POSEKIT_SOURCE_DIR "/assets/rigs/human.json";
-  auto figure = io::openFigureFile(rig);
-  REQUIRE(figure.ok());
-  return Session(editor::makeDocument(std::move(figure).value(), rig));
-}
 
 JointIndex jointNamed(const Session& session, const char* name) {
   const auto joint = session.skeleton().findJoint(name);

@@ -12,6 +12,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "../support/human_session.hpp"
 #include "editor/gizmo.hpp"
 #include "editor/ik_drag.hpp"
 #include "editor/session.hpp"
@@ -23,16 +24,11 @@
 using namespace posekit;
 using editor::IkDrag;
 using editor::Session;
+using test::humanSession;
 
 namespace {
 
 const std::filesystem::path kHumanRig = POSEKIT_SOURCE_DIR "/assets/rigs/human.json";
-
-Session humanSession() {
-  auto figure = io::openFigureFile(kHumanRig);
-  REQUIRE(figure.ok());
-  return Session(editor::makeDocument(std::move(figure).value(), kHumanRig));
-}
 
 JointIndex jointNamed(const Session& session, const char* name) {
   const auto joint = session.skeleton().findJoint(name);

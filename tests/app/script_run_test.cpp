@@ -12,21 +12,16 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../support/human_session.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "script/script.hpp"
 
 using namespace posekit;
 using editor::Session;
+using test::humanSession;
 
 namespace {
-
-Session humanSession() {
-  const std::filesystem::path rig = POSEKIT_SOURCE_DIR "/assets/rigs/human.json";
-  auto figure = io::openFigureFile(rig);
-  REQUIRE(figure.ok());
-  return Session(editor::makeDocument(std::move(figure).value(), rig));
-}
 
 script::Runner runnerFor(const char* text) {
   auto parsed = script::parseScript(text, "t.pkscript");

@@ -66,6 +66,12 @@ struct Gizmo {
   bool empty() const { return handles.empty(); }
 };
 
+// Any unit vector at right angles to the unit `n` (a ring's first in-plane axis: every ring,
+// drawn or dragged, is parameterized from it, so points on one ring match everywhere).
+glm::vec3 perpendicular(const glm::vec3& n);
+// The distance from `p` to the segment ab.
+float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b);
+
 // A point in a viewport of `size` pixels (from its top-left corner), from a world position.
 glm::vec2 projectToScreen(const OrbitCamera& camera, glm::vec2 size, const glm::vec3& point);
 // How many viewport pixels one world unit spans at `point` (across the screen).
