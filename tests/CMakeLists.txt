@@ -67,6 +67,12 @@ posekit_gltf_validator_test("human + wave animation as .gltf" human_wave.gltf
 posekit_gltf_validator_test("robot_arm as .gltf" robot_arm.gltf ${ASSETS}/rigs/robot_arm.json)
 posekit_gltf_validator_test("robot_arm as .glb" robot_arm.glb ${ASSETS}/rigs/robot_arm.json)
 
+# docs/batch.md's GNU parallel block, run as written on the real clips: one valid GLB per clip,
+# each identical to the one a run on its own writes.
+add_test(NAME "batch: docs/batch.md converts the real BVH clips to GLB with GNU parallel"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_parallel_test.sh $<TARGET_FILE:posekit> ${POSEKIT_NODE}
+                 ${GLTF_VALIDATE} ${CMAKE_CURRENT_SOURCE_DIR}/data/real/bvh ${CMAKE_CURRENT_BINARY_DIR}/batch_parallel)
+
 # The command as a user runs it: the bundled files validate, a broken one is refused with exit 1.
 set(POSEKIT_EXE $<TARGET_FILE:posekit>)
 foreach(asset rigs/human.json rigs/robot_arm.json poses/t-pose.json poses/a-pose.json
