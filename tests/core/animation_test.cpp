@@ -247,6 +247,76 @@ TEST_CASE("clip: quaternion segments run between the union of the three curves' 
   CHECK(ballAngles(rig, animation, 12) == glm::vec3(deg(80), 0, 0));
 }
 
+TEST_CASE("clip: quaternion sampling follows every change of the curves and modes (its key rotations are cached)") {
+  const Skeleton rig = makeRig();
+  Animation animation = ballTurn(rig, glm::vec3(0, 0, deg(90)), RotationInterpolation::Quaternion);
+  CHECK(ballAngles(rig, animation, 5).z == doctest::Approx(deg(45)).epsilon(1e-5));
+  // A new end key: the slerp now runs to 60 degrees.
+  animation.setCurve(kBallRx + 2, Curve({key(0, 0), key(10, deg(60))}));
+  CHECK(ballAngles(rig, animation, 5).z == doctest::Approx(deg(30)).epsilon(1e-5));
+  // rz's curve gone: it takes its default (0) and there is no turn left.
+  CHECK(animation.removeCurve(kBallRx + 2));
+  CHECK(ballAngles(rig, animation, 5) == glm::vec3(0));
+  // Back to Euler mode and a 350 degree curve: angles blend the long way again, not the slerp's.
+  animation.setCurve(kBallRx + 2, Curve({key(0, 0), key(10, deg(350))}));
+  animation.setRotationInterpolation(1, RotationInterpolation::Euler);
+  CHECK(ballAngles(rig, animation, 5).z == doctest::Approx(deg(175)));
+  animation.setRotationInterpolation(1, RotationInterpolation::Quaternion);
+  const glm::mat3 half = glm::mat3(test::referenceEuler(EulerOrder::XYZ, ballAngles(rig, animation, 5)));
+  CHECK(test::maxDifference(half, glm::mat3(test::rotation(deg(-5), {0, 0, 1}))) < 1e-5f);
+  // Copies sample alike and compare equal.
+  const Animation copy = animation;
+  CHECK(copy == animation);
+  CHECK(ballAngles(rig, copy, 2.5) == ballAngles(rig, animation, 2.5));
+}
+
+TEST_CASE("clip: quaternion sampling uses the skeleton's Euler order even when the animation was made for another") {
+  // The same curves on the XYZ rig and on a ZYX one: each slerps between the orientations its own
+  // order makes of the keyed angles, and an animation made on the XYZ rig sampled with the ZYX rig
+  // gives the ZYX result.
+  const Skeleton xyz = makeRig(EulerOrder::XYZ);
+  const Skeleton zyx = makeRig(EulerOrder::ZYX);
+  const glm::vec3 end(deg(70), deg(40), deg(-30));
+  const Animation madeOnXyz = ballTurn(xyz, end, RotationInterpolation::Quaternion);
+  const Animation madeOnZyx = ballTurn(zyx, end, RotationInterpolation::Quaternion);
+  for (const double frame : {1.0, 2.5, 5.0, 7.25, 9.5}) {
+    CAPTURE(frame);
+    const glm::vec3 expected = ballAngles(zyx, madeOnZyx, frame);
+    const glm::vec3 actual = ballAngles(zyx, madeOnXyz, frame);
+    CHECK(test::maxDifference(glm::mat3(test::referenceEuler(EulerOrder::ZYX, actual)),
+                              glm::mat3(test::referenceEuler(EulerOrder::ZYX, expected))) < 1e-5f);
+    // And the orders really differ: the XYZ reading of the same curves is another orientation.
+    const glm::vec3 onXyz = ballAngles(xyz, madeOnXyz, frame);
+    CHECK(angleBetween(glm::mat3(test::referenceEuler(EulerOrder::XYZ, onXyz)),
+                       glm::mat3(test::referenceEuler(EulerOrder::ZYX, expected))) > deg(1));
+  }
+}
+
+TEST_CASE("clip: quaternion sampling with a cursor equals sampling without one, in playback and random order") {
+  const Skeleton rig = makeRig();
+  Animation animation(rig, 24, 0, 40);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> angle(-3.0f, 3.0f);
+  for (int a = 0; a < 3; ++a) {
+    std::vector<Key> keys;
+    for (int k = 0; k <= 8; ++k) keys.push_back(key(5.0 * k + (a == 1 && k % 2 ? 1.0 : 0.0), angle(random)));
+    animation.setCurve(kBallRx + a, Curve(keys));
+  }
+  animation.setRotationInterpolation(1, RotationInterpolation::Quaternion);
+  std::vector<double> frames;
+  for (int i = -8; i <= 330; ++i) frames.push_back(i * 0.125);
+  for (int pass = 0; pass < 2; ++pass) {
+    AnimationCursor cursor(animation);
+    std::vector<float> withCursor(10), without(10);
+    for (const double frame : frames) {
+      sampleAnimation(rig, animation, frame, withCursor, cursor);
+      sampleAnimation(rig, animation, frame, without);
+      REQUIRE(std::memcmp(withCursor.data(), without.data(), withCursor.size() * sizeof(float)) == 0);
+    }
+    std::shuffle(frames.begin(), frames.end(), random);
+  }
+}
+
 TEST_CASE("clip: a free joint in quaternion mode keeps its translations on their own curves") {
   const Skeleton rig = makeRig();
   Animation animation(rig, 24, 0, 10);

@@ -30,17 +30,37 @@ void checkRange(double start, double end) {
   }
 }
 
-// Shortest-path slerp; near-parallel ends blend linearly (the sine ratio loses precision there).
-glm::quat slerpShortest(const glm::quat& q0, glm::quat q1, float u) {
+// A shortest-path slerp from q0 to q1, prepared once per segment (q1 on q0's side, the angle,
+// its sine) and then evaluated at any u; near-parallel ends blend linearly (the sine ratio
+// loses precision there).
+struct Slerp {
+  glm::quat from, to;
+  float angle = 0.0f, sine = 0.0f;  // sine 0: blend linearly
+};
+
+Slerp prepareSlerp(const glm::quat& q0, glm::quat q1) {
   float cosine = glm::dot(q0, q1);
   if (cosine < 0.0f) {
     q1 = -q1;
     cosine = -cosine;
   }
-  if (cosine > 0.9995f) return glm::normalize(q0 * (1.0f - u) + q1 * u);
+  if (cosine > 0.9995f) return {q0, q1, 0.0f, 0.0f};
   const float angle = std::acos(cosine);
-  const float sine = std::sin(angle);
-  return q0 * (std::sin((1.0f - u) * angle) / sine) + q1 * (std::sin(u * angle) / sine);
+  return {q0, q1, angle, std::sin(angle)};
+}
+
+glm::quat evaluateSlerp(const Slerp& slerp, float u) {
+  if (slerp.sine == 0.0f) return glm::normalize(slerp.from * (1.0f - u) + slerp.to * u);
+  return slerp.from * (std::sin((1.0f - u) * slerp.angle) / slerp.sine) +
+         slerp.to * (std::sin(u * slerp.angle) / slerp.sine);
+}
+
+// The segment's blend of its two end orientations at weight w, back to angles nearest the
+// per-angle blend of the ends (the same computation for cached and rebuilt rotations).
+glm::vec3 blendRotations(EulerOrder order, const Slerp& slerp, const glm::vec3& e0, const glm::vec3& e1, float w) {
+  const glm::mat3 rotation = glm::mat3_cast(evaluateSlerp(slerp, w));
+  const glm::vec3 reference = e0 + (e1 - e0) * w;
+  return nearestEuler(order, rotation, reference);
 }
 
 // One quaternion joint: its three rotation curves (null when an angle is unanimated) and hints.
@@ -124,9 +144,48 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
 
   const glm::quat q0 = glm::quat_cast(eulerToMatrix(order, e0));
   const glm::quat q1 = glm::quat_cast(eulerToMatrix(order, e1));
-  const glm::mat3 rotation = glm::mat3_cast(slerpShortest(q0, q1, w));
-  const glm::vec3 reference = e0 + (e1 - e0) * w;
-  write(nearestEuler(order, rotation, reference));
+  write(blendRotations(order, prepareSlerp(q0, q1), e0, e1, w));
+}
+
+// As sampleQuaternionJoint, from the joint's cached key rotations; `hint` is where the last
+// sample fell in them.
+void sampleCachedRotation(const Animation::RotationCache& cache, const RotationTrack& track, double frame,
+                          int& hint, float* angles) {
+  const std::vector<Animation::RotationKey>& keys = cache.keys;
+  const double lo = keys.front().frame, hi = keys.back().frame;
+  double f = frame;
+  if (cache.cycles && hi > lo && std::isfinite(f) && (f < lo || f > hi)) f = cycleFrame(f, lo, hi);
+  const auto write = [&](const glm::vec3& v) {
+    angles[0] = v[0];
+    angles[1] = v[1];
+    angles[2] = v[2];
+  };
+  if (!(f > lo && f < hi)) {  // at or beyond the ends (or NaN): the curves' own values
+    write(trackAngles(track, f, cache.defaults, true));
+    return;
+  }
+  // keys[i].frame <= f < keys[i + 1].frame: the hint, the next segment, or a binary search.
+  const int last = static_cast<int>(keys.size()) - 1;
+  int i = std::clamp(hint, 0, last - 1);
+  if (!(keys[i].frame <= f && f < keys[i + 1].frame)) {
+    if (i + 2 <= last && keys[i + 1].frame <= f && f < keys[i + 2].frame) {
+      ++i;
+    } else {
+      const auto after = std::upper_bound(keys.begin(), keys.end(), f,
+                                          [](double x, const Animation::RotationKey& key) { return x < key.frame; });
+      i = static_cast<int>(after - keys.begin()) - 1;
+    }
+  }
+  hint = i;
+  const Animation::RotationKey& k0 = keys[i];
+  const Animation::RotationKey& k1 = keys[i + 1];
+  if (f == k0.frame || k0.interp == Interpolation::Step) {
+    write(k0.angles);
+    return;
+  }
+  const double u = (f - k0.frame) / (k1.frame - k0.frame);
+  const float w = static_cast<float>(k0.interp == Interpolation::Linear ? u : u * u * (3.0 - 2.0 * u));
+  write(blendRotations(cache.order, Slerp{k0.rotation, k0.next, k0.angle, k0.sine}, k0.angles, k1.angles, w));
 }
 
 void sample(const Skeleton& skeleton, const Animation& animation, double frame, std::span<float> params,
@@ -165,7 +224,18 @@ void sample(const Skeleton& skeleton, const Animation& animation, double frame, 
       track.curves[a] = c >= 0 ? &channels[c].curve : nullptr;
       track.hints[a] = c >= 0 && cursor != nullptr ? &cursor->segments[c] : &local[a];
     }
-    sampleQuaternionJoint(track, skeleton.joint(joint).order, frame, params.data() + first);
+    const JointDesc& desc = skeleton.joint(joint);
+    const Animation::RotationCache& cache = animation.rotationCache(joint);
+    const glm::vec3 defaults(params[first], params[first + 1], params[first + 2]);
+    if (cache.keys.size() >= 2 && cache.order == desc.order && cache.defaults == defaults) {
+      int noCursor = 0;
+      int& hint = cursor != nullptr && cursor->rotationKeys.size() == static_cast<std::size_t>(animation.jointCount())
+                      ? cursor->rotationKeys[static_cast<std::size_t>(joint)]
+                      : noCursor;
+      sampleCachedRotation(cache, track, frame, hint, params.data() + first);
+    } else {
+      sampleQuaternionJoint(track, desc.order, frame, params.data() + first);
+    }
   }
 }
 
@@ -187,13 +257,77 @@ Animation::Animation(const Skeleton& skeleton, double fps, double start, double 
       channelOfParam_(static_cast<std::size_t>(skeleton.paramCount()), -1),
       rotation_(static_cast<std::size_t>(skeleton.jointCount()), RotationInterpolation::Euler),
       rotationParam_(static_cast<std::size_t>(skeleton.jointCount()), -1),
-      quaternionParam_(static_cast<std::size_t>(skeleton.paramCount()), 0) {
+      quaternionParam_(static_cast<std::size_t>(skeleton.paramCount()), 0),
+      rotationCaches_(static_cast<std::size_t>(skeleton.jointCount())),
+      jointOfParam_(static_cast<std::size_t>(skeleton.paramCount()), 0) {
   checkFps(fps);
   checkRange(start, end);
   for (const JointDesc& joint : skeleton.joints()) {
     const JointIndex i = static_cast<JointIndex>(&joint - skeleton.joints().data());
     rotationParam_[i] = joint.eulerParam();
+    for (int p = 0; p < joint.paramCount(); ++p) jointOfParam_[static_cast<std::size_t>(joint.firstParam + p)] = i;
+    if (const int first = joint.eulerParam(); first >= 0) {
+      RotationCache& cache = rotationCaches_[static_cast<std::size_t>(i)];
+      cache.order = joint.order;
+      const int a = first - joint.firstParam;
+      cache.defaults = glm::vec3(joint.limits[a].defaultValue, joint.limits[a + 1].defaultValue,
+                                 joint.limits[a + 2].defaultValue);
+    }
   }
+}
+
+bool Animation::operator==(const Animation& other) const {
+  return fps_ == other.fps_ && start_ == other.start_ && end_ == other.end_ && channels_ == other.channels_ &&
+         channelOfParam_ == other.channelOfParam_ && rotation_ == other.rotation_ &&
+         rotationParam_ == other.rotationParam_;
+}
+
+void Animation::rebuildRotationCache(JointIndex joint) {
+  RotationCache& cache = rotationCaches_[static_cast<std::size_t>(joint)];
+  cache.keys.clear();
+  cache.cycles = false;
+  if (rotation_[static_cast<std::size_t>(joint)] != RotationInterpolation::Quaternion) return;
+  const int first = rotationParam_[static_cast<std::size_t>(joint)];
+  RotationTrack track;
+  std::array<int, 3> hints{};
+  std::vector<double> frames;
+  for (int a = 0; a < 3; ++a) {
+    track.curves[a] = curve(first + a);
+    track.hints[a] = &hints[a];
+    if (track.curves[a] == nullptr) continue;
+    for (const Key& key : track.curves[a]->keys()) frames.push_back(key.frame);
+    cache.cycles = cache.cycles || track.curves[a]->extrapolation() == Extrapolation::Cycle;
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  cache.keys.reserve(frames.size());
+  for (const double frame : frames) {
+    RotationKey key;
+    key.frame = frame;
+    key.angles = trackAngles(track, frame, cache.defaults, true);
+    key.rotation = glm::quat_cast(eulerToMatrix(cache.order, key.angles));
+    // The segment's interpolation: the first of rx, ry, rz keyed here.
+    for (int a = 0; a < 3; ++a) {
+      if (track.curves[a] == nullptr) continue;
+      int hint = hints[a];
+      const int k = track.curves[a]->keyAtOrBefore(frame, hint);
+      if (k >= 0 && track.curves[a]->keys()[k].frame == frame) {
+        key.interp = track.curves[a]->keys()[k].interp;
+        break;
+      }
+    }
+    cache.keys.push_back(key);
+  }
+  for (std::size_t k = 0; k + 1 < cache.keys.size(); ++k) {
+    const Slerp slerp = prepareSlerp(cache.keys[k].rotation, cache.keys[k + 1].rotation);
+    cache.keys[k].next = slerp.to;
+    cache.keys[k].angle = slerp.angle;
+    cache.keys[k].sine = slerp.sine;
+  }
+}
+
+void Animation::rebuildRotationCacheOfParam(int param) {
+  if (quaternionParam_[static_cast<std::size_t>(param)] != 0) rebuildRotationCache(jointOfParam_[static_cast<std::size_t>(param)]);
 }
 
 void Animation::setFps(double fps) {
@@ -219,12 +353,13 @@ void Animation::setCurve(int param, Curve curve) {
   }
   if (const int c = channelOfParam_[static_cast<std::size_t>(param)]; c >= 0) {
     channels_[static_cast<std::size_t>(c)].curve = std::move(curve);
-    return;
+  } else {
+    const auto at = std::lower_bound(channels_.begin(), channels_.end(), param,
+                                     [](const Channel& channel, int p) { return channel.param < p; });
+    channels_.insert(at, Channel{param, std::move(curve)});
+    for (std::size_t k = 0; k < channels_.size(); ++k) channelOfParam_[static_cast<std::size_t>(channels_[k].param)] = static_cast<int>(k);
   }
-  const auto at = std::lower_bound(channels_.begin(), channels_.end(), param,
-                                   [](const Channel& channel, int p) { return channel.param < p; });
-  channels_.insert(at, Channel{param, std::move(curve)});
-  for (std::size_t c = 0; c < channels_.size(); ++c) channelOfParam_[static_cast<std::size_t>(channels_[c].param)] = static_cast<int>(c);
+  rebuildRotationCacheOfParam(param);
 }
 
 bool Animation::removeCurve(int param) {
@@ -234,6 +369,7 @@ bool Animation::removeCurve(int param) {
   channels_.erase(channels_.begin() + c);
   channelOfParam_[static_cast<std::size_t>(param)] = -1;
   for (std::size_t k = 0; k < channels_.size(); ++k) channelOfParam_[static_cast<std::size_t>(channels_[k].param)] = static_cast<int>(k);
+  rebuildRotationCacheOfParam(param);
   return true;
 }
 
@@ -256,6 +392,7 @@ void Animation::setRotationInterpolation(JointIndex joint, RotationInterpolation
   for (JointIndex j = 0; j < jointCount(); ++j) {
     if (rotation_[static_cast<std::size_t>(j)] == RotationInterpolation::Quaternion) quaternionJoints_.push_back(j);
   }
+  rebuildRotationCache(joint);
 }
 
 void sampleAnimation(const Skeleton& skeleton, const Animation& animation, double frame,

@@ -61,7 +61,7 @@ glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& r) {
   const float sign = isEvenPermutation(order) ? 1.0f : -1.0f;
 
   const float sinMiddle = std::clamp(-sign * r[i][k], -1.0f, 1.0f);
-  const float cosMiddle = std::hypot(r[i][i], r[i][j]);
+  const float cosMiddle = std::sqrt(r[i][i] * r[i][i] + r[i][j] * r[i][j]);  // entries of a rotation: no overflow
   glm::vec3 angles(0.0f);
   angles[j] = std::atan2(sinMiddle, cosMiddle);
   if (cosMiddle > 1e-6f) {
@@ -121,9 +121,30 @@ float nearestTurn(float angle, float reference, float lo, float hi, bool* fits) 
   return inside ? result : static_cast<float>(nearest);
 }
 
+// Without limits (what sampling and IK call per joint, so kept lean): nearestTurn with no range,
+// and the alternate solution left unwrapped, as the shift to the reference takes whole turns off
+// anyway. The same result as the ranged overload with infinite ranges.
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference) {
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  return nearestEuler(order, rotation, reference, glm::vec3(-kInf), glm::vec3(kInf));
+  constexpr double kTurn = 2.0 * kPi;
+  const auto nearest = [&](glm::vec3 angles) {
+    for (int a = 0; a < 3; ++a) {
+      const double difference = static_cast<double>(reference[a]) - angles[a];
+      if (std::abs(difference) < kPi) continue;  // already the nearest: no whole turn to take
+      angles[a] = static_cast<float>(angles[a] + kTurn * std::round(difference / kTurn));
+    }
+    return angles;
+  };
+  const glm::vec3 first = matrixToEuler(order, rotation);
+  const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
+  const glm::vec3 best = nearest(first);
+  if (std::abs(std::abs(first[j]) - kPiF / 2) < 1e-6f) return best;  // gimbal lock: one solution
+  glm::vec3 alternate;
+  alternate[i] = first[i] + kPiF;
+  alternate[j] = kPiF - first[j];
+  alternate[k] = first[k] + kPiF;
+  const glm::vec3 other = nearest(alternate);
+  const glm::vec3 d0 = best - reference, d1 = other - reference;
+  return glm::dot(d1, d1) < glm::dot(d0, d0) ? other : best;
 }
 
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,

@@ -27,6 +27,8 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "posekit/animation/curve.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
@@ -89,9 +91,39 @@ class Animation {
   // True when `param` is a rotation DOF of a joint in Quaternion mode.
   bool viaQuaternion(int param) const { return quaternionParam_[static_cast<std::size_t>(param)] != 0; }
 
-  bool operator==(const Animation&) const = default;
+  // Equal fps, range, channels and rotation modes (the rotation caches follow from those).
+  bool operator==(const Animation& other) const;
+
+  // A quaternion joint's keyed orientations, cached: the union of its three curves' key frames,
+  // each with its angles (unanimated ones at their defaults), its rotation and the interpolation
+  // of the segment it starts. Rebuilt from the channels by setCurve, removeCurve and
+  // setRotationInterpolation, so sampling slerps between stored rotations instead of building
+  // two per sample. Made for the order and defaults the joint had at construction; sampling with
+  // a skeleton whose joint differs works from the curves instead.
+  struct RotationKey {
+    double frame = 0;
+    glm::vec3 angles{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    Interpolation interp = Interpolation::Linear;
+    // The slerp to the next key, prepared: its rotation on this one's side of the sphere, the
+    // angle between the two and its sine (0 when they are near parallel and blend linearly).
+    glm::quat next{1.0f, 0.0f, 0.0f, 0.0f};
+    float angle = 0.0f;
+    float sine = 0.0f;
+  };
+  struct RotationCache {
+    EulerOrder order = EulerOrder::XYZ;
+    glm::vec3 defaults{0.0f};
+    bool cycles = false;             // one of the three curves cycles
+    std::vector<RotationKey> keys;   // ascending frames; empty when no angle is animated
+  };
+  // The cache of a joint in Quaternion mode (empty keys for other joints).
+  const RotationCache& rotationCache(JointIndex joint) const { return rotationCaches_.at(static_cast<std::size_t>(joint)); }
 
  private:
+  void rebuildRotationCache(JointIndex joint);
+  void rebuildRotationCacheOfParam(int param);
+
   double fps_;
   double start_;
   double end_;
@@ -101,6 +133,8 @@ class Animation {
   std::vector<int> rotationParam_;               // per joint; -1 without Euler angles
   std::vector<std::uint8_t> quaternionParam_;    // per param: 1 for rotation DOFs of quaternion joints
   std::vector<JointIndex> quaternionJoints_;     // ascending
+  std::vector<RotationCache> rotationCaches_;    // per joint
+  std::vector<JointIndex> jointOfParam_;         // per param
 };
 
 // Where each channel's last sample fell, so that playing in frame order finds every curve's
@@ -108,8 +142,10 @@ class Animation {
 // per playhead); rebuild it when the animation's channels change.
 struct AnimationCursor {
   AnimationCursor() = default;
-  explicit AnimationCursor(const Animation& animation) : segments(animation.channels().size(), 0) {}
-  std::vector<int> segments;  // per channel
+  explicit AnimationCursor(const Animation& animation)
+      : segments(animation.channels().size(), 0), rotationKeys(static_cast<std::size_t>(animation.jointCount()), 0) {}
+  std::vector<int> segments;      // per channel
+  std::vector<int> rotationKeys;  // per joint: where in its rotation cache the last sample fell
 };
 
 // Writes the animation's values at `frame` into `params` (size skeleton.paramCount()): animated
