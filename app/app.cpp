@@ -127,6 +127,7 @@ std::optional<int> App::init(const AppOptions& options) {
   s.view.scene.grid = s.settings.grid;
   s.view.scene.bones = s.view.scene.jointDots = s.settings.bones;
   s.view.localAxes = s.settings.localAxes;
+  s.view.panels = s.settings.panels;
   if (options.posePath && !session.openPose(*options.posePath)) {
     std::cerr << session.status().message << '\n';
     return cli::kExitBadFile;
@@ -303,6 +304,7 @@ int App::shutdown() {
   s.settings.grid = s.view.scene.grid;
   s.settings.bones = s.view.scene.bones;
   s.settings.localAxes = s.view.localAxes;
+  s.settings.panels = s.view.panels;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();
   if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
   // A clean exit: the user saved or chose to discard, so the recovery file has done its job.

@@ -29,6 +29,15 @@ void readInt(const std::string& text, int lo, int hi, int& out) {
   if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) out = std::clamp(value, lo, hi);
 }
 
+// A panel size: a plain decimal number of unscaled window units; anything else keeps the default.
+void readPanelSize(const std::string& text, Splitter splitter, PanelLayout& panels) {
+  float value = 0.0f;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) panels.setStored(splitter, value);
+}
+
+constexpr std::string_view kPanelPrefix = "panel_";
+
 }  // namespace
 
 std::filesystem::path configDirectory() {
@@ -61,7 +70,11 @@ Settings loadSettings(const std::filesystem::path& file) {
     else if (key == "grid") readBool(value, settings.grid);
     else if (key == "bones") readBool(value, settings.bones);
     else if (key == "local_axes") readBool(value, settings.localAxes);
-    else if (key == "recent" && !value.empty() && settings.recentFiles.size() < Settings::kMaxRecent) {
+    else if (key.starts_with(kPanelPrefix)) {
+      for (Splitter splitter : kAllSplitters) {
+        if (key.substr(kPanelPrefix.size()) == toString(splitter)) readPanelSize(value, splitter, settings.panels);
+      }
+    } else if (key == "recent" && !value.empty() && settings.recentFiles.size() < Settings::kMaxRecent) {
       settings.recentFiles.push_back(value);
     }
   }
@@ -75,7 +88,13 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
   out << "# posekit settings, rewritten when posekit exits\n[window]\n"
       << "window_width=" << settings.windowWidth << "\nwindow_height=" << settings.windowHeight << "\n"
       << "[view]\nlight_theme=" << settings.lightTheme << "\ngrid=" << settings.grid << "\nbones=" << settings.bones
-      << "\nlocal_axes=" << settings.localAxes << "\n[recent]\n";
+      << "\nlocal_axes=" << settings.localAxes << "\n[panels]\n";
+  for (Splitter splitter : kAllSplitters) {
+    if (const auto size = settings.panels.stored(splitter)) {
+      out << kPanelPrefix << toString(splitter) << '=' << formatDouble(std::round(*size * 10.0f) / 10.0) << "\n";
+    }
+  }
+  out << "[recent]\n";
   for (const std::string& path : settings.recentFiles) out << "recent=" << path << "\n";
   return io::writeTextFileAtomic(file, out.str());
 }

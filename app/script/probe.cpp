@@ -51,6 +51,18 @@ void string(std::ostream& out, const std::string& text) {
   out << '"';
 }
 
+void rect(std::ostream& out, const editor::PanelRect& r) {
+  out << "{\"x\": ";
+  number(out, r.x);
+  out << ", \"y\": ";
+  number(out, r.y);
+  out << ", \"width\": ";
+  number(out, r.width);
+  out << ", \"height\": ";
+  number(out, r.height);
+  out << '}';
+}
+
 }  // namespace
 
 std::optional<std::string> writeProbe(const std::string& path, const editor::Session& session,
@@ -75,6 +87,24 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
   number(out, vp.width / ratio);
   out << ", \"height\": ";
   number(out, vp.height / ratio);
+  // The panels and the splitters between them, as the last frame laid them out.
+  const editor::PanelRects& panels = view.panelRects;
+  out << "},\n\"panels\": {\"hierarchy\": ";
+  rect(out, panels.hierarchy);
+  out << ", \"joint\": ";
+  rect(out, panels.joint);
+  out << ", \"viewport\": ";
+  rect(out, panels.viewport);
+  out << ", \"timeline\": ";
+  rect(out, panels.timeline);
+  out << ", \"keys\": ";
+  rect(out, panels.keys);
+  out << ", \"splitters\": {";
+  for (editor::Splitter splitter : editor::kAllSplitters) {
+    out << (splitter == editor::kAllSplitters.front() ? "\"" : ", \"") << editor::toString(splitter) << "\": ";
+    rect(out, panels.splitter(splitter));
+  }
+  out << '}';
   const glm::vec3 eye = view.camera.eye();
   out << "},\n\"camera\": {\"eye\": ";
   vec(out, &eye.x, 3);

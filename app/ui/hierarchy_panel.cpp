@@ -1,67 +1,190 @@
+#include <algorithm>
+#include <string>
+
 #include <imgui.h>
 
+#include "editor/hierarchy_rows.hpp"
 #include "panels.hpp"
 #include "theme.hpp"
 
 namespace posekit::ui {
 namespace {
 
-// True when the joint's name or any descendant's matches the filter (so matches keep their path).
-bool subtreeMatches(const Skeleton& skeleton, JointIndex joint, const ImGuiTextFilter& filter) {
-  if (filter.PassFilter(skeleton.joint(joint).name.c_str())) return true;
-  for (JointIndex child : skeleton.children(joint)) {
-    if (subtreeMatches(skeleton, child, filter)) return true;
+// The selection's path from the root, one small button per joint (a click selects it), the
+// front left out behind "..." when the whole path does not fit.
+void drawBreadcrumb(Context& context) {
+  editor::Editor& editor = context.session.editor();
+  const auto selected = editor.selected();
+  if (!selected) {
+    ImGui::TextDisabled("no joint selected");
+    return;
   }
-  return false;
+  const Skeleton& skeleton = editor.skeleton();
+  const std::vector<JointIndex> path = editor::jointPath(skeleton, *selected);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float separator = ImGui::CalcTextSize(">").x + 2.0f * style.ItemSpacing.x;
+  std::vector<float> widths;
+  widths.reserve(path.size());
+  for (JointIndex joint : path) {
+    widths.push_back(ImGui::CalcTextSize(skeleton.joint(joint).name.c_str()).x + 2.0f * style.FramePadding.x + separator);
+  }
+  const float ellipsis = ImGui::CalcTextSize("...").x + separator;
+  const std::size_t first = editor::breadcrumbFirst(widths, ImGui::GetContentRegionAvail().x + separator, ellipsis);
+  if (first > 0) {
+    ImGui::TextDisabled("...");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%d more joints up to the root", static_cast<int>(first));
+    ImGui::SameLine();
+  }
+  for (std::size_t i = first; i < path.size(); ++i) {
+    if (i > first) {
+      ImGui::SameLine();
+      ImGui::TextDisabled(">");
+      ImGui::SameLine();
+    }
+    ImGui::PushID(static_cast<int>(path[i]));
+    if (ImGui::SmallButton(skeleton.joint(path[i]).name.c_str())) editor.select(path[i]);
+    ImGui::PopID();
+  }
 }
 
-void drawNode(Context& context, JointIndex joint, const ImGuiTextFilter& filter) {
+struct RowStyle {
+  float base = 0.0f;    // the first levels' indent
+  float least = 0.0f;   // the deepest levels' indent
+  float arrow = 0.0f;   // the open/close arrow's width
+  float height = 0.0f;  // one row
+};
+
+float rowIndent(const RowStyle& style, int depth) { return editor::hierarchyIndent(depth, style.base, style.least); }
+
+// One row: guide lines for the levels above it, the arrow, the name (clipped by the child
+// window, scrolled sideways), "(pinned)".
+void drawRow(Context& context, const editor::HierarchyRow& row, const RowStyle& style, bool filtering) {
   editor::Editor& editor = context.session.editor();
   const Skeleton& skeleton = editor.skeleton();
-  if (filter.IsActive() && !subtreeMatches(skeleton, joint, filter)) return;
-  const JointDesc& desc = skeleton.joint(joint);
-  ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
-                             ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_DefaultOpen;
-  if (skeleton.children(joint).empty()) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
-  if (editor.selected() == joint) flags |= ImGuiTreeNodeFlags_Selected;
-  if (filter.IsActive()) ImGui::SetNextItemOpen(true);
-  const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(joint)), flags, "%s",
-                                      desc.name.c_str());
-  // The selection follows viewport clicks: a newly selected joint scrolls into view once.
-  if (editor.selected() == joint && context.ui.hierarchyScrolledTo != joint) {
-    ImGui::SetScrollHereY();
-    context.ui.hierarchyScrolledTo = joint;
+  const JointDesc& desc = skeleton.joint(row.joint);
+  ImGui::PushID(static_cast<int>(row.joint));
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float left = origin.x;  // the row's start, scrolled
+  const float x = left + rowIndent(style, row.depth);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  // Faint guide lines down from each level's arrow, for the levels far enough apart to tell.
+  const float clipLeft = ImGui::GetWindowPos().x, clipRight = clipLeft + ImGui::GetWindowWidth();
+  for (int level = 0; level < row.depth; ++level) {
+    if (editor::hierarchyIndentStep(level + 1, style.base, style.least) < 4.0f) break;
+    const float gx = left + rowIndent(style, level) + style.arrow * 0.5f;
+    if (gx < clipLeft || gx > clipRight) continue;
+    draw->AddLine(ImVec2(gx, origin.y), ImVec2(gx, origin.y + style.height), theme::kGuideLine);
   }
-  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select(joint);
+  const bool selected = editor.selected() == row.joint;
+  // The row's selectable spans the content width, so a click anywhere on it selects.
+  if (ImGui::Selectable("##row", selected, ImGuiSelectableFlags_AllowItemOverlap, ImVec2(0, style.height - ImGui::GetStyle().ItemSpacing.y))) {
+    editor.select(row.joint);
+  }
   if (ImGui::IsItemHovered()) {
-    context.view.hovered = joint;
-    ImGui::SetTooltip("%s: %s joint, %d DOF%s", desc.name.c_str(), std::string(toString(desc.type)).c_str(),
-                      desc.paramCount(), desc.paramCount() == 1 ? "" : "s");
+    context.view.hovered = row.joint;
+    const std::string parent = desc.parent == kNoParent ? "" : ", child of " + skeleton.joint(desc.parent).name;
+    ImGui::SetTooltip("%s: %s joint, %d DOF%s%s", desc.name.c_str(), std::string(toString(desc.type)).c_str(),
+                      desc.paramCount(), desc.paramCount() == 1 ? "" : "s", parent.c_str());
   }
-  if (editor.pinned(joint)) {
-    ImGui::SameLine();
-    ImGui::TextColored(theme::kPinText, "(pinned)");
+  if (row.hasChildren) {
+    const bool open = filtering || std::find(context.ui.hierarchyCollapsed.begin(), context.ui.hierarchyCollapsed.end(),
+                                             row.joint) == context.ui.hierarchyCollapsed.end();
+    ImGui::SetCursorScreenPos(ImVec2(x, origin.y));
+    if (ImGui::InvisibleButton("##open", ImVec2(style.arrow, style.height - ImGui::GetStyle().ItemSpacing.y)) && !filtering) {
+      auto& collapsed = context.ui.hierarchyCollapsed;
+      if (open) collapsed.push_back(row.joint);
+      else std::erase(collapsed, row.joint);
+    }
+    if (ImGui::IsItemHovered() && !filtering) ImGui::SetTooltip(open ? "Close %s" : "Open %s", desc.name.c_str());
+    const float cy = origin.y + (style.height - ImGui::GetStyle().ItemSpacing.y) * 0.5f;
+    const float r = style.arrow * 0.3f;
+    const float cx = x + style.arrow * 0.5f;
+    const ImU32 colour = ImGui::GetColorU32(ImGuiCol_Text);
+    if (open) draw->AddTriangleFilled(ImVec2(cx - r, cy - r * 0.6f), ImVec2(cx + r, cy - r * 0.6f), ImVec2(cx, cy + r * 0.8f), colour);
+    else draw->AddTriangleFilled(ImVec2(cx - r * 0.6f, cy - r), ImVec2(cx - r * 0.6f, cy + r), ImVec2(cx + r * 0.8f, cy), colour);
   }
-  if (open && !(flags & ImGuiTreeNodeFlags_NoTreePushOnOpen)) {
-    for (JointIndex child : skeleton.children(joint)) drawNode(context, child, filter);
-    ImGui::TreePop();
+  const ImVec2 text(x + style.arrow, origin.y);
+  draw->AddText(text, ImGui::GetColorU32(ImGuiCol_Text), desc.name.c_str());
+  if (editor.pinned(row.joint)) {
+    const float w = ImGui::CalcTextSize(desc.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
+    draw->AddText(ImVec2(text.x + w, text.y), ImGui::GetColorU32(theme::kPinText), "(pinned)");
   }
+  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + style.height));
+  ImGui::PopID();
 }
 
 }  // namespace
 
 void drawHierarchyPanel(Context& context, const Layout& layout) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + layout.menuHeight));
-  ImGui::SetNextWindowSize(ImVec2(layout.leftWidth, viewport->Size.y - layout.menuHeight - layout.statusHeight));
+  const editor::PanelRect& rect = layout.rects.hierarchy;
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + rect.x, viewport->Pos.y + rect.y));
+  ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
   ImGui::Begin("Hierarchy", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  editor::Editor& editor = context.session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+
+  bool list = context.ui.hierarchyList;
+  if (ImGui::RadioButton("Tree", !list)) list = false;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The joints as a tree: the arrows open and close a joint's children");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("List", list)) list = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every joint whose name passes the filter, in one flat list");
+  if (list != context.ui.hierarchyList) {
+    context.ui.hierarchyList = list;
+    context.ui.hierarchyScrolledTo.reset();  // bring the selection into view in the other mode
+  }
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
-  ImGui::InputTextWithHint("##filter", "filter joints", context.ui.hierarchyFilter.data(), context.ui.hierarchyFilter.size());
+  if (ImGui::InputTextWithHint("##filter", "filter joints", context.ui.hierarchyFilter.data(), context.ui.hierarchyFilter.size())) {
+    context.ui.hierarchyScrolledTo.reset();
+  }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Filter joints by name: arm,leg shows both, -hand hides hands");
-  const ImGuiTextFilter filter(context.ui.hierarchyFilter.data());
+  drawBreadcrumb(context);
   ImGui::Separator();
-  ImGui::BeginChild("tree");
-  drawNode(context, 0, filter);
+
+  const std::string_view filter(context.ui.hierarchyFilter.data());
+  const bool filtering = filter.find_first_not_of(" ,") != std::string_view::npos;
+  const std::vector<editor::HierarchyRow> rows =
+      list ? editor::hierarchyListRows(skeleton, filter) : editor::hierarchyRows(skeleton, context.ui.hierarchyCollapsed, filter);
+  RowStyle style;
+  style.base = ImGui::GetStyle().IndentSpacing * 0.6f;
+  style.least = std::max(1.0f, ImGui::GetFontSize() * 0.08f);
+  style.arrow = ImGui::GetFontSize();
+  style.height = ImGui::GetTextLineHeightWithSpacing();
+  // The widest row sets how far the tree scrolls sideways (the clipper draws only the rows in view).
+  float widest = 0.0f;
+  for (const editor::HierarchyRow& row : rows) {
+    widest = std::max(widest, rowIndent(style, row.depth) + style.arrow + ImGui::CalcTextSize(skeleton.joint(row.joint).name.c_str()).x +
+                                  (editor.pinned(row.joint) ? ImGui::CalcTextSize(" (pinned)").x : 0.0f));
+  }
+  // At least the panel's width, so a row's highlight spans the panel even when every name is short.
+  ImGui::SetNextWindowContentSize(ImVec2(std::max(widest + ImGui::GetStyle().ItemSpacing.x,
+                                                  ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize),
+                                         0.0f));
+  ImGui::BeginChild("tree", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+  if (rows.empty()) ImGui::TextDisabled("no joint matches the filter");
+  // The selection follows viewport clicks: a newly selected joint scrolls into view once, both ways.
+  if (const auto selected = editor.selected(); selected && context.ui.hierarchyScrolledTo != selected) {
+    const auto it = std::find_if(rows.begin(), rows.end(), [&](const editor::HierarchyRow& r) { return r.joint == *selected; });
+    if (it != rows.end()) {
+      const float y = static_cast<float>(it - rows.begin()) * style.height;
+      const float view = ImGui::GetWindowHeight();
+      if (y < ImGui::GetScrollY() || y + style.height > ImGui::GetScrollY() + view) ImGui::SetScrollY(std::max(0.0f, y - view * 0.4f));
+      const float x = rowIndent(style, it->depth);
+      const float width = ImGui::GetWindowWidth();
+      const float nameWidth = style.arrow + ImGui::CalcTextSize(skeleton.joint(*selected).name.c_str()).x;
+      if (x < ImGui::GetScrollX() || x + nameWidth > ImGui::GetScrollX() + width) {
+        ImGui::SetScrollX(std::max(0.0f, x - std::max(0.0f, width - nameWidth) * 0.25f));
+      }
+    }
+    context.ui.hierarchyScrolledTo = selected;
+  }
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(rows.size()), style.height);
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) drawRow(context, rows[static_cast<std::size_t>(i)], style, filtering);
+  }
   ImGui::EndChild();
   ImGui::End();
 }

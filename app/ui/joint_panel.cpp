@@ -39,8 +39,9 @@ void drawGimbalWarning(Context& context, JointIndex index) {
 
 void drawJointPanel(Context& context, const Layout& layout) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + viewport->Size.x - layout.rightWidth, viewport->Pos.y + layout.menuHeight));
-  ImGui::SetNextWindowSize(ImVec2(layout.rightWidth, viewport->Size.y - layout.menuHeight - layout.statusHeight));
+  const editor::PanelRect& rect = layout.rects.joint;
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + rect.x, viewport->Pos.y + rect.y));
+  ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
   ImGui::Begin("Joint", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
   editor::Editor& editor = context.session.editor();

@@ -13,13 +13,16 @@ namespace posekit::ui {
 struct Layout {
   float menuHeight = 0;
   float statusHeight = 0;
-  float leftWidth = 0;
-  float rightWidth = 0;
-  float timelineHeight = 0;  // under the viewport
+  editor::PanelRects rects;  // the panels, the 3D view and the splitters (window coordinates)
+  editor::PanelMetrics metrics;
+  float windowWidth = 0, windowHeight = 0;
 };
 
-// The sidebars' widths and the timeline's height for a window of this size (window coordinates).
-Layout computeLayout(float windowWidth, float windowHeight, float scale, bool showKeys);
+// The panels' rects for a window of this size from the view's panel sizes (splitters.cpp).
+Layout computeLayout(const editor::PanelLayout& panels, float windowWidth, float windowHeight, float scale, bool showKeys);
+// The splitters between the panels: a thin bar each, lit under the mouse, with the resize
+// cursor; a drag sets the panel's size in context.view.panels, a double-click restores its default.
+void drawSplitters(Context& context, const Layout& layout);
 
 void drawMainMenu(Context& context);
 void drawHierarchyPanel(Context& context, const Layout& layout);

@@ -1,23 +1,9 @@
-#include <algorithm>
-
 #include <imgui.h>
 
 #include "panels.hpp"
 #include "theme.hpp"
 
 namespace posekit::ui {
-
-Layout computeLayout(float windowWidth, float windowHeight, float scale, bool showKeys) {
-  Layout layout;
-  layout.menuHeight = ImGui::GetFrameHeight();
-  layout.statusHeight = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
-  layout.leftWidth = std::min(270.0f * scale, 0.22f * windowWidth);
-  layout.rightWidth = std::min(380.0f * scale, 0.34f * windowWidth);
-  layout.timelineHeight = 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * ImGui::GetStyle().WindowPadding.y +
-                          ImGui::GetFrameHeight();
-  if (showKeys) layout.timelineHeight += std::min(0.3f * windowHeight, 220.0f * scale);
-  return layout;
-}
 
 void drawStatusBar(Context& context, const Layout& layout) {
   const editor::Session& session = context.session;

@@ -40,11 +40,13 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
   editor::Session& session = context.session;
   editor::Editor& editor = session.editor();
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + layout.leftWidth,
-                                 viewport->Pos.y + viewport->Size.y - layout.statusHeight - layout.timelineHeight));
-  ImGui::SetNextWindowSize(ImVec2(viewport->Size.x - layout.leftWidth - layout.rightWidth, layout.timelineHeight));
+  // One window over the timeline, the keys splitter and the keys area (layout.rects); kept
+  // behind the splitter bars when focused, so the keys splitter over it stays pressable.
+  const editor::PanelRect& rect = layout.rects.timeline;
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + rect.x, viewport->Pos.y + rect.y));
+  ImGui::SetNextWindowSize(ImVec2(rect.width, std::max(rect.height, layout.rects.keys.bottom() - rect.y)));
   ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoScrollbar);
+                                        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
   const Animation& animation = editor.animation();
   const auto keys = editor.keyFrames(editor.selected());
 
@@ -111,6 +113,11 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
   }
 
   drawScrubber(session);
+  // The keys area starts under its splitter, however tall the timeline above was dragged.
+  if (context.view.showKeys) {
+    const float keysTop = viewport->Pos.y + layout.rects.keys.y;
+    if (ImGui::GetCursorScreenPos().y < keysTop) ImGui::SetCursorScreenPos(ImVec2(ImGui::GetCursorScreenPos().x, keysTop));
+  }
   if (context.view.showKeys && ImGui::BeginTabBar("keys")) {
     if (ImGui::BeginTabItem("Dope sheet")) {
       drawDopeSheet(context);

@@ -12,12 +12,13 @@ static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL && kMo
 
 void drawUi(Context& context, float contentScale, float pixelRatio) {
   const ImGuiIO& io = ImGui::GetIO();
-  const Layout layout = computeLayout(io.DisplaySize.x, io.DisplaySize.y, contentScale, context.view.showKeys);
-  // What the panels leave of the window is the 3D view, in framebuffer pixels.
-  context.view.viewport = {
-      static_cast<int>(layout.leftWidth * pixelRatio), static_cast<int>(layout.menuHeight * pixelRatio),
-      std::max(1, static_cast<int>((io.DisplaySize.x - layout.leftWidth - layout.rightWidth) * pixelRatio)),
-      std::max(1, static_cast<int>((io.DisplaySize.y - layout.menuHeight - layout.statusHeight - layout.timelineHeight) * pixelRatio))};
+  const Layout layout = computeLayout(context.view.panels, io.DisplaySize.x, io.DisplaySize.y, contentScale, context.view.showKeys);
+  context.view.panelRects = layout.rects;
+  // The 3D view is what the panels and splitters leave, in framebuffer pixels.
+  const editor::PanelRect& view = layout.rects.viewport;
+  context.view.viewport = {static_cast<int>(view.x * pixelRatio), static_cast<int>(view.y * pixelRatio),
+                           std::max(1, static_cast<int>(view.width * pixelRatio)),
+                           std::max(1, static_cast<int>(view.height * pixelRatio))};
   context.ui.escapeTaken = false;
   context.view.hovered.reset();  // set again below by the viewport or a panel row under the mouse
   handleViewportInput(context, pixelRatio);
@@ -27,6 +28,7 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
   drawJointPanel(context, layout);
   drawStatusBar(context, layout);
   drawTimelinePanel(context, layout);
+  drawSplitters(context, layout);  // after the panels, so a press on a bar is the bar's
   drawDialogs(context);
   if (context.ui.modalTransform.active()) return;  // its keys (numpad digits, X, Y, Z) are its own
   handleShortcuts(context);

@@ -19,6 +19,10 @@ Cases:
   taps              instant key taps (xdotool key, down and up at once, between two frames): ctrl+z
                     after a `set` undoes it, K / I / K at three frames key all three, and R X 30
                     Enter turns the joint 30 degrees about its own x
+  resize            drag the hierarchy | 3D view splitter 80 px right: the probe's 3D view starts
+                    80 px further right and is 80 px narrower; a double-click on the bar puts it
+                    back; a second drag (40 px left) is in settings.ini on quit and in the next
+                    window's layout
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -43,6 +47,7 @@ SCREEN = "1600x900x24"
 STEPS, STEP_SECONDS = 20, 0.03    # a drag in small steps over several frames, as a hand moves
 PROBE_TIMEOUT_SECONDS = 120        # the first frame under ASan and llvmpipe is slow
 SKIP = 77
+DOUBLE_TRIES = 4
 
 
 class Fail(Exception):
@@ -617,6 +622,88 @@ def taps_case(posekit, rig, display, work):
     log(f"ok: ctrl+z undid the set; K / I / K keyed {[c['dof'] for c in channels]} at 5, 10, 15; R X 30 Enter: {turned}")
 
 
+def resize_case(posekit, rig, display, work):
+    # Up to DOUBLE_TRIES double-clicks, 230 ms apart: a frame under llvmpipe on a loaded machine
+    # can take over 100 ms, and ImGui sees two instant clicks as a double-click only when a frame
+    # between them sees the button up and they land in frames under 0.3 s apart.
+    body = (drag_lines(work) + f"probe {work}/dragged.json\n" +
+            "".join(sync_lines(work, f"double-{i}") + f"probe {work}/reset-{i}.json\n" for i in range(DOUBLE_TRIES)) +
+            sync_lines(work, "pressed-2", "released-2") + f"probe {work}/dragged-2.json\n")
+    win = Window(posekit, display, work, script(rig, work, body))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        bar = probe["panels"]["splitters"]["hierarchy"]
+        centre = (bar["x"] + bar["width"] / 2, bar["y"] + bar["height"] / 2)
+        log(f"hierarchy splitter at x {bar['x']}..{bar['x'] + bar['width']}; 3D view x {probe['viewport']['x']}")
+        win.drag((round(centre[0]), round(centre[1])), (round(centre[0]) + 80, round(centre[1])),
+                 before_release=lambda: win.screenshot("resize-dragged"))
+        wait_for(f"{work}/dragged.json", win.process, "the probe after the drag")
+        dragged = read_json(f"{work}/dragged.json")
+        reset = None
+        for i in range(DOUBLE_TRIES):
+            if reset is None:
+                moved = read_json(f"{work}/dragged.json" if i == 0 else f"{work}/reset-{i - 1}.json")["panels"]["splitters"]["hierarchy"]
+                win.move(moved["x"] + moved["width"] / 2, centre[1])
+                time.sleep(0.2)
+                win.xdotool("click", "--repeat", 2, "--delay", 230, 1)
+            win.sync(f"double-{i}")
+            wait_for(f"{work}/reset-{i}.json", win.process, "the probe after the double-click")
+            after = read_json(f"{work}/reset-{i}.json")
+            if reset is None and after["panels"]["hierarchy"]["width"] != dragged["panels"]["hierarchy"]["width"]:
+                reset = after
+                log(f"the double-click took at try {i + 1}")
+                win.screenshot("resize-reset")
+        if reset is None:
+            reset = read_json(f"{work}/reset-{DOUBLE_TRIES - 1}.json")
+        # A second drag, 40 px left, that stays for the next window.
+        win.move(*centre)
+        win.xdotool("mousedown", 1)
+        win.sync("pressed-2")
+        for i in range(1, STEPS + 1):
+            win.move(centre[0] - 40 * i / STEPS, centre[1])
+            time.sleep(STEP_SECONDS)
+        time.sleep(0.1)
+        win.xdotool("mouseup", 1)
+        win.sync("released-2")
+        win.finish()
+    finally:
+        win.kill()
+    dragged_2 = read_json(f"{work}/dragged-2.json")
+    failures = []
+    for name, after, dx in (("the drag", dragged, 80), ("the double-click", reset, 0), ("the second drag", dragged_2, -40)):
+        vp0, vp1 = probe["viewport"], after["viewport"]
+        if abs(vp1["x"] - vp0["x"] - dx) > 1 or abs(vp1["width"] - vp0["width"] + dx) > 1:
+            failures.append(f"after {name} the 3D view should start {dx} px from {vp0['x']} with its right edge kept; "
+                            f"it is at x {vp1['x']}, {vp1['width']} wide (was {vp0['width']})")
+        if abs(after["panels"]["hierarchy"]["width"] - probe["panels"]["hierarchy"]["width"] - dx) > 1:
+            failures.append(f"after {name} the hierarchy should be {dx} px wider than {probe['panels']['hierarchy']['width']}; "
+                            f"it is {after['panels']['hierarchy']['width']}")
+    with open(os.path.join(work, "config", "settings.ini")) as f:
+        saved = [line.strip() for line in f if line.startswith("panel_hierarchy=")]
+    expected_width = probe["panels"]["hierarchy"]["width"] - 40
+    if len(saved) != 1 or abs(float(saved[0].split("=")[1]) - expected_width) > 1:
+        failures.append(f"settings.ini should hold panel_hierarchy={expected_width:g}; has {saved}")
+    if failures:
+        raise Fail("\n".join(failures))
+
+    # The next window opens with the saved width.
+    os.remove(f"{work}/probe.json")
+    win = Window(posekit, display, work, f"wait 2\nopen {rig}\nwait 3\nprobe {work}/probe.json\nquit\n")
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the second window's probe")
+        win.finish()
+    finally:
+        win.kill()
+    again = read_json(f"{work}/probe.json")
+    if abs(again["panels"]["hierarchy"]["width"] - expected_width) > 1 or abs(again["viewport"]["x"] - dragged_2["viewport"]["x"]) > 1:
+        raise Fail(f"the next window should open with the hierarchy {expected_width:g} wide and the 3D view at x "
+                   f"{dragged_2['viewport']['x']}; has {again['panels']['hierarchy']['width']} and {again['viewport']['x']}")
+    log(f"ok: the 3D view moved 80 px with the drag ({probe['viewport']['x']} -> {dragged['viewport']['x']}), back with "
+        f"the double-click, and the 40 px drag left is saved ({saved[0]}) and reopened")
+
+
 CASES = {
     "ring-rz": lambda p, r, d, w: ring_case(p, r, d, w, "rz"),
     "ring-ry": lambda p, r, d, w: ring_case(p, r, d, w, "ry"),
@@ -625,6 +712,7 @@ CASES = {
     "ik": ik_case,
     "pin": pin_case,
     "taps": taps_case,
+    "resize": resize_case,
 }
 
 

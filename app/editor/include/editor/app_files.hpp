@@ -1,6 +1,6 @@
 #pragma once
 // Where the app keeps its own files, and what is in them: settings (window size, theme, recent
-// files) in an ini file under the user's config directory, and a recovery file with the unsaved
+// files, panel sizes) in an ini file under the user's config directory, and a recovery file with the unsaved
 // pose, written while editing and removed on a clean exit.
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "editor/editor.hpp"
+#include "editor/panel_layout.hpp"
 #include "posekit/io/bvh.hpp"
 
 namespace posekit::editor {
@@ -27,6 +28,7 @@ struct Settings {
   bool grid = true;
   bool bones = false;
   bool localAxes = true;
+  PanelLayout panels;  // the sizes dragged to (panel_hierarchy=, panel_joint_panel=, ...); unset ones default
   std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
 
   static constexpr std::size_t kMaxRecent = 10;

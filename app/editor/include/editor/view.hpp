@@ -1,6 +1,6 @@
 #pragma once
 // The 3D view's state, with no UI in it: the orbit camera, what is drawn (grid, bones, local
-// axes, theme), the viewport's place in the window and the joint under the cursor. The panels,
+// axes, theme), the panels' sizes, the viewport's place in the window and the joint under the cursor. The panels,
 // the script and the frame loop change it; the renderer reads sceneOptions().
 
 #include <optional>
@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "editor/panel_layout.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
 #include "scene/gizmo.hpp"
@@ -33,6 +34,8 @@ struct View {
   bool showKeys = false;      // the dope sheet and curve view under the timeline
   scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
   ViewportRect viewport;
+  PanelLayout panels;      // the panels' sizes, dragged by their splitters
+  PanelRects panelRects;   // where they are this frame (window coordinates), set by the UI
   std::optional<JointIndex> hovered;
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }

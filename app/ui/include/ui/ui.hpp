@@ -72,6 +72,10 @@ struct UiState {
   bool ikTool = false;                      // a plain left drag on a box is an IK drag (T)
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
+  bool hierarchyList = false;                     // the flat, filtered list instead of the tree
+  std::vector<JointIndex> hierarchyCollapsed;     // tree nodes closed by their arrow
+  std::optional<editor::Splitter> splitterDrag;   // the splitter held by the mouse
+  float splitterDragStart = 0.0f;                 // its panel's size when the drag began
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
   std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
   DopeSheetState dopeSheet;

@@ -1,0 +1,49 @@
+#pragma once
+// What the hierarchy panel shows, with no UI in it: the rows of the joint tree (depth first,
+// collapsed subtrees left out, a filter keeping matches and their ancestors), the flat list of
+// matching joints, how far each depth is indented, and which part of a joint's path a
+// breadcrumb of limited width shows.
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit::editor {
+
+struct HierarchyRow {
+  JointIndex joint = 0;
+  int depth = 0;  // 0 for a root
+  bool hasChildren = false;
+};
+
+// True when `name` passes `filter`: comma-separated terms, each a case-insensitive substring; a
+// term starting with '-' excludes names containing the rest. Passes when some including term
+// matches (or there are none) and no excluding term does; an empty filter passes everything.
+bool nameMatchesFilter(std::string_view name, std::string_view filter);
+
+// The tree's rows, depth first in skeleton order among siblings. Children of a joint in
+// `collapsed` are left out (unless a filter is active: then every match is shown). With a
+// non-empty filter, only joints that match or have a matching descendant are kept.
+std::vector<HierarchyRow> hierarchyRows(const Skeleton& skeleton, std::span<const JointIndex> collapsed,
+                                        std::string_view filter);
+// Every joint whose name matches `filter`, in skeleton order (depth 0 each): the list mode.
+std::vector<HierarchyRow> hierarchyListRows(const Skeleton& skeleton, std::string_view filter);
+
+// The indent of one step down to `depth` (>= 1): `base` for the first three levels, then
+// shrinking by 0.8 per level down to `least`, so deep trees stay narrow and shallow ones read as usual.
+float hierarchyIndentStep(int depth, float base, float least);
+// Where a row at `depth` starts: the sum of the steps down to it (0 for a root).
+float hierarchyIndent(int depth, float base, float least);
+
+// The joints from the root down to `joint`, both included.
+std::vector<JointIndex> jointPath(const Skeleton& skeleton, JointIndex joint);
+
+// The first of `widths` (a breadcrumb's parts, root first) to show so that the parts from it to
+// the last, plus `ellipsis` when some are left out at the front, fit in `available`. The last part
+// is always shown, even when it alone is too wide.
+std::size_t breadcrumbFirst(std::span<const float> widths, float available, float ellipsis);
+
+}  // namespace posekit::editor
