@@ -7,8 +7,8 @@
 //   Sample/sequential_nocursor playback order, binary search every curve
 //   Sample/random              the same frames shuffled, with a cursor (which rarely hits)
 //   SampleQuaternion/sequential  as Sample/sequential with every spherical and free joint in
-//                              quaternion mode (a slerp between the cached key rotations, then
-//                              matrixToEuler and nearestEuler per joint)
+//                              quaternion mode (slerps between the cached key rotations, their
+//                              sines and matrixToEuler's arc tangents batched across joints)
 //   SampleFk/sequential, SampleFk/random  sampling, then computeForwardKinematics into FkBuffers
 // ns_per_dof is CPU time per DOF per frame, printed with its unit; the Time column is per frame.
 // Before anything is timed the program checks that cursor and cursorless sampling agree bit for

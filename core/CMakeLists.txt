@@ -1,11 +1,13 @@
 # posekit_core: transforms, Euler angles, joints, skeletons, poses and mirroring, FK, animation
 # curves and clips, and ray/box geometry. GLM and the standard library only in its interface; no
-# OpenGL, no windowing, no UI. FK is built with Google Highway (libhwy) for run-time dispatch
-# between instruction sets, linked PRIVATE: no public header mentions it. The file formats are
+# OpenGL, no windowing, no UI. FK and the batched trigonometry of
+# animation sampling (src/math/batch_trig.cpp) are built with Google Highway (libhwy) for run-time
+# dispatch between instruction sets, linked PRIVATE: no public header mentions it. The file formats are
 # posekit_io, below.
 add_library(posekit_core
   src/math/transform.cpp
   src/math/euler.cpp
+  src/math/batch_trig.cpp
   src/joint/joint_type.cpp
   src/joint/joint_motion.cpp
   src/skeleton/skeleton.cpp

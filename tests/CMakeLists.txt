@@ -11,7 +11,9 @@ file(GLOB POSEKIT_CORE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(posekit_core_tests support/doctest_main.cpp ${POSEKIT_CORE_TEST_SOURCES})
 # ui/key_presses.hpp is plain data (no ImGui, no GLFW): its include root alone, linking nothing.
-target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/ui/include)
+# core/src for the tests of core's private helpers (math/batch_trig.hpp).
+target_include_directories(posekit_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/ui/include
+                           ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(posekit_core_tests PRIVATE posekit_io posekit_editor posekit_script posekit_scene
   nlohmann_json::nlohmann_json doctest::doctest posekit_warnings)
 target_compile_definitions(posekit_core_tests PRIVATE

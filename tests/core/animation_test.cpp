@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "posekit/animation/animation.hpp"
+#include "posekit/fk/fk_targets.hpp"
 #include "posekit/math/euler.hpp"
 #include "support/fixtures.hpp"
 
@@ -315,6 +316,44 @@ TEST_CASE("clip: quaternion sampling with a cursor equals sampling without one, 
     }
     std::shuffle(frames.begin(), frames.end(), random);
   }
+}
+
+TEST_CASE("clip: quaternion sampling agrees with glm's slerp and the scalar nearestEuler on every instruction set") {
+  // Sampling computes its slerps' sines and its arc tangents in batches across joints, on the
+  // widest instruction set the CPU has; each must match a plain per-joint computation.
+  const Skeleton rig = makeRig(EulerOrder::YZX);
+  Animation animation(rig, 24, 0, 40);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<float> angle(-3.0f, 3.0f);
+  for (int a = 0; a < 3; ++a) {
+    std::vector<Key> keys;
+    for (int k = 0; k <= 8; ++k) keys.push_back(key(5.0 * k, angle(random)));
+    animation.setCurve(kBallRx + a, Curve(keys));
+  }
+  animation.setRotationInterpolation(1, RotationInterpolation::Quaternion);
+  for (const FkTarget& target : supportedFkTargets()) {
+    CAPTURE(target.name);
+    forceFkTarget(target);
+    for (double frame = 0.3; frame < 40; frame += 0.7) {
+      CAPTURE(frame);
+      const int segment = static_cast<int>(frame / 5);
+      const double u = (frame - 5.0 * segment) / 5.0;
+      glm::vec3 e0, e1;
+      for (int a = 0; a < 3; ++a) {
+        e0[a] = animation.curve(kBallRx + a)->keys()[segment].value;
+        e1[a] = animation.curve(kBallRx + a)->keys()[segment + 1].value;
+      }
+      const float w = static_cast<float>(u);
+      const glm::quat q0 = glm::quat_cast(glm::mat3(test::referenceEuler(EulerOrder::YZX, e0)));
+      const glm::quat q1 = glm::quat_cast(glm::mat3(test::referenceEuler(EulerOrder::YZX, e1)));
+      const glm::mat3 slerped = glm::mat3_cast(glm::slerp(q0, q1, w));
+      const glm::vec3 expected = nearestEuler(EulerOrder::YZX, slerped, e0 + (e1 - e0) * w);
+      const glm::vec3 actual = ballAngles(rig, animation, frame);
+      CHECK(test::maxDifference(glm::mat3(test::referenceEuler(EulerOrder::YZX, actual)), slerped) < 2e-6f);
+      for (int a = 0; a < 3; ++a) CHECK(std::abs(actual[a] - expected[a]) < 1e-5f);
+    }
+  }
+  resetFkTarget();
 }
 
 TEST_CASE("clip: a free joint in quaternion mode keeps its translations on their own curves") {

@@ -11,6 +11,7 @@
 
 #include "posekit/math/euler.hpp"
 #include "posekit/text/number_text.hpp"
+#include "math/batch_trig.hpp"
 
 namespace posekit {
 namespace {
@@ -31,7 +32,7 @@ void checkRange(double start, double end) {
 }
 
 // A shortest-path slerp from q0 to q1, prepared once per segment (q1 on q0's side, the angle,
-// its sine) and then evaluated at any u; near-parallel ends blend linearly (the sine ratio
+// its sine) and then evaluated at any u (BlendQueue::flush); near-parallel ends blend linearly (the sine ratio
 // loses precision there).
 struct Slerp {
   glm::quat from, to;
@@ -49,19 +50,67 @@ Slerp prepareSlerp(const glm::quat& q0, glm::quat q1) {
   return {q0, q1, angle, std::sin(angle)};
 }
 
-glm::quat evaluateSlerp(const Slerp& slerp, float u) {
-  if (slerp.sine == 0.0f) return glm::normalize(slerp.from * (1.0f - u) + slerp.to * u);
-  return slerp.from * (std::sin((1.0f - u) * slerp.angle) / slerp.sine) +
-         slerp.to * (std::sin(u * slerp.angle) / slerp.sine);
-}
+// Segments' blends of their two end orientations, queued so that their sines and arc tangents
+// are computed in batches (batch_trig.hpp): each one's slerp at weight w, back to the angles
+// nearest the per-angle blend of the ends (the same computation for cached and rebuilt rotations).
+class BlendQueue {
+ public:
+  BlendQueue() = default;
+  BlendQueue(const BlendQueue&) = delete;
+  BlendQueue& operator=(const BlendQueue&) = delete;
+  ~BlendQueue() = default;
 
-// The segment's blend of its two end orientations at weight w, back to angles nearest the
-// per-angle blend of the ends (the same computation for cached and rebuilt rotations).
-glm::vec3 blendRotations(EulerOrder order, const Slerp& slerp, const glm::vec3& e0, const glm::vec3& e1, float w) {
-  const glm::mat3 rotation = glm::mat3_cast(evaluateSlerp(slerp, w));
-  const glm::vec3 reference = e0 + (e1 - e0) * w;
-  return nearestEuler(order, rotation, reference);
-}
+  void push(EulerOrder order, const Slerp& slerp, const glm::vec3& e0, const glm::vec3& e1, float w, float* out) {
+    if (count_ == kCapacity) flush();
+    blends_[count_++] = {order, slerp, e0 + (e1 - e0) * w, w, out};
+  }
+
+  // Writes every queued blend's angles; call before reading them.
+  void flush() {
+    std::array<float, 2 * kCapacity> sines;
+    for (int b = 0; b < count_; ++b) {
+      const Blend& blend = blends_[b];
+      sines[2 * b] = (1.0f - blend.w) * blend.slerp.angle;
+      sines[2 * b + 1] = blend.w * blend.slerp.angle;
+    }
+    trig::sinBatch(sines.data(), sines.data(), 2 * count_);
+    std::array<float, 3 * kCapacity> y, x;
+    for (int b = 0; b < count_; ++b) {
+      const Blend& blend = blends_[b];
+      const Slerp& slerp = blend.slerp;
+      const glm::quat q = slerp.sine == 0.0f
+                              ? glm::normalize(slerp.from * (1.0f - blend.w) + slerp.to * blend.w)
+                              : slerp.from * (sines[2 * b] / slerp.sine) + slerp.to * (sines[2 * b + 1] / slerp.sine);
+      const EulerArcTangents t = matrixToEulerArcTangents(blend.order, glm::mat3_cast(q));
+      for (int a = 0; a < 3; ++a) {
+        y[3 * b + a] = t.y[a];
+        x[3 * b + a] = t.x[a];
+      }
+    }
+    trig::atan2Batch(y.data(), x.data(), y.data(), 3 * count_);
+    for (int b = 0; b < count_; ++b) {
+      const Blend& blend = blends_[b];
+      const glm::vec3 angles = nearestEulerOfSolution(blend.order, glm::vec3(y[3 * b], y[3 * b + 1], y[3 * b + 2]),
+                                                      blend.reference);
+      blend.out[0] = angles[0];
+      blend.out[1] = angles[1];
+      blend.out[2] = angles[2];
+    }
+    count_ = 0;
+  }
+
+ private:
+  static constexpr int kCapacity = 32;
+  struct Blend {
+    EulerOrder order;
+    Slerp slerp;
+    glm::vec3 reference;
+    float w;
+    float* out;
+  };
+  std::array<Blend, kCapacity> blends_{};
+  int count_ = 0;
+};
 
 // One quaternion joint: its three rotation curves (null when an angle is unanimated) and hints.
 struct RotationTrack {
@@ -81,7 +130,8 @@ glm::vec3 trackAngles(const RotationTrack& track, double frame, const glm::vec3&
   return angles;
 }
 
-void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double frame, float* angles) {
+void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double frame, BlendQueue& blends,
+                           float* angles) {
   const glm::vec3 defaults(angles[0], angles[1], angles[2]);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
@@ -144,13 +194,13 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
 
   const glm::quat q0 = glm::quat_cast(eulerToMatrix(order, e0));
   const glm::quat q1 = glm::quat_cast(eulerToMatrix(order, e1));
-  write(blendRotations(order, prepareSlerp(q0, q1), e0, e1, w));
+  blends.push(order, prepareSlerp(q0, q1), e0, e1, w, angles);
 }
 
 // As sampleQuaternionJoint, from the joint's cached key rotations; `hint` is where the last
 // sample fell in them.
 void sampleCachedRotation(const Animation::RotationCache& cache, const RotationTrack& track, double frame,
-                          int& hint, float* angles) {
+                          int& hint, BlendQueue& blends, float* angles) {
   const std::vector<Animation::RotationKey>& keys = cache.keys;
   const double lo = keys.front().frame, hi = keys.back().frame;
   double f = frame;
@@ -185,7 +235,7 @@ void sampleCachedRotation(const Animation::RotationCache& cache, const RotationT
   }
   const double u = (f - k0.frame) / (k1.frame - k0.frame);
   const float w = static_cast<float>(k0.interp == Interpolation::Linear ? u : u * u * (3.0 - 2.0 * u));
-  write(blendRotations(cache.order, Slerp{k0.rotation, k0.next, k0.angle, k0.sine}, k0.angles, k1.angles, w));
+  blends.push(cache.order, Slerp{k0.rotation, k0.next, k0.angle, k0.sine}, k0.angles, k1.angles, w, angles);
 }
 
 void sample(const Skeleton& skeleton, const Animation& animation, double frame, std::span<float> params,
@@ -215,6 +265,7 @@ void sample(const Skeleton& skeleton, const Animation& animation, double frame, 
     int local = 0;
     params[channel.param] = channel.curve.evaluate(frame, cursor != nullptr ? cursor->segments[c] : local);
   }
+  BlendQueue blends;
   for (const JointIndex joint : animation.quaternionJoints()) {
     const int first = animation.rotationParam(joint);
     RotationTrack track;
@@ -232,11 +283,12 @@ void sample(const Skeleton& skeleton, const Animation& animation, double frame, 
       int& hint = cursor != nullptr && cursor->rotationKeys.size() == static_cast<std::size_t>(animation.jointCount())
                       ? cursor->rotationKeys[static_cast<std::size_t>(joint)]
                       : noCursor;
-      sampleCachedRotation(cache, track, frame, hint, params.data() + first);
+      sampleCachedRotation(cache, track, frame, hint, blends, params.data() + first);
     } else {
-      sampleQuaternionJoint(track, desc.order, frame, params.data() + first);
+      sampleQuaternionJoint(track, desc.order, frame, blends, params.data() + first);
     }
   }
+  blends.flush();
 }
 
 }  // namespace

@@ -56,24 +56,33 @@ glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles) {
 //   R[i][j] = cos b sin c,  R[i][i] = cos b cos c.
 // An odd order is the even one seen in a mirror, which flips the sign of every angle; the same
 // formulas hold with the off-diagonal signs flipped.
-glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& r) {
+EulerArcTangents matrixToEulerArcTangents(EulerOrder order, const glm::mat3& r) {
   const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
   const float sign = isEvenPermutation(order) ? 1.0f : -1.0f;
 
   const float sinMiddle = std::clamp(-sign * r[i][k], -1.0f, 1.0f);
   const float cosMiddle = std::sqrt(r[i][i] * r[i][i] + r[i][j] * r[i][j]);  // entries of a rotation: no overflow
-  glm::vec3 angles(0.0f);
-  angles[j] = std::atan2(sinMiddle, cosMiddle);
+  EulerArcTangents t;  // every angle atan2(0, 1) = 0 to begin with
+  t.y[j] = sinMiddle;
+  t.x[j] = cosMiddle;
   if (cosMiddle > 1e-6f) {
-    angles[i] = std::atan2(sign * r[j][k], r[k][k]);
-    angles[k] = std::atan2(sign * r[i][j], r[i][i]);
+    t.y[i] = sign * r[j][k];
+    t.x[i] = r[k][k];
+    t.y[k] = sign * r[i][j];
+    t.x[k] = r[i][i];
   } else {
-    // Gimbal lock: the first and last axes coincide. Put all of their shared turn in the last.
-    angles[i] = 0.0f;
-    // Column j is then Rk(c) e_j = cos c e_j - sin c e_i (mirrored for odd orders), whatever b is.
-    angles[k] = std::atan2(-sign * r[j][i], r[j][j]);
+    // Gimbal lock: the first and last axes coincide. Put all of their shared turn in the last
+    // (the first stays atan2(0, 1) = 0). Column j is then Rk(c) e_j = cos c e_j - sin c e_i
+    // (mirrored for odd orders), whatever b is.
+    t.y[k] = -sign * r[j][i];
+    t.x[k] = r[j][j];
   }
-  return angles;
+  return t;
+}
+
+glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& r) {
+  const EulerArcTangents t = matrixToEulerArcTangents(order, r);
+  return {std::atan2(t.y[0], t.x[0]), std::atan2(t.y[1], t.x[1]), std::atan2(t.y[2], t.x[2])};
 }
 
 std::array<glm::vec3, 2> matrixToEulerBoth(EulerOrder order, const glm::mat3& rotation) {
@@ -125,6 +134,10 @@ float nearestTurn(float angle, float reference, float lo, float hi, bool* fits) 
 // and the alternate solution left unwrapped, as the shift to the reference takes whole turns off
 // anyway. The same result as the ranged overload with infinite ranges.
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference) {
+  return nearestEulerOfSolution(order, matrixToEuler(order, rotation), reference);
+}
+
+glm::vec3 nearestEulerOfSolution(EulerOrder order, const glm::vec3& first, const glm::vec3& reference) {
   constexpr double kTurn = 2.0 * kPi;
   const auto nearest = [&](glm::vec3 angles) {
     for (int a = 0; a < 3; ++a) {
@@ -134,7 +147,6 @@ glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::v
     }
     return angles;
   };
-  const glm::vec3 first = matrixToEuler(order, rotation);
   const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
   const glm::vec3 best = nearest(first);
   if (std::abs(std::abs(first[j]) - kPiF / 2) < 1e-6f) return best;  // gimbal lock: one solution

@@ -39,6 +39,13 @@ glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles);
 // set to 0 and the last carries the whole remaining rotation about the shared axis.
 glm::vec3 matrixToEuler(EulerOrder order, const glm::mat3& rotation);
 
+// matrixToEuler as its three atan2 calls: angle a is atan2(y[a], x[a]). For callers that evaluate
+// many rotations' arc tangents in one batch.
+struct EulerArcTangents {
+  glm::vec3 y{0.0f}, x{1.0f};
+};
+EulerArcTangents matrixToEulerArcTangents(EulerOrder order, const glm::mat3& rotation);
+
 // Both angle triples for a rotation: the one from matrixToEuler and its alternate (middle angle
 // outside [-pi/2, pi/2]). At gimbal lock there are infinitely many; both entries are then equal.
 std::array<glm::vec3, 2> matrixToEulerBoth(EulerOrder order, const glm::mat3& rotation);
@@ -64,6 +71,8 @@ float nearestTurn(float angle, float reference, float lo = -std::numeric_limits<
 // a curve through successive rotations does not jump by a turn or flip solution. Given ranges
 // [lo, hi] per angle, a triple with more angles inside beats any with fewer.
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference);
+// The same given `solution` = matrixToEuler(order, rotation) instead of the rotation.
+glm::vec3 nearestEulerOfSolution(EulerOrder order, const glm::vec3& solution, const glm::vec3& reference);
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
                        const glm::vec3& hi);
 
