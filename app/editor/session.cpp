@@ -6,10 +6,23 @@
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/file_format.hpp"
+#include "posekit/io/import_scale.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
+#include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
+namespace {
+
+// " at scale 0.0254 (inches)": the factor a BVH clip was read at, and the unit it stands for.
+std::string scaleNote(double scale) {
+  const char* unit = scale == 1.0 ? "metres" : scale == 0.01 ? "centimetres" : scale == 0.0254 ? "inches"
+                   : scale == 0.001 ? "millimetres" : nullptr;
+  return " at scale " + formatForMessage(scale) + (unit ? std::string(" (") + unit + ")" : std::string());
+}
+
+}  // namespace
+
 std::string warningSummary(const std::vector<std::string>& warnings) {
   return "warning: " + warnings.front() +
          (warnings.size() > 1 ? " (and " + std::to_string(warnings.size() - 1) + " more)" : "");
@@ -46,14 +59,24 @@ bool Session::consumeRigOpened() {
 }
 
 bool Session::openRig(const std::filesystem::path& path) {
-  auto figure = io::openFigureFile(path, importOptions_);
+  io::ImportOptions options = importOptions_;
+  const bool bvh = io::importFormatOf(path) == io::ImportFormat::Bvh;
+  if (bvh && autoImportScale_) options.bvh.scale = 1.0;  // measured as the file says, then scaled
+  auto figure = io::openFigureFile(path, options);
+  if (figure && bvh && autoImportScale_) {
+    const double scale = io::chooseImportScale(io::restHeight(figure.value().skeleton));
+    if (scale != 1.0) {
+      options.bvh.scale = scale;
+      figure = io::openFigureFile(path, options);
+    }
+  }
   if (!figure) {
     setStatus(figure.error().toString(), true);
     return false;
   }
   const std::vector<std::string> warnings = figure.warnings();
   stop();
-  rigImportOptions_ = importOptions_;
+  rigImportOptions_ = options;
   editor_.replaceDocument(makeDocument(std::move(figure).value(), path));
   fk_ = FkBuffers(editor_.skeleton());
   noteOpened(path);
@@ -61,7 +84,8 @@ bool Session::openRig(const std::filesystem::path& path) {
   if (!warnings.empty()) {
     setStatus(warningSummary(warnings), true);
   } else {
-    setStatus((io::importFormatOf(path) ? "Imported " : "Opened ") + path.string() + ": " +
+    setStatus((io::importFormatOf(path) ? "Imported " : "Opened ") + path.string() +
+              (bvh ? scaleNote(options.bvh.scale) : std::string()) + ": " +
               std::to_string(editor_.skeleton().jointCount()) + " joints");
   }
   refresh();

@@ -12,6 +12,7 @@
 #include "editor/view.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
+#include "posekit/io/import_scale.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "support/temp_dir.hpp"
@@ -270,9 +271,71 @@ TEST_CASE("session: importing a BVH replaces the document with its rig and motio
   CHECK(session.consumeRigOpened());
   CHECK(session.skeleton().findJoint("knee").has_value());
   CHECK(session.editor().animation().fps() == doctest::Approx(10.0));
-  CHECK(session.status().message == "Imported " + animation + ": 3 joints");
+  CHECK(session.status().message == "Imported " + animation + " at scale 1 (metres): 3 joints");
   CHECK_FALSE(session.unsaved());  // the clip is what its file holds
   CHECK(session.recentFiles().front() == fs::absolute(animation).lexically_normal().string());
+}
+
+// The clip's rest height (lowest to highest joint, any axis) at the scale it was imported.
+double importedHeight(const Session& session) { return io::restHeight(session.skeleton()); }
+
+const fs::path kRealBvh = POSEKIT_TEST_DATA_DIR "/real/bvh";
+
+TEST_CASE("session: auto scale (the default) imports a centimetre clip at a person's size, and says the factor") {
+  Session session(document(kHuman));
+  REQUIRE(session.autoImportScale());
+  const fs::path clip = kRealBvh / "cmu_02_02_dazfriendly.bvh";  // 152.7 units tall: centimetres
+  REQUIRE(session.openRig(clip));
+  CHECK(session.rigImportOptions().bvh.scale == 0.01);
+  CHECK(importedHeight(session) == doctest::Approx(1.52686).epsilon(1e-4));
+  CHECK(session.status().message == "Imported " + clip.string() + " at scale 0.01 (centimetres): " +
+                                        std::to_string(session.skeleton().jointCount()) + " joints");
+  CHECK(session.importOptions().bvh.scale == 1.0);  // the manual factor is left as it was
+}
+
+TEST_CASE("session: auto scale brings CMU's own unit to 1.7 m; a metre clip keeps scale 1") {
+  test::TempDir dir;
+  Session session(document(kHuman));
+  REQUIRE(session.openRig(kRealBvh / "cmu_12_03.bvh"));  // 25.26 units tall, no common unit near
+  CHECK(importedHeight(session) == doctest::Approx(1.7).epsilon(1e-3));
+  CHECK(session.rigImportOptions().bvh.scale == doctest::Approx(1.7 / 25.26103).epsilon(1e-5));
+  const std::string metres = dir.write("clip.bvh", kBvhText);  // 1 m from hips to the end site
+  REQUIRE(session.openRig(metres));
+  CHECK(session.rigImportOptions().bvh.scale == 1.0);
+  CHECK(importedHeight(session) == doctest::Approx(1.0));
+}
+
+TEST_CASE("session: with auto scale off, the manual factor applies, even 1 to a centimetre clip") {
+  Session session(document(kHuman));
+  session.setAutoImportScale(false);
+  const fs::path clip = kRealBvh / "cmu_02_02_dazfriendly.bvh";
+  REQUIRE(session.openRig(clip));
+  CHECK(importedHeight(session) == doctest::Approx(152.686).epsilon(1e-4));
+  CHECK(session.status().message.find(" at scale 1 (metres): ") != std::string::npos);
+  session.importOptions().bvh.scale = 0.0254;
+  REQUIRE(session.openRig(clip));
+  CHECK(importedHeight(session) == doctest::Approx(152.686 * 0.0254).epsilon(1e-4));
+  CHECK(session.status().message.find(" at scale 0.0254 (inches): ") != std::string::npos);
+}
+
+TEST_CASE("session: the recovery file keeps the factor auto scale chose, and restores the clip at it") {
+  test::TempDir dir;
+  Session session(document(kHuman), dir / "recovery");
+  REQUIRE(session.openRig(kRealBvh / "cmu_02_02_dazfriendly.bvh"));
+  session.editor().setParam(0, 0.25f);
+  session.refresh();
+  session.maybeWriteRecovery(editor::Clock::now() + 1h, 1s);
+  const auto recovery = editor::readRecovery(dir / "recovery");
+  REQUIRE(recovery.has_value());
+  REQUIRE(recovery->bvh.has_value());
+  CHECK(recovery->bvh->scale == 0.01);
+  Session restored(document(kHuman));
+  restored.setAutoImportScale(false);  // restoring reads the clip at the saved factor, whatever the menu says
+  restored.importOptions().bvh.scale = 5.0;
+  REQUIRE(restored.restoreRecovery(*recovery));
+  CHECK(restored.rigImportOptions().bvh.scale == 0.01);
+  CHECK(importedHeight(restored) == doctest::Approx(1.52686).epsilon(1e-4));
+  CHECK(restored.editor().pose() == session.editor().pose());
 }
 
 TEST_CASE("session: a broken file to import changes nothing and names its line") {

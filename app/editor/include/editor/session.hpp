@@ -70,8 +70,13 @@ class Session {
   // The animation (when it has keys; else the pose) in the format the extension names
   // (io::exportFigure). PNG is the window's business.
   bool exportFile(const std::filesystem::path& path);
-  // What File > Import applies to BVH files next; and what the open rig was imported with.
+  // What File > Import applies to BVH files next; and what the open rig was imported with (its
+  // bvh.scale is the factor used, also when it was chosen automatically).
   io::ImportOptions& importOptions() { return importOptions_; }
+  // On (the default): a BVH clip is measured at scale 1 and read at io::chooseImportScale of its
+  // rest height, ignoring importOptions().bvh.scale; off: read at importOptions().bvh.scale.
+  bool autoImportScale() const { return autoImportScale_; }
+  void setAutoImportScale(bool on) { autoImportScale_ = on; }
   const io::ImportOptions& rigImportOptions() const { return rigImportOptions_; }
   // True once after a rig opened (the view frames the new figure).
   bool consumeRigOpened();
@@ -152,6 +157,7 @@ class Session {
   bool recoveryStale_ = false;  // edits since the recovery file was last written
   io::ImportOptions importOptions_;
   io::ImportOptions rigImportOptions_;
+  bool autoImportScale_ = true;
   std::vector<std::string> recentFiles_;
   bool rigOpened_ = true;
   PendingAction pending_ = PendingAction::None;
