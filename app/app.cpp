@@ -245,9 +245,10 @@ bool App::frame() {
   for (const platform::KeyDown& down : s.window->takeKeyDowns()) s.ui.keys.presses.push_back({down.key, down.mods, down.repeat});
   ui::Context context{session, s.view, s.ui};
   ui::drawUi(context, s.window->contentScale(), s.window->pixelRatio());
-  if (session.consumeRigOpened()) editor::frameAll(s.view, session);  // a new figure, framed
+  if (session.consumeRigOpened()) editor::showNewFigure(s.view, session);  // sized to it and framed
   session.advancePlayback(editor::Clock::now());
   session.refresh();
+  editor::trackFigure(s.view, session);  // the grid under the root; the camera with it when following
   s.view.sync(session.editor());
   session.maybeWriteRecovery(editor::Clock::now(), kRecoveryInterval);
 
@@ -260,6 +261,7 @@ bool App::frame() {
   frame.y = s.window->framebufferHeight() - s.view.viewport.y - s.view.viewport.height;  // GL counts from the bottom
   frame.grid = s.view.scene.grid;
   frame.palette = s.view.scene.palette;
+  frame.gridLayout = s.view.scene.gridLayout;
   s.drawView(frame);
   if (!s.ui.pngExportPath.empty()) s.exportPng(frame);
   s.window->renderUi();

@@ -12,12 +12,14 @@
 #include "cli/cli.hpp"
 #include "cli/cli_support.hpp"
 #include "offscreen/offscreen_renderer.hpp"
+#include "posekit/io/import_scale.hpp"
 #include "posekit/io/parse_number.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/math/conventions.hpp"
 #include "scene/camera.hpp"
 #include "scene/gizmo.hpp"
+#include "scene/ground_grid.hpp"
 #include "scene/image.hpp"
 
 namespace posekit::cli {
@@ -204,8 +206,11 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
     scene::Overlay gizmo;
     const glm::vec2 size(static_cast<float>(r.size.first), static_cast<float>(r.size.second));
     std::vector<char> name(r.outPath.size() + 32);
+    scene::SceneOptions options = r.options;
     for (int frame = walk.first(); frame <= walk.last(); ++frame) {
       const auto world = walk.at(frame);
+      // The grid sized to the figure (as the camera's clipping planes are) and centred under its root.
+      options.gridLayout = scene::gridForFigure(camera.sceneSize, world.front()[3].x, world.front()[3].z);
       gizmo.clear();
       if (r.options.selected && r.gizmo && !r.ids) {
         // The window's size, in proportion to the image's height (the window's is about 720 px).
@@ -214,7 +219,7 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
         scene::drawGizmo(g, camera, size, std::nullopt, gizmo);
       }
       if (r.ids) renderer.renderIds(skeleton, world, camera, image);
-      else renderer.render(skeleton, world, camera, r.options, image, gizmo.empty() ? nullptr : &gizmo);
+      else renderer.render(skeleton, world, camera, options, image, gizmo.empty() ? nullptr : &gizmo);
       std::string path = r.outPath;
       if (r.frames) {
         std::snprintf(name.data(), name.size(), r.outPath.c_str(), frame);
@@ -247,6 +252,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
   }
   FrameWalk walk(*figure, r->frames);
   scene::OrbitCamera camera;
+  camera.sceneSize = static_cast<float>(io::restHeight(skeleton));
   camera.look(r->camera, walk.bounds(), static_cast<float>(r->size.first) / static_cast<float>(r->size.second));
   return renderFrames(*r, walk, skeleton, camera, out, err);
 }

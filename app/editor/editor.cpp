@@ -156,12 +156,10 @@ Animation Editor::withKeys(const Animation& animation, const Pose& pose, const s
   return next;
 }
 
-void Editor::setFrame(double frame) {
-  if (!std::isfinite(frame)) return;
-  frame_ = frame;
+Pose Editor::poseAt(double frame) const {
   const Animation& animation = *document_.animation;
-  if (animation.channels().empty()) return;
   Pose sampled = document_.pose;
+  if (animation.channels().empty() || !std::isfinite(frame)) return sampled;
   sampleAnimation(skeleton(), animation, frame, sampled.params);
   // Unanimated DOFs keep their values: sampling gave them defaults. (The angles of a slerped
   // joint all come from the slerp.)
@@ -169,6 +167,14 @@ void Editor::setFrame(double frame) {
     if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) sampled.params[p] = document_.pose.params[p];
   }
   clampToLimits(skeleton(), sampled);
+  return sampled;
+}
+
+void Editor::setFrame(double frame) {
+  if (!std::isfinite(frame)) return;
+  frame_ = frame;
+  if (document_.animation->channels().empty()) return;
+  Pose sampled = poseAt(frame);
   if (sampled != document_.pose) {
     document_.pose = std::move(sampled);
     changed_ = true;

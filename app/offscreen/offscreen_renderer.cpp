@@ -21,7 +21,7 @@ void OffscreenRenderer::render(const Skeleton& skeleton, std::span<const glm::ma
   list_.clear();
   scene::addFigureToDrawList(skeleton, world, options, list_);
   if (screen) list_.screen = *screen;
-  render(list_, camera, {width_, height_, 0, 0, options.grid, options.palette}, out);
+  render(list_, camera, {width_, height_, 0, 0, options.grid, options.palette, options.gridLayout}, out);
 }
 
 void OffscreenRenderer::render(const scene::DrawList& list, const scene::OrbitCamera& camera,

@@ -1,6 +1,7 @@
 #include "render/box_renderer.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <glad/gl.h>
@@ -8,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/shader_program.hpp"
+#include "scene/ground_grid.hpp"
 
 namespace posekit::render {
 namespace {
@@ -38,26 +40,6 @@ void makeCube(std::vector<CubeVertex>& vertices, std::vector<unsigned short>& in
       else indices.insert(indices.end(), {a, c, b, a, d, c});
     }
   }
-}
-
-// The ground grid on y = 0: minor lines every half metre, major every metre, and the world x
-// (red) and z (blue) axes through the origin.
-std::vector<scene::LineVertex> makeGrid(const scene::Palette& palette) {
-  constexpr int kHalfLines = 10;  // out to 5 m
-  constexpr float kStep = 0.5f;
-  constexpr float kExtent = kHalfLines * kStep;
-  std::vector<scene::LineVertex> lines;
-  for (int i = -kHalfLines; i <= kHalfLines; ++i) {
-    const float t = i * kStep;
-    const bool major = i % 2 == 0;
-    const glm::vec4 along = i == 0 ? palette.axisX : (major ? palette.gridMajor : palette.gridMinor);
-    const glm::vec4 across = i == 0 ? palette.axisZ : (major ? palette.gridMajor : palette.gridMinor);
-    lines.push_back({{-kExtent, 0, t}, along});  // parallel to x; at z = 0 this is the x axis
-    lines.push_back({{kExtent, 0, t}, along});
-    lines.push_back({{t, 0, -kExtent}, across});  // parallel to z
-    lines.push_back({{t, 0, kExtent}, across});
-  }
-  return lines;
 }
 
 // Grows `buffer` (bound to GL_ARRAY_BUFFER) when `bytes` exceed its capacity, then writes them.
@@ -94,8 +76,11 @@ struct BoxRenderer::Gl {
   std::size_t instanceCapacity[2] = {0, 0};
   GLuint lineVao = 0, lineBuffer = 0;
   std::size_t lineCapacity = 0;
+  // The ground grid, rebuilt when its layout (the figure moved or changed size) or palette changes.
   GLuint gridVao = 0, gridBuffer = 0;
-  GLsizei gridVertexCount = 0;
+  std::size_t gridCapacity = 0;
+  std::vector<scene::LineVertex> gridLines;
+  std::optional<scene::GridLayout> gridLayout;
   scene::Palette gridPalette = scene::darkPalette();
   GLuint emptyVao = 0;
   // The 2D overlay: its triangles, tessellated on the CPU into a vector that only grows.
@@ -154,7 +139,6 @@ struct BoxRenderer::Gl {
     glBindVertexArray(gridVao);
     glBindBuffer(GL_ARRAY_BUFFER, gridBuffer);
     setupLineAttributes();
-    writeGrid(gridPalette);
 
     glGenVertexArrays(1, &overlayVao);
     glGenBuffers(1, &overlayBuffer);
@@ -185,11 +169,10 @@ struct BoxRenderer::Gl {
     glDeleteVertexArrays(1, &emptyVao);
   }
 
-  void writeGrid(const scene::Palette& palette) {
-    const std::vector<scene::LineVertex> grid = makeGrid(palette);
-    gridVertexCount = static_cast<GLsizei>(grid.size());
-    glBindBuffer(GL_ARRAY_BUFFER, gridBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(scene::LineVertex)), grid.data(), GL_STATIC_DRAW);
+  void writeGrid(const scene::GridLayout& layout, const scene::Palette& palette) {
+    scene::buildGridLines(layout, palette, gridLines);
+    upload(gridBuffer, gridCapacity, gridLines.data(), gridLines.size() * sizeof(scene::LineVertex));
+    gridLayout = layout;
     gridPalette = palette;
   }
 
@@ -243,13 +226,13 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
   if (frame.grid) {
     // The grid lies on the ground under everything: depth-tested, but it writes no depth, so
     // boxes resting on y = 0 cover it instead of fighting it.
-    if (!(frame.palette == gl.gridPalette)) {
-      gl.writeGrid(frame.palette);
+    if (!(gl.gridLayout == frame.gridLayout) || !(frame.palette == gl.gridPalette)) {
+      gl.writeGrid(frame.gridLayout, frame.palette);
     }
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glBindVertexArray(gl.gridVao);
-    glDrawArrays(GL_LINES, 0, gl.gridVertexCount);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(gl.gridLines.size()));
     glDepthMask(GL_TRUE);
   }
 

@@ -13,10 +13,20 @@ namespace posekit::scene {
 namespace {
 
 constexpr float kMaxPitch = static_cast<float>(kPi / 2);
-constexpr float kNear = 0.01f;
-constexpr float kFar = 200.0f;
+constexpr float kPerson = 1.7f;  // the figure size the fixed numbers below were chosen for
+
+// sceneSize / 1.7: 1 for a person; a size that is not above 0 or not finite counts as a person.
+float sizeRatio(float sceneSize) { return sceneSize > 0.0f && std::isfinite(sceneSize) ? sceneSize / kPerson : 1.0f; }
 
 }  // namespace
+
+ClipPlanes clipPlanes(float distance, float sceneSize) {
+  const float ratio = sizeRatio(sceneSize);
+  const float d = distance > 0.0f && std::isfinite(distance) ? distance : 0.0f;
+  const float far = std::max(200.0f * ratio, 2.0f * d + 20.0f * kPerson * ratio);
+  const float near = std::min(far * 5e-5f, 0.1f * std::max(d, 1e-6f));
+  return {near, far};
+}
 
 std::optional<CameraPreset> parseCameraPreset(std::string_view name) {
   if (name == "front") return CameraPreset::Front;
@@ -58,12 +68,13 @@ glm::vec3 OrbitCamera::up() const {
 glm::mat4 OrbitCamera::viewFromWorld() const { return glm::lookAt(eye(), target, up()); }
 
 glm::mat4 OrbitCamera::clipFromView(float aspect) const {
+  const ClipPlanes planes = clipPlanes(distance, sceneSize);
   if (orthographic) {
     const float halfHeight = distance * std::tan(0.5f * fovY);
     const float halfWidth = halfHeight * aspect;
-    return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, -kFar, kFar);
+    return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, -planes.far, planes.far);
   }
-  return glm::perspective(fovY, aspect, kNear, kFar);
+  return glm::perspective(fovY, aspect, planes.near, planes.far);
 }
 
 Ray OrbitCamera::rayThroughPixel(float x, float y, float width, float height) const {
@@ -89,7 +100,10 @@ void OrbitCamera::pan(float dx, float dy, float viewportHeight) {
   target += (-dx * right + dy * up()) * worldPerPixel;
 }
 
-void OrbitCamera::zoom(float factor) { distance = std::clamp(distance * factor, 0.05f, 150.0f); }
+void OrbitCamera::zoom(float factor) {
+  const float ratio = sizeRatio(sceneSize);
+  distance = std::clamp(distance * factor, 0.05f * ratio, 150.0f * ratio);
+}
 
 void OrbitCamera::frame(const Bounds& bounds, float aspect) {
   target = bounds.center();
@@ -102,7 +116,7 @@ void OrbitCamera::frame(const Bounds& bounds, float aspect) {
   const float tanY = std::tan(0.5f * fovY);
   const float tanX = tanY * aspect;
   const glm::vec3 half = 0.5f * (bounds.max - bounds.min);
-  float needed = 0.05f;
+  float needed = 0.05f * sizeRatio(sceneSize);
   for (int corner = 0; corner < 8; ++corner) {
     const glm::vec3 c((corner & 1 ? 1.0f : -1.0f) * half.x, (corner & 2 ? 1.0f : -1.0f) * half.y,
                       (corner & 4 ? 1.0f : -1.0f) * half.z);

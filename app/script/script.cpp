@@ -49,6 +49,17 @@ Result onOrOff(const Line& line) {
   if (line.args[0] == "on" || line.args[0] == "off") return std::nullopt;
   return line.command + ": expected on or off, found \"" + line.args[0] + "\"";
 }
+Result importScaleArg(const Line& line) {
+  const auto scale = io::parseNumber(line.args[0]);
+  if (line.args[0] == "auto" || (scale && *scale > 0.0 && std::isfinite(*scale))) return std::nullopt;
+  return "import-scale: expected auto or a number above 0, found \"" + line.args[0] + "\"";
+}
+Result importScale(Env& env) {
+  const bool automatic = env.arg(0) == "auto";
+  env.session.setAutoImportScale(automatic);
+  if (!automatic) env.session.importOptions().bvh.scale = env.number(0);
+  return std::nullopt;
+}
 Result wholeFrames(const Line& line) {
   const auto frames = io::parseNumber(line.args[0]);
   if (frames && *frames >= 0 && *frames <= kMaxWaitFrames && *frames == std::floor(*frames)) return std::nullopt;
@@ -171,6 +182,9 @@ constexpr Command kCommands[] = {
     {"wait-file", 2, fileWaitSeconds, [](Env& e) -> Result { e.runner.waitForFile(e.arg(0), e.number(1)); return std::nullopt; }},
     {"probe", 1, nullptr, probe},
     {"ik", 2, secondIsPoint, ik},
+    {"import-scale", 1, importScaleArg, importScale},
+    {"follow", 1, onOrOff, [](Env& e) -> Result { editor::setFollow(e.view, e.session, e.arg(0) == "on"); return std::nullopt; }},
+    {"frame-animation", 0, nullptr, [](Env& e) -> Result { editor::frameAnimation(e.view, e.session); return std::nullopt; }},
     {"pin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), true)); }},
     {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
 };

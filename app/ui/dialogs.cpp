@@ -83,6 +83,7 @@ void drawShortcuts(UiState& ui) {
         {"Left drag", "orbit"},          {"Middle drag, Shift+left drag", "pan"},
         {"Wheel", "zoom"},               {"Click a box", "select its joint (empty space clears)"},
         {"Home / F", "frame all / frame selected"},
+        {"Shift+Home / Shift+F", "frame whole animation / follow the root"},
         {"Numpad 1 / 3 / 7 / 9", "front / right / top / three-quarter (Ctrl: opposite side)"},
         {"Numpad 5", "perspective / orthographic"},
         {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},

@@ -89,10 +89,18 @@ void drawFileMenu(Context& context) {
     if (ImGui::MenuItem("BVH clip or URDF robot...")) importDialog(context);
     ImGui::Separator();
     ImGui::TextDisabled("BVH options");
+    bool autoScale = session.autoImportScale();
+    if (ImGui::Checkbox("auto scale", &autoScale)) session.setAutoImportScale(autoScale);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Measures the figure: one outside 0.3-3 m is scaled to about 1.7 m\n"
+                        "(0.01 for centimetres, 0.0254 for inches, 0.001 for millimetres)");
+    }
+    ImGui::BeginDisabled(autoScale);
     double& scale = session.importOptions().bvh.scale;
     ImGui::SetNextItemWidth(120.0f * ImGui::GetIO().FontGlobalScale);
     if (ImGui::InputDouble("scale", &scale, 0.0, 0.0, "%.6g") && !(scale > 0.0)) scale = 1.0;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Multiplies lengths: 0.01 for a clip in centimetres");
+    ImGui::EndDisabled();
     ImGui::Checkbox("positions replace OFFSET (Blender)", &session.importOptions().bvh.positionsReplaceOffset);
     ImGui::EndMenu();
   }
@@ -162,6 +170,11 @@ void drawViewMenu(Context& context) {
   ImGui::Separator();
   if (ImGui::MenuItem("Frame all", "Home")) frameAll(view, session);
   if (ImGui::MenuItem("Frame selected", "F")) frameSelected(view, session);
+  if (ImGui::MenuItem("Frame whole animation", "Shift+Home")) frameAnimation(view, session);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frames every frame of the animation at once (and turns Follow off)");
+  bool follow = view.follow;
+  if (ImGui::MenuItem("Follow", "Shift+F", &follow)) setFollow(view, session, follow);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The camera moves with the figure's root (a walking clip stays in view)");
   ImGui::Separator();
   if (ImGui::MenuItem("Dark theme", nullptr, !view.lightTheme)) view.setTheme(false);
   if (ImGui::MenuItem("Light theme", nullptr, view.lightTheme)) view.setTheme(true);
@@ -245,8 +258,10 @@ void handleShortcuts(Context& context) {
   if (keys.pressed(GLFW_KEY_Q, kModCtrl)) session.requestQuit();
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys
   const auto pressed = [&keys](int key) { return keys.pressed(key); };
-  if (pressed(GLFW_KEY_HOME)) frameAll(view, session);
-  if (pressed(GLFW_KEY_F)) frameSelected(view, session);
+  if (keys.pressed(GLFW_KEY_HOME, 0, kModShift)) frameAll(view, session);
+  if (keys.pressed(GLFW_KEY_HOME, kModShift)) frameAnimation(view, session);
+  if (keys.pressed(GLFW_KEY_F, 0, kModShift)) frameSelected(view, session);
+  if (keys.count(GLFW_KEY_F, kModShift) % 2 == 1) setFollow(view, session, !view.follow);
   if (keys.pressed(GLFW_KEY_KP_1, 0, kModCtrl)) applyPreset(view, session, CameraPreset::Front);
   if (keys.pressed(GLFW_KEY_KP_1, kModCtrl)) applyPreset(view, session, CameraPreset::Back);
   if (keys.pressed(GLFW_KEY_KP_3, 0, kModCtrl)) applyPreset(view, session, CameraPreset::Right);

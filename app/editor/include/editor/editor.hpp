@@ -72,6 +72,8 @@ class Editor {
   // Moves the playhead; animated DOFs take their curves' values there (clamped to limits),
   // others keep theirs. Not an undo step: time is not an edit.
   void setFrame(double frame);
+  // The pose setFrame(frame) would make, without moving the playhead.
+  Pose poseAt(double frame) const;
   // With auto-key on, every edit of a DOF also keys it at the current frame, in the same step.
   bool autoKey() const { return autoKey_; }
   void setAutoKey(bool on) { autoKey_ = on; }

@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "posekit/geometry/bounds.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
 #include "scene/gizmo.hpp"
@@ -34,6 +35,10 @@ struct View {
   scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
   ViewportRect viewport;
   std::optional<JointIndex> hovered;
+  // Follow (View menu): the camera's target moves with the figure's root, so a walking clip
+  // stays in view; orbit, pan and zoom still work around it.
+  bool follow = false;
+  std::optional<glm::vec3> followedRoot;  // the root's place when the target last moved with it
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
@@ -51,5 +56,21 @@ void frameSelected(View& view, Session& session);
 void applyPreset(View& view, Session& session, scene::CameraPreset preset);
 // Looks at the figure as `camera` says (a preset, or yaw, pitch and distance).
 void look(View& view, Session& session, const scene::CameraView& camera);
+
+// The world position of the figure's root (joint 0) as of the session's last refresh.
+glm::vec3 rootPosition(const Session& session);
+// The proxy bounds of every whole frame of the animation from its start to its end, FK run at
+// each (the pose as the playhead would make it there); the current pose's when nothing is keyed.
+Bounds animationBounds(const Session& session);
+// View > Frame whole animation: the camera framed on animationBounds, keeping yaw and pitch;
+// follow turns off (the whole path stays in view only while the camera stays put).
+void frameAnimation(View& view, Session& session);
+// A figure just opened: the grid and the clipping planes sized to its rest height, the follow
+// restarted, the camera framed on it.
+void showNewFigure(View& view, Session& session);
+// Once a frame, after the session's refresh: the ground grid centred under the root and, with
+// follow on, the camera target moved by as much as the root moved since the last frame.
+void trackFigure(View& view, const Session& session);
+void setFollow(View& view, const Session& session, bool on);
 
 }  // namespace posekit::editor

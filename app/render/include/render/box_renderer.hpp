@@ -23,6 +23,7 @@ struct FrameSettings {
   int y = 0;
   bool grid = true;
   scene::Palette palette = scene::darkPalette();
+  scene::GridLayout gridLayout;  // the grid for the figure (scene::gridForFigure); a person's at the origin by default
 };
 
 class BoxRenderer {

@@ -30,6 +30,16 @@ std::optional<CameraView> parseCameraView(std::string_view text);
 inline constexpr std::string_view kCameraViewHelp =
     "front, back, left, right, side, top, three-quarter or YAW,PITCH,DIST";
 
+// The near and far clipping planes for a camera `distance` from its target, looking at a figure
+// `sceneSize` tall (and the ground grid around it, out to about 10 times that). A 1.7 m figure
+// seen from up to 80 m gets 0.01 and 200 m, as always; otherwise both scale with the figure, the
+// far plane stays beyond the grid's far edge, and the near plane stays within a tenth of the
+// distance, so a 2 cm figure seen from 5 cm and a 200 m one from 600 m both draw unclipped.
+struct ClipPlanes {
+  float near, far;
+};
+ClipPlanes clipPlanes(float distance, float sceneSize);
+
 struct OrbitCamera {
   float yaw = 0.0f;    // radians; +90 degrees looks from +X (the figure's left side)
   float pitch = 0.0f;  // radians; +90 degrees looks straight down
@@ -37,6 +47,8 @@ struct OrbitCamera {
   glm::vec3 target{0.0f, 0.9f, 0.0f};
   float fovY = 0.6981317f;  // 40 degrees
   bool orthographic = false;
+  // The height of the figure it looks at: the clipping planes and the zoom range scale with it.
+  float sceneSize = 1.7f;
 
   glm::vec3 eye() const;
   glm::vec3 up() const;  // the camera's up vector, well defined at pitch +-90 degrees too
@@ -49,7 +61,7 @@ struct OrbitCamera {
 
   void orbit(float deltaYaw, float deltaPitch);        // radians; pitch stays within +-90 degrees
   void pan(float dx, float dy, float viewportHeight);  // by pixels, keeping the point under the cursor
-  void zoom(float factor);                             // distance *= factor
+  void zoom(float factor);  // distance *= factor, within 0.05 m to 150 m for a 1.7 m figure (scaled with sceneSize)
 
   // Looks at `bounds` so all of it fits in view with a small margin, keeping yaw and pitch.
   void frame(const Bounds& bounds, float aspect);

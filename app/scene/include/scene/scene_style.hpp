@@ -32,8 +32,19 @@ struct Palette {
 Palette darkPalette();
 Palette lightPalette();
 
+// Where the ground grid (y = 0) lies and how fine it is (scene/ground_grid.hpp chooses one for a
+// figure). The default is a 1.7 m figure's at the origin: minor lines every 0.5 m, major every
+// metre, fading out from 4 to 6 m.
+struct GridLayout {
+  float major = 1.0f;       // metres between major lines; minor lines halve it
+  float centerX = 0.0f;     // the figure's place on the ground, where the fade is centred
+  float centerZ = 0.0f;
+  bool operator==(const GridLayout&) const = default;
+};
+
 struct SceneOptions {
   bool grid = true;
+  GridLayout gridLayout;
   bool bones = false;        // lines from each joint to its children
   bool jointDots = false;
   std::optional<JointIndex> selected;
