@@ -213,8 +213,61 @@ quit
         fail(f"the exported PNG differs from posekit render of the same frame in {differing} of {pw * ph} pixels")
     print(f"e2e: ok: a BVH opened in the window exports byte for byte as the command line does; "
           f"PNG {pw}x{ph}, {differing} pixels off posekit render")
+    check_walk_grid(posekit, env, work)
     shutil.rmtree(work)
     return 0
+
+
+def differing_pixels(a, b, width, limit):
+    """Pixels where some RGB channel differs by more than `limit`."""
+    return sum(max(abs(p - q) for p, q in zip(r1[x * 4:x * 4 + 3], r2[x * 4:x * 4 + 3])) > limit
+               for r1, r2 in zip(a, b) for x in range(width))
+
+
+def check_walk_grid(posekit, env, work):
+    """The CMU walk (centimetres, auto scale) at frame 250, metres from the origin: the window's
+    PNG export and `posekit render` of the same frame draw the same grid, sized to the figure and
+    centred under its root (and the grid is a real share of the picture, so the check sees it)."""
+    walk = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "real", "bvh",
+                        "cmu_02_02_dazfriendly.bvh")
+    rig, anim = os.path.join(work, "walk.rig.json"), os.path.join(work, "walk.anim.json")
+    run = subprocess.run([posekit, "import", walk, "--scale", "auto", "--rig-out", rig, "--anim-out", anim],
+                         capture_output=True, text=True, timeout=120)
+    if run.returncode != 0:
+        fail(f"posekit import --scale auto of the walk exited {run.returncode}: {run.stderr}")
+    script = os.path.join(work, "walk-grid.txt")
+    with open(script, "w") as f:
+        f.write(f"""wait 2
+open {walk}
+frame 250
+camera {CAMERA}
+wait 2
+export {work}/walk.png
+wait 2
+quit
+""")
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", posekit, "--script", script],
+                         env=env, capture_output=True, text=True, timeout=300)
+    if run.returncode != 0:
+        fail(f"posekit --script (walk grid) exited {run.returncode}\n{run.stdout}\n{run.stderr}")
+    pw, ph, app = read_png(os.path.join(work, "walk.png"))
+    pictures = {}
+    for name, extra in (("grid", []), ("bare", ["--no-grid"])):
+        out = os.path.join(work, f"walk-cli-{name}.png")
+        render = subprocess.run([posekit, "render", rig, "--anim", anim, "--frame", "250", "--camera", CAMERA,
+                                 "--size", f"{pw}x{ph}", "--out", out] + extra,
+                                capture_output=True, text=True, timeout=120)
+        if render.returncode != 0:
+            fail(f"posekit render of the walk exited {render.returncode}: {render.stderr}")
+        pictures[name] = read_png(out)[2]
+    grid_share = differing_pixels(pictures["grid"], pictures["bare"], pw, 8) / (pw * ph)
+    off = differing_pixels(app, pictures["grid"], pw, 8)
+    if grid_share < 0.02:
+        fail(f"the grid changes only {grid_share:.2%} of posekit render's picture of the walk (want 2%)")
+    if off > 0.001 * pw * ph:
+        fail(f"the window's PNG of the walk at frame 250 differs from posekit render in {off} of {pw * ph} pixels")
+    print(f"e2e: ok: the walk at frame 250, window and posekit render: {off} pixels differ; "
+          f"the grid is {grid_share:.2%} of the picture")
 
 
 if __name__ == "__main__":

@@ -133,6 +133,13 @@ TEST_CASE("script: a bad line gives FILE:LINE: and what is wrong") {
        "t.pkscript:1: wait-file: \"3601\" is not a number of seconds above 0 and at most 3600"},
       {"probe with none", "probe\n", "t.pkscript:1: probe takes 1 argument, found 0"},
       {"probe with two", "probe a.json b.json\n", "t.pkscript:1: probe takes 1 argument, found 2"},
+      {"import-scale with a word", "import-scale big\n",
+       "t.pkscript:1: import-scale: expected auto or a number above 0, found \"big\""},
+      {"import-scale of 0", "import-scale 0\n", "t.pkscript:1: import-scale: expected auto or a number above 0, found \"0\""},
+      {"import-scale below 0", "import-scale -0.01\n",
+       "t.pkscript:1: import-scale: expected auto or a number above 0, found \"-0.01\""},
+      {"follow with a word", "follow yes\n", "t.pkscript:1: follow: expected on or off, found \"yes\""},
+      {"frame-animation with one", "frame-animation all\n", "t.pkscript:1: frame-animation takes 0 arguments, found 1"},
       {"a bad line after good ones", "open r.json\nset hips.tx 1\nundo\nset hips.tx\n",
        "t.pkscript:4: set takes 2 arguments, found 1"},
   };

@@ -99,6 +99,28 @@ TEST_CASE("script run: wait-file fails with its line and limit when the file nev
   CHECK_FALSE(session.quitting());  // the line after it did not run
 }
 
+TEST_CASE("script run: import-scale sets the BVH scale for open; follow and frame-animation set the view") {
+  Session session = humanSession();
+  editor::View view;
+  view.viewport = {0, 0, 800, 600};
+  script::Runner runner = runnerFor("import-scale 0.0254\nfollow on\nimport-scale auto\nframe-animation\n");
+  const script::Host host;
+  CHECK(session.autoImportScale());  // the default
+  REQUIRE_FALSE(runner.step(session, view, host));
+  CHECK_FALSE(session.autoImportScale());
+  CHECK(session.importOptions().bvh.scale == 0.0254);
+  REQUIRE_FALSE(runner.step(session, view, host));
+  CHECK(view.follow);
+  REQUIRE_FALSE(runner.step(session, view, host));
+  CHECK(session.autoImportScale());
+  view.camera.target = glm::vec3(5.0f, 5.0f, 5.0f);
+  REQUIRE_FALSE(runner.step(session, view, host));
+  CHECK_FALSE(view.follow);  // framing the whole path turns follow off
+  // Nothing is keyed: the whole animation is the standing figure, and the camera looks at it.
+  CHECK(glm::length(view.camera.target - glm::vec3(0.0f, 0.9f, 0.0f)) < 0.3f);
+  CHECK(runner.done());
+}
+
 TEST_CASE("script run: probe needs a window") {
   Session session = humanSession();
   editor::View view;
