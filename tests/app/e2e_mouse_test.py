@@ -19,6 +19,9 @@ Cases:
   taps              instant key taps (xdotool key, down and up at once, between two frames): ctrl+z
                     after a `set` undoes it, K / I / K at three frames key all three, and R X 30
                     Enter turns the joint 30 degrees about its own x
+  follow            the CMU walk: shift+F (Follow) keeps the root on the same window pixel as
+                    the playhead moves 290 frames on; shift+Home (Frame whole animation) then
+                    moves the camera back and keeps the root in the viewport
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -617,6 +620,47 @@ def taps_case(posekit, rig, display, work):
     log(f"ok: ctrl+z undid the set; K / I / K keyed {[c['dof'] for c in channels]} at 5, 10, 15; R X 30 Enter: {turned}")
 
 
+def follow_case(posekit, rig, display, work):
+    walk = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "real", "bvh",
+                        "cmu_02_02_dazfriendly.bvh")
+    text = (f"wait 2\nopen {walk}\ncamera {CAMERA}\nwait 3\nprobe {work}/probe.json\n" + sync_lines(work, "follow") +
+            f"frame 290\nwait 2\nprobe {work}/followed.json\n" + sync_lines(work, "whole") +
+            f"probe {work}/whole.json\nquit\n")
+    win = Window(posekit, display, work, text)
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        probe = read_json(f"{work}/probe.json")
+        vp = probe["viewport"]
+        win.move(vp["x"] + vp["width"] / 2, vp["y"] + vp["height"] / 2)  # viewport keys: the cursor off the panels
+        win.key("follow", "shift", "f")
+        wait_for(f"{work}/followed.json", win.process, "the probe at frame 290")
+        win.key("whole", "shift", "Home")
+        win.finish()
+    finally:
+        win.kill()
+    followed, whole = read_json(f"{work}/followed.json"), read_json(f"{work}/whole.json")
+    start_root, followed_root = joint(probe, "hip"), joint(followed, "hip")
+    walked = norm(sub(followed_root["world"], start_root["world"]))
+    if walked < 2.0:
+        raise Fail(f"the walk's root moved only {walked:.2f} m from frame 0 to 290; the case needs it to walk away")
+    moved = norm(sub(followed_root["window"], start_root["window"]))
+    if moved > 1.0:
+        raise Fail(f"with Follow (shift+F) the root should stay on its window pixel; it moved {moved:.1f} px "
+                   f"({start_root['window']} to {followed_root['window']})")
+
+    def inside(j, p):
+        v = p["viewport"]
+        return v["x"] <= j["window"][0] <= v["x"] + v["width"] and v["y"] <= j["window"][1] <= v["y"] + v["height"]
+
+    back = norm(sub(whole["camera"]["eye"], followed["camera"]["eye"]))
+    if back < 0.5 or not inside(joint(whole, "hip"), whole):
+        raise Fail(f"shift+Home (Frame whole animation) should move the camera ({back:.2f} m) and keep the root "
+                   f"in the viewport (at {joint(whole, 'hip')['window']})")
+    log(f"ok: the root walked {walked:.2f} m and stayed within {moved:.2f} px with Follow; "
+        f"Frame whole animation moved the eye {back:.2f} m")
+
+
 CASES = {
     "ring-rz": lambda p, r, d, w: ring_case(p, r, d, w, "rz"),
     "ring-ry": lambda p, r, d, w: ring_case(p, r, d, w, "ry"),
@@ -625,6 +669,7 @@ CASES = {
     "ik": ik_case,
     "pin": pin_case,
     "taps": taps_case,
+    "follow": follow_case,
 }
 
 
