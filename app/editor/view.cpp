@@ -90,13 +90,18 @@ void showNewFigure(View& view, Session& session) {
 void trackFigure(View& view, const Session& session) {
   const glm::vec3 root = rootPosition(session);
   view.scene.gridLayout = scene::gridForFigure(view.camera.sceneSize, root.x, root.z);
-  if (view.follow && view.followedRoot) view.camera.target += root - *view.followedRoot;
+  const double frame = session.editor().frame();
+  // Only time moves the camera: an edit that moves the root (a drag of the hips) keeps the view,
+  // so the dragged figure moves on the screen under the cursor as without follow.
+  if (view.follow && view.followedRoot && frame != view.followedFrame) view.camera.target += root - *view.followedRoot;
   view.followedRoot = root;
+  view.followedFrame = frame;
 }
 
 void setFollow(View& view, const Session& session, bool on) {
   view.follow = on;
   view.followedRoot = rootPosition(session);  // from here on: turning it on never jumps
+  view.followedFrame = session.editor().frame();
 }
 
 }  // namespace posekit::editor

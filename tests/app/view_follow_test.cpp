@@ -98,6 +98,25 @@ TEST_CASE("view: follow moves the camera target with the root; orbit, zoom and p
   CHECK(view.camera.target == target);
 }
 
+TEST_CASE("view: with follow on, an edit that moves the root at one frame leaves the camera") {
+  View view;
+  Session session = walkSession(view);
+  goTo(session, view, 40);
+  editor::setFollow(view, session, true);
+  const glm::vec3 target = view.camera.target;
+  const auto tx = session.skeleton().findParam(0, "tx");
+  REQUIRE(tx.has_value());
+  const glm::vec3 before = editor::rootPosition(session);
+  session.editor().setParam(*tx, session.editor().pose().params[*tx] + 0.5f);  // as a drag of the hips would
+  session.refresh();
+  editor::trackFigure(view, session);
+  CHECK(glm::length(editor::rootPosition(session) - before) > 0.4f);
+  CHECK(view.camera.target == target);
+  // The playhead moving on follows again, from where the root now is.
+  goTo(session, view, 41);
+  CHECK(glm::length(view.camera.target - target) > 0.0f);
+}
+
 TEST_CASE("view: turning follow on does not move the camera") {
   View view;
   Session session = walkSession(view);

@@ -35,10 +35,12 @@ struct View {
   scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
   ViewportRect viewport;
   std::optional<JointIndex> hovered;
-  // Follow (View menu): the camera's target moves with the figure's root, so a walking clip
-  // stays in view; orbit, pan and zoom still work around it.
+  // Follow (View menu): the camera's target moves with the figure's root as the playhead moves
+  // (playback, scrubbing), so a walking clip stays in view; orbit, pan and zoom still work around
+  // it. Edits at one frame (dragging the hips) leave the camera where it is.
   bool follow = false;
-  std::optional<glm::vec3> followedRoot;  // the root's place when the target last moved with it
+  std::optional<glm::vec3> followedRoot;  // the root's place at the last trackFigure
+  double followedFrame = 0.0;             // and the playhead's
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
@@ -69,7 +71,8 @@ void frameAnimation(View& view, Session& session);
 // restarted, the camera framed on it.
 void showNewFigure(View& view, Session& session);
 // Once a frame, after the session's refresh: the ground grid centred under the root and, with
-// follow on, the camera target moved by as much as the root moved since the last frame.
+// follow on and the playhead moved, the camera target moved by as much as the root moved since
+// the last frame.
 void trackFigure(View& view, const Session& session);
 void setFollow(View& view, const Session& session, bool on);
 
