@@ -58,7 +58,7 @@ target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL
 
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.
-add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp)
+add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp editor/lint_document.cpp)
 target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 
@@ -94,9 +94,11 @@ add_library(posekit_ui
   ui/dialogs.cpp
   ui/dof_slider.cpp
   ui/file_dialog.cpp
+  ui/fk_inspector.cpp
   ui/hierarchy_panel.cpp
   ui/ik_input.cpp
   ui/joint_panel.cpp
+  ui/lint_dialog.cpp
   ui/main_menu.cpp
   ui/modal_input.cpp
   ui/pose_panel.cpp

@@ -13,12 +13,14 @@ add_library(posekit_core
   src/pose/pose.cpp
   src/pose/mirror.cpp
   src/fk/forward_kinematics.cpp
+  src/fk/fk_explain.cpp
   src/ik/ik_solver.cpp
   src/ik/two_bone.cpp
   src/animation/curve.cpp
   src/animation/animation.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
+  src/geometry/box_overlap.cpp
   src/text/number_text.cpp
 )
 add_library(posekit::core ALIAS posekit_core)
@@ -47,6 +49,7 @@ add_library(posekit_io
   src/io/import_scale.cpp
   src/io/bvh_writer.cpp
   src/io/interchange.cpp
+  src/io/lint.cpp
   src/io/gltf_export.cpp
   src/io/urdf_import.cpp
 )

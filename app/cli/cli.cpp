@@ -8,13 +8,16 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "posekit/fk/fk_explain.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/file_format.hpp"
 #include "posekit/io/interchange.hpp"
+#include "posekit/io/lint.hpp"
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
@@ -32,11 +35,12 @@ constexpr std::string_view kMainUsage =
     "       posekit <command> [options]\n"
     "\n"
     "commands:\n"
-    "  fk RIG [--pose POSE | --anim ANIM (--frame N | --time S)] [--set JOINT.DOF=VALUE ...]\n"
-    "                                                    print world transforms as JSON\n"
+    "  fk RIG [--pose POSE | --anim ANIM (--frame N | --time S)] [--set JOINT.DOF=VALUE ...] [--explain JOINT]\n"
+    "                                                    print world transforms as JSON, or one joint's FK chain\n"
     "  sample RIG --anim ANIM (--frame N | --time S) --out POSE.json\n"
     "                                                    write the pose an animation has at a frame\n"
     "  validate FILE [--rig RIG]                         check a rig, pose, animation, BVH or URDF file\n"
+    "  lint RIG [--pose POSE | --anim ANIM]              list a pose's or animation's problems for the figure\n"
     "  render RIG [--pose POSE] [--set ...] --out OUT.png  draw the posed figure, no display needed\n"
     "  export RIG (--pose POSE | --anim ANIM) --out FILE.{bvh,gltf,glb,json,csv}\n"
     "                                                    write a pose or animation for other tools\n"
@@ -48,7 +52,8 @@ constexpr std::string_view kMainUsage =
     "Run 'posekit <command> --help' for a command's options.\n";
 
 constexpr std::string_view kFkUsage =
-    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n";
+    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n"
+    "                  [--explain JOINT]\n";
 constexpr std::string_view kFkHelp =
     "\n"
     "Prints every joint's world transform, in skeleton order (parents before children), as\n"
@@ -60,6 +65,10 @@ constexpr std::string_view kFkHelp =
     "                         --time SECONDS (frame = seconds x fps)\n"
     "  --set JOINT.DOF=VALUE  set one DOF, in degrees or metres; applied after --pose, may repeat.\n"
     "                         The joint name may contain dots: the DOF follows the last one.\n"
+    "  --explain JOINT        print JOINT's FK written out instead: T0, M(q), L = T0 * M(q), its world\n"
+    "                         matrix, and world = L(root) * ... * L(parent) * T0 * M's factors with\n"
+    "                         each factor's matrix, their product and its difference from world\n"
+    "                         (the FK inspector panel's text)\n"
     "Values outside a DOF's limits are clamped, with a warning.\n";
 
 constexpr std::string_view kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
@@ -74,6 +83,7 @@ constexpr std::string_view kValidateHelp =
 
 int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
   FigureArgs figureArgs;
+  std::optional<std::string> explain;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
@@ -81,12 +91,28 @@ int runFk(std::span<const std::string_view> args, std::ostream& out, std::ostrea
       return kExitOk;
     }
     if (figureArgs.take(args, i, kFkUsage)) continue;
+    if (arg == "--explain") {
+      if (i + 1 == args.size()) throw UsageError{"--explain needs a value", kFkUsage};
+      explain = std::string(args[++i]);
+      continue;
+    }
     if (arg.starts_with("--")) throw UsageError{"unknown option " + std::string(arg), kFkUsage};
     if (figureArgs.rigPath) throw UsageError{"unexpected argument " + std::string(arg), kFkUsage};
     figureArgs.rigPath = std::string(arg);
   }
   const auto figure = loadFigure(figureArgs, kFkUsage, err);
   if (!figure) return kExitBadFile;
+  if (explain) {
+    const auto joint = figure->skeleton.findJoint(*explain);
+    if (!joint) {
+      throw UsageError{"--explain " + *explain + ": unknown joint \"" + *explain + "\" in rig \"" +
+                           figure->skeleton.name() + "\"",
+                       kFkUsage};
+    }
+    const FkExplanation explanation = explainFk(figure->skeleton, figure->pose.params, *joint);
+    out << formatFkExplanation(figure->skeleton, figure->pose.params, explanation);
+    return kExitOk;
+  }
   FkBuffers buffers(figure->skeleton);
   computeForwardKinematics(figure->skeleton, figure->pose, buffers);
   out << io::writeWorldTransforms(figure->skeleton, buffers.world);
@@ -294,6 +320,77 @@ int runValidate(std::span<const std::string_view> args, std::ostream& out, std::
   return kExitOk;
 }
 
+constexpr std::string_view kLintUsage = "usage: posekit lint RIG [--pose POSE | --anim ANIM]\n";
+constexpr std::string_view kLintHelp =
+    "\n"
+    "Lists what is wrong or risky in a pose or animation for the rig (the rig's default pose when\n"
+    "neither is given), one line a problem: JOINT[.DOF] [frame N]: error|warning: what.\n"
+    "Values are read as the file holds them, before any clamping.\n"
+    "  errors    values that are not finite numbers; values outside a DOF's limits (for animations at\n"
+    "            each key, and at sampled frames between keys)\n"
+    "  warnings  Euler joints within 5 deg of gimbal lock; proxy boxes of joints other than parent and\n"
+    "            child overlapping by more than 2 mm; fps below 1 or above 1000, a frame range that is\n"
+    "            one frame or not whole frames, keys outside it; what BVH export cannot express (rest\n"
+    "            rotations, revolute axes off x, y and z, names with whitespace)\n"
+    "Problems lasting several frames are one line, at the worst frame, naming the frames they span.\n"
+    "Exit 0 without errors (warnings alone too), 1 with errors or a bad file, 2 a bad command line.\n";
+
+int runLint(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  std::optional<std::string> rigPath, posePath, animationPath;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (isHelp(arg)) {
+      out << kLintUsage << kLintHelp;
+      return kExitOk;
+    }
+    if (arg == "--pose" || arg == "--anim") {
+      if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", kLintUsage};
+      (arg == "--pose" ? posePath : animationPath) = std::string(args[++i]);
+    } else if (arg.starts_with("--")) {
+      throw UsageError{"unknown option " + std::string(arg), kLintUsage};
+    } else if (!rigPath) {
+      rigPath = std::string(arg);
+    } else {
+      throw UsageError{"unexpected argument " + std::string(arg), kLintUsage};
+    }
+  }
+  if (!rigPath) throw UsageError{"missing RIG", kLintUsage};
+  if (posePath && animationPath) throw UsageError{"--pose and --anim cannot be combined", kLintUsage};
+  const auto rig = io::loadRigFile(*rigPath);
+  if (!rig) {
+    err << rig.error().toString() << '\n';
+    return kExitBadFile;
+  }
+  const Skeleton& skeleton = rig.value();
+  std::vector<io::LintProblem> problems;
+  if (posePath || animationPath) {
+    const std::string& path = posePath ? *posePath : *animationPath;
+    const auto text = io::readTextFile(path);
+    if (!text) {
+      err << text.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    auto linted = posePath ? io::lintPoseText(text.value(), path, skeleton) : io::lintAnimationText(text.value(), path, skeleton);
+    if (!linted) {
+      err << linted.error().toString() << '\n';
+      return kExitBadFile;
+    }
+    printWarnings(linted.warnings(), err);
+    problems = std::move(linted).value();
+  } else {
+    problems = io::lintPose(skeleton, defaultPose(skeleton));
+  }
+  std::size_t errors = 0;
+  for (const io::LintProblem& p : problems) {
+    out << p.toString() << '\n';
+    if (p.severity == io::LintSeverity::Error) ++errors;
+  }
+  err << (problems.empty() ? std::string("no problems")
+                           : countText(errors, "error") + ", " + countText(problems.size() - errors, "warning"))
+      << '\n';
+  return errors > 0 ? kExitBadFile : kExitOk;
+}
+
 using CommandFunction = int (*)(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 struct Command {
@@ -304,7 +401,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"fk", runFk},         {"validate", runValidate}, {"render", runRender},
     {"sample", runSample}, {"export", runExport},     {"import", runImport},
-    {"ik", runIk},
+    {"ik", runIk},         {"lint", runLint},
 };
 
 }  // namespace

@@ -96,6 +96,7 @@ void drawFileMenu(Context& context) {
     ImGui::Checkbox("positions replace OFFSET (Blender)", &session.importOptions().bvh.positionsReplaceOffset);
     ImGui::EndMenu();
   }
+  if (ImGui::MenuItem("Lint...")) runLint(context);
   if (ImGui::BeginMenu("Export")) {
     const bool animated = !session.editor().animation().channels().empty();
     ImGui::TextDisabled(animated ? "the animation, every frame" : "the pose (no keys yet)");
@@ -152,6 +153,7 @@ void drawViewMenu(Context& context) {
     view.gizmoMode = localGizmo ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;
   }
   ImGui::MenuItem("Orthographic", "Numpad 5", &view.camera.orthographic);
+  ImGui::MenuItem("FK inspector", nullptr, &context.ui.showFkInspector);
   ImGui::Separator();
   if (ImGui::MenuItem("Front", "Numpad 1")) applyPreset(view, session, CameraPreset::Front);
   if (ImGui::MenuItem("Back", "Ctrl+Numpad 1")) applyPreset(view, session, CameraPreset::Back);

@@ -29,6 +29,9 @@ void drawStatusBar(Context& context, const Layout& layout);
 void drawTimelinePanel(Context& context, const Layout& layout);
 void drawDopeSheet(Context& context);
 void drawCurveView(Context& context);
+void drawFkInspector(Context& context);  // View > FK inspector (fk_inspector.cpp)
+void runLint(Context& context);         // File > Lint (lint_dialog.cpp): lints and shows the list
+void drawLintDialog(Context& context);
 void drawDialogs(Context& context);  // unsaved changes, recovery, help, about
 
 // Keyboard shortcuts (undo, redo, save, open, camera keys); skipped while typing in a field.

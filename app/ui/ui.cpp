@@ -27,6 +27,8 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
   drawJointPanel(context, layout);
   drawStatusBar(context, layout);
   drawTimelinePanel(context, layout);
+  drawFkInspector(context);
+  drawLintDialog(context);
   drawDialogs(context);
   if (context.ui.modalTransform.active()) return;  // its keys (numpad digits, X, Y, Z) are its own
   handleShortcuts(context);

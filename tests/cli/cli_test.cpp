@@ -33,7 +33,8 @@ const std::string kPoses = std::string(POSEKIT_SOURCE_DIR) + "/assets/poses/";
 const std::string kData = std::string(POSEKIT_TEST_DATA_DIR) + "/";
 
 constexpr const char* kFkUsage =
-    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n";
+    "usage: posekit fk RIG [--pose POSE | --anim ANIM (--frame N | --time SECONDS)] [--set JOINT.DOF=VALUE ...]\n"
+    "                  [--explain JOINT]\n";
 constexpr const char* kValidateUsage = "usage: posekit validate FILE [--rig RIG]\n";
 constexpr const char* kMainUsageLine =
     "usage: posekit [RIG] [--pose POSE] [--script FILE]   open the posing window (default: the human)\n";

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "json_support.hpp"
+#include "read_json.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/text/number_text.hpp"
 #include "posekit/io/pose_json.hpp"
@@ -110,9 +111,14 @@ OrderedJson handleJson(const Handle& handle, ParamKind kind) {
 LoadResult<Animation> readAnimation(std::string_view text, std::string_view displayName, const Skeleton& skeleton) {
   auto parsed = detail::parseJson(text, displayName);
   if (!parsed) return parsed.error();
+  return detail::readAnimationJson(parsed.value(), text, displayName, skeleton);
+}
+
+LoadResult<Animation> detail::readAnimationJson(const Json& json, std::string_view text, std::string_view displayName,
+                                                const Skeleton& skeleton) {
   std::vector<std::string> warnings;
   try {
-    const Cursor root(parsed.value());
+    const Cursor root(json);
     detail::expectHeader(root, "posekit-anim");
     root.expectObject({"format", "version", "rig", "fps", "start", "end", "rotation_interpolation", "channels", "comment"});
     if (auto warning = detail::otherRigWarning(root, skeleton.name(), "animation", text, displayName)) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "json_support.hpp"
+#include "read_json.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/text/number_text.hpp"
 #include "posekit/math/conventions.hpp"
@@ -29,9 +30,14 @@ float paramFromFileUnits(ParamKind kind, double value) {
 LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, const Skeleton& skeleton) {
   auto parsed = detail::parseJson(text, displayName);
   if (!parsed) return parsed.error();
+  return detail::readPoseJson(parsed.value(), text, displayName, skeleton, true);
+}
+
+LoadResult<Pose> detail::readPoseJson(const Json& json, std::string_view text, std::string_view displayName,
+                                      const Skeleton& skeleton, bool clamp) {
   std::vector<std::string> warnings;
   try {
-    const Cursor root(parsed.value());
+    const Cursor root(json);
     detail::expectHeader(root, "posekit-pose");
     root.expectObject({"format", "version", "rig", "values", "comment"});
     if (auto warning = detail::otherRigWarning(root, skeleton.name(), "pose", text, displayName)) {
@@ -63,7 +69,7 @@ LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, c
         const double fileValue = valueField.number();
         const float value = paramFromFileUnits(kind, fileValue);
         const ParamLimit& limit = skeleton.paramLimit(*param);
-        const float clamped = std::clamp(value, limit.min, limit.max);
+        const float clamped = clamp ? std::clamp(value, limit.min, limit.max) : value;
         if (clamped != value) {
           const char* side = value < limit.min ? "below the minimum " : "above the maximum ";
           const std::string unit = kind == ParamKind::Angle ? " deg" : " m";
@@ -75,7 +81,8 @@ LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, c
         pose.params[*param] = clamped;
       }
     }
-    clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
+    if (clamp) clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
+    else applyMimic(skeleton, pose.params);
     return LoadResult<Pose>(std::move(pose), std::move(warnings));
   } catch (const FieldError& e) {
     return detail::toLoadError(e, text, displayName);

@@ -14,6 +14,7 @@
 #include "editor/modal_transform.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
+#include "posekit/io/lint.hpp"
 #include "ui/file_dialog.hpp"
 #include "ui/key_presses.hpp"
 
@@ -76,6 +77,9 @@ struct UiState {
   std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
   DopeSheetState dopeSheet;
   CurveViewState curveView;
+  bool showFkInspector = false;  // View > FK inspector
+  bool showLint = false;  // File > Lint
+  std::vector<io::LintProblem> lintProblems;  // what it found
   bool showShortcuts = false;
   bool showAbout = false;
 };
