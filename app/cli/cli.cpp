@@ -328,10 +328,11 @@ constexpr std::string_view kLintHelp =
     "Values are read as the file holds them, before any clamping.\n"
     "  errors    values that are not finite numbers; values outside a DOF's limits (for animations at\n"
     "            each key, and at sampled frames between keys)\n"
-    "  warnings  Euler joints within 5 deg of gimbal lock; proxy boxes of joints other than parent and\n"
-    "            child overlapping by more than 2 mm; fps below 1 or above 1000, a frame range that is\n"
-    "            one frame or not whole frames, keys outside it; what BVH export cannot express (rest\n"
-    "            rotations, revolute axes off x, y and z, names with whitespace)\n"
+    "  warnings  Euler joints within 5 deg of gimbal lock; proxy boxes of joints more than two links\n"
+    "            apart sunk into each other by more than half the thinner box's thinnest edge (and\n"
+    "            2 mm); fps below 1 or above 1000, a frame range that is one frame or not whole\n"
+    "            frames, keys outside it; what BVH export cannot express (rest rotations, revolute\n"
+    "            axes off x, y and z, names with whitespace)\n"
     "Problems lasting several frames are one line, at the worst frame, naming the frames they span.\n"
     "Exit 0 without errors (warnings alone too), 1 with errors or a bad file, 2 a bad command line.\n";
 
