@@ -20,7 +20,7 @@ constexpr float kAgreement = 1e-5f;
 
 void drawFkInspector(Context& context) {
   if (!context.ui.showFkInspector) return;
-  ImGui::SetNextWindowSize(ImVec2(640, 420), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(900, 440), ImGuiCond_FirstUseEver);  // a matrix row fits
   if (!ImGui::Begin("FK inspector", &context.ui.showFkInspector)) {
     ImGui::End();
     return;

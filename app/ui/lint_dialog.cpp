@@ -20,7 +20,11 @@ void runLint(Context& context) {
 void drawLintDialog(Context& context) {
   UiState& ui = context.ui;
   if (!ui.showLint) return;
-  ImGui::SetNextWindowSize(ImVec2(720, 300), ImGuiCond_FirstUseEver);
+  // Centred, so it does not open over the FK inspector's corner.
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + viewport->Size.x * 0.5f, viewport->Pos.y + viewport->Size.y * 0.5f),
+                          ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(900, 300), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Lint", &ui.showLint)) {
     ImGui::End();
     return;
