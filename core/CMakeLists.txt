@@ -17,6 +17,7 @@ add_library(posekit_core
   src/ik/two_bone.cpp
   src/animation/curve.cpp
   src/animation/animation.cpp
+  src/animation/euler_tools.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
   src/text/number_text.cpp

@@ -150,4 +150,33 @@ glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::v
   return best;
 }
 
+glm::vec3 nearestEquivalentEuler(EulerOrder order, const glm::vec3& angles, const glm::vec3& reference,
+                                 const glm::vec3& lo, const glm::vec3& hi, bool* alternate) {
+  const std::array<glm::vec3, 2> candidates = {angles, alternateEuler(order, angles)};
+  glm::vec3 best = angles;
+  int bestOutside = 4;
+  float bestDistance = std::numeric_limits<float>::infinity();
+  bool bestIsAlternate = false;
+  for (int c = 0; c < 2; ++c) {
+    glm::vec3 shifted;
+    int outside = 0;
+    for (int a = 0; a < 3; ++a) {
+      bool fits = true;
+      shifted[a] = nearestTurn(candidates[c][a], reference[a], lo[a], hi[a], &fits);
+      outside += fits ? 0 : 1;
+    }
+    const glm::vec3 d = shifted - reference;
+    const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
+    // Ties keep `angles` (the first candidate), so a triple already nearest is not touched.
+    if (outside < bestOutside || (outside == bestOutside && distance < bestDistance)) {
+      best = shifted;
+      bestOutside = outside;
+      bestDistance = distance;
+      bestIsAlternate = c == 1;
+    }
+  }
+  if (alternate != nullptr) *alternate = bestIsAlternate;
+  return best;
+}
+
 }  // namespace posekit

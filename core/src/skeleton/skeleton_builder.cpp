@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -348,6 +350,59 @@ Skeleton SkeletonBuilder::build() const {
     skeleton.mirror_[i] = j ? *j : i;
   }
   return skeleton;
+}
+
+std::vector<JointSpec> jointSpecs(const Skeleton& skeleton) {
+  std::vector<JointSpec> specs;
+  specs.reserve(static_cast<std::size_t>(skeleton.jointCount()));
+  for (const JointDesc& desc : skeleton.joints()) {
+    // The parent's name is read before `spec` exists (GCC 12 takes a write to spec.name for one
+    // that may alias desc.parent, and warns).
+    std::optional<std::string> parent;
+    if (desc.parent != kNoParent) parent = skeleton.joint(desc.parent).name;
+    JointSpec spec;
+    spec.name = desc.name;
+    spec.parent = std::move(parent);
+    spec.type = desc.type;
+    spec.offset = desc.offset;
+    spec.axis = desc.axis;
+    spec.order = desc.order;
+    spec.limits = desc.limits;
+    spec.proxy = desc.explicitProxy;
+    if (desc.mimic) spec.mimic = MimicSpec{skeleton.joint(desc.mimic->leader).name, desc.mimic->multiplier, desc.mimic->offset};
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+Skeleton withEulerOrder(const Skeleton& skeleton, JointIndex joint, EulerOrder order) {
+  if (joint < 0 || joint >= skeleton.jointCount()) {
+    throw std::invalid_argument("withEulerOrder: joint " + std::to_string(joint) + " is out of range (the skeleton has " +
+                                std::to_string(skeleton.jointCount()) + " joints)");
+  }
+  const JointDesc& desc = skeleton.joint(joint);
+  if (!traits(desc.type).hasOrder) {
+    throw std::invalid_argument("withEulerOrder: joint '" + desc.name + "' is " + std::string(toString(desc.type)) +
+                                ", not spherical or free");
+  }
+  std::vector<JointSpec> specs = jointSpecs(skeleton);
+  JointSpec& spec = specs[static_cast<std::size_t>(joint)];
+  if (spec.order != order) {
+    const int e = traits(desc.type).eulerStart;
+    glm::vec3 defaults, lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      const ParamLimit& limit = spec.limits[static_cast<std::size_t>(e + a)];
+      defaults[a] = limit.defaultValue;
+      lo[a] = limit.min;
+      hi[a] = limit.max;
+    }
+    const glm::vec3 solved = nearestEuler(order, eulerToMatrix(spec.order, defaults), defaults, lo, hi);
+    for (int a = 0; a < 3; ++a) spec.limits[static_cast<std::size_t>(e + a)].defaultValue = solved[a];
+    spec.order = order;
+  }
+  SkeletonBuilder builder(skeleton.name());
+  for (JointSpec& s : specs) builder.addJoint(std::move(s));
+  return builder.build();
 }
 
 }  // namespace posekit

@@ -67,4 +67,11 @@ glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::v
 glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
                        const glm::vec3& hi);
 
+// Of `angles` and its alternate (alternateEuler), each angle shifted by whole turns with
+// nearestTurn, the triple nearest `reference` by squared distance; a triple with more angles
+// inside [lo, hi] beats any with fewer. Works on the angles, not a matrix, so when `angles` itself
+// wins it comes back bit for bit. `alternate`, when given, is set to whether the alternate won.
+glm::vec3 nearestEquivalentEuler(EulerOrder order, const glm::vec3& angles, const glm::vec3& reference,
+                                 const glm::vec3& lo, const glm::vec3& hi, bool* alternate = nullptr);
+
 }  // namespace posekit

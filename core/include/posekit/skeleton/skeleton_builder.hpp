@@ -79,4 +79,16 @@ class SkeletonBuilder {
   std::vector<JointSpec> specs_;
 };
 
+// The specs that build `skeleton` again, in skeleton order (explicit proxies only; derived boxes
+// are derived again). SkeletonBuilder(skeleton.name()) fed these builds an equal skeleton.
+std::vector<JointSpec> jointSpecs(const Skeleton& skeleton);
+
+// A new skeleton like `skeleton` with joint `joint` composing its Euler angles in `order`. The
+// joint's default angles are re-solved for the new order so the default pose keeps its
+// orientation (nearestEuler, preferring angles inside the limits); build() throws SkeletonError
+// when no such angles fit them. Throws std::invalid_argument when `joint` is out of range or not
+// a spherical or free joint. Poses and animations are re-solved by reorderPose / reorderAnimation
+// (animation/euler_tools.hpp).
+Skeleton withEulerOrder(const Skeleton& skeleton, JointIndex joint, EulerOrder order);
+
 }  // namespace posekit
