@@ -69,7 +69,7 @@ target_link_libraries(posekit_script PUBLIC posekit_editor PRIVATE posekit_warni
 
 # posekit_cli: the headless commands (testable in-process).
 add_library(posekit_cli cli/cli.cpp cli/cli_support.cpp cli/render_command.cpp cli/interchange_commands.cpp
-  cli/ik_command.cpp)
+  cli/ik_command.cpp cli/euler_commands.cpp)
 target_include_directories(posekit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(posekit_cli PUBLIC posekit_io PRIVATE posekit_scene posekit_offscreen posekit_warnings)
 target_compile_definitions(posekit_cli PRIVATE

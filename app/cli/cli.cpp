@@ -44,6 +44,10 @@ constexpr std::string_view kMainUsage =
     "                                                    read another tool's file into a rig (and animation)\n"
     "  ik RIG [--pose POSE] --target JOINT=X,Y,Z [...] --out POSE.json\n"
     "                                                    solve a pose for world targets (inverse kinematics)\n"
+    "  reorder RIG --joint JOINT|all --order ZXY --rig-out RIG2 [--pose P --pose-out P2] [--anim A --anim-out A2]\n"
+    "                                                    change Euler orders, keeping the pose and every key\n"
+    "  filter-euler RIG --anim ANIM --anim-out ANIM2 [--joint JOINT|all]\n"
+    "                                                    take flips and whole turns out of rotation curves\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -304,7 +308,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"fk", runFk},         {"validate", runValidate}, {"render", runRender},
     {"sample", runSample}, {"export", runExport},     {"import", runImport},
-    {"ik", runIk},
+    {"ik", runIk},         {"reorder", runReorder},   {"filter-euler", runFilterEuler},
 };
 
 }  // namespace

@@ -72,4 +72,8 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
 // `posekit ik ...` (ik_command.cpp); exit 3 when a target is not reached.
 int runIk(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
+// `posekit reorder ...` and `posekit filter-euler ...` (euler_commands.cpp).
+int runReorder(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int runFilterEuler(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
 }  // namespace posekit::cli
