@@ -34,7 +34,7 @@ constexpr std::string_view kExportHelp =
 
 constexpr std::string_view kImportUsage =
     "usage: posekit import FILE.{bvh,urdf} --rig-out RIG.json [--anim-out ANIM.json] [--scale S]\n"
-    "                      [--positions-replace-offset] [--keep-z-up]\n";
+    "                      [--positions-replace-offset] [--no-euler-filter] [--keep-z-up]\n";
 constexpr std::string_view kImportHelp =
     "\n"
     "Reads another tool's file and writes a posekit rig (and animation):\n"
@@ -49,6 +49,9 @@ constexpr std::string_view kImportHelp =
     "                             1.7 m (0.01, 0.0254 or 0.001 when one is within 15%) and prints the factor\n"
     "  --positions-replace-offset BVH: position channels replace OFFSET instead of adding to it\n"
     "                             (as Blender reads and writes them)\n"
+    "  --no-euler-filter          BVH: keep the file's angles as they are; by default the rotation curves\n"
+    "                             go through posekit filter-euler's continuity filter (no flips or whole-turn\n"
+    "                             jumps; the orientation at every frame is unchanged)\n"
     "  --keep-z-up                URDF: keep the file's axes (z up) at the root\n"
     "Existing output files are replaced.\n";
 
@@ -128,6 +131,9 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
     } else if (arg == "--positions-replace-offset") {
       options.bvh.positionsReplaceOffset = true;
       bvhOption = true;
+    } else if (arg == "--no-euler-filter") {
+      options.bvh.eulerFilter = false;
+      bvhOption = true;
     } else if (arg == "--keep-z-up") {
       options.urdf.yUp = false;
       urdfOption = true;
@@ -144,7 +150,7 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
   const auto format = io::importFormatOf(*inPath);
   if (!format) throw UsageError{*inPath + ": unknown extension; use " + std::string(io::kImportExtensions), kImportUsage};
   if (*format == io::ImportFormat::Urdf && bvhOption) {
-    throw UsageError{"--scale and --positions-replace-offset apply to BVH files", kImportUsage};
+    throw UsageError{"--scale, --positions-replace-offset and --no-euler-filter apply to BVH files", kImportUsage};
   }
   if (*format == io::ImportFormat::Bvh && urdfOption) throw UsageError{"--keep-z-up applies to URDF files", kImportUsage};
 

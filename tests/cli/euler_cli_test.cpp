@@ -144,7 +144,7 @@ TEST_CASE("cli filter-euler: a raw BVH import gets continuous curves and the sam
   std::ofstream(clip) << test::spinningBvh();
   const std::string rig = (dir.path() / "rig.json").string(), raw = (dir.path() / "raw.json").string(),
                     filtered = (dir.path() / "filtered.json").string();
-  const auto imported = test::runCli({"import", clip, "--rig-out", rig, "--anim-out", raw});
+  const auto imported = test::runCli({"import", clip, "--rig-out", rig, "--anim-out", raw, "--no-euler-filter"});
   REQUIRE_MESSAGE(imported.code == kExitOk, imported.err);
   const auto run = test::runCli({"filter-euler", rig, "--anim", raw, "--anim-out", filtered});
   REQUIRE_MESSAGE(run.code == kExitOk, run.err);

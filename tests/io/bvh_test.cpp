@@ -172,7 +172,9 @@ TEST_CASE("bvh: a spherical joint in each of the six orders exports and re-impor
     const std::string listing = std::string(1, name[2]) + "rotation " + name[1] + "rotation " + name[0] + "rotation";
     CHECK(text.find("CHANNELS 3 " + listing) != std::string::npos);
 
-    const io::BvhFigure back = requireBvh(text);
+    io::BvhReadOptions raw;  // the angles as written: the Euler filter would pick others for these random ones
+    raw.eulerFilter = false;
+    const io::BvhFigure back = requireBvh(text, raw);
     CHECK((back.skeleton.joint(*back.skeleton.findJoint("ball")).order == order));
     CHECK((back.skeleton.joint(*back.skeleton.findJoint("ball")).type == JointType::Spherical));
     // No rest rotation, so the angles are written as they are: the re-imported curves hold the
@@ -273,7 +275,9 @@ TEST_CASE("bvh: a 100,000-frame clip imports whole, its last row in the last key
   for (int f = 0; f < 100000; ++f) {
     text += std::to_string(f % 100) + " 0 " + std::to_string(f / 1000) + " 0 0 0 " + std::to_string(f % 360 - 180) + " 0 0\n";
   }
-  const io::BvhFigure animation = requireBvh(text);
+  io::BvhReadOptions raw;  // the last row as written (the Euler filter would unwrap the spine's 277 turns)
+  raw.eulerFilter = false;
+  const io::BvhFigure animation = requireBvh(text, raw);
   CHECK(animation.animation.end() == 99999.0);
   const Pose last = samplePose(animation.skeleton, animation.animation, 99999.0);
   CHECK(last.params[0] == 99.0f);   // hips tx: 99999 % 100

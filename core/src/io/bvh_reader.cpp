@@ -17,6 +17,8 @@
 #include <glm/trigonometric.hpp>
 
 #include "posekit/io/bvh.hpp"
+
+#include "posekit/animation/euler_tools.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/math/conventions.hpp"
 #include "posekit/skeleton/skeleton_builder.hpp"
@@ -503,6 +505,7 @@ BvhFigure buildAnimation(std::vector<BvhJoint>& joints, const Motion& motion,
       animation.setCurve(firstParam + mappings[j].channelParam[c], Curve(std::move(keys)));
     }
   }
+  if (options.eulerFilter) filterEuler(skeleton, animation);
   return BvhFigure{std::move(skeleton), std::move(animation)};
 }
 

@@ -14,7 +14,9 @@
 //   two or three positions
 // Position channels must come before rotation channels. An `End Site` becomes a fixed joint named
 // `<parent>_end`, so the last bone keeps its length. The animation has one linear key per frame
-// on every channel; frame i is at frame i, fps = 1 / Frame Time.
+// on every channel; frame i is at frame i, fps = 1 / Frame Time. Unless the options say not to, the
+// rotation curves then go through the Euler continuity filter (the angles change, never the
+// orientation at a frame).
 //
 // Writing. Every joint's local transform T0·M(q) is written as BVH reads it back: joints with
 // position channels (the root; free and prismatic joints) get OFFSET 0 0 0 and their whole
@@ -45,6 +47,10 @@ struct BvhReadOptions {
   // The file's position channels replace OFFSET rather than add to it, as Blender reads and
   // writes them: each offset component with a position channel is taken as 0.
   bool positionsReplaceOffset = false;
+  // Runs the Euler continuity filter (filterEuler, animation/euler_tools.hpp) over the motion:
+  // exporters write every frame's angles in (-180, 180], so a joint turning past 180 degrees jumps
+  // by a turn, or flips to the order's other solution. The filter keeps every frame's orientation.
+  bool eulerFilter = true;
 };
 
 struct BvhFigure {
