@@ -10,12 +10,14 @@
 #include "posekit/io/file.hpp"
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/pose_json.hpp"
+#include "posekit/io/rig_json.hpp"
 #include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
 namespace {
 
 constexpr std::string_view kAnimationSeparator = "--- animation ---";
+constexpr std::string_view kRigSeparator = "--- rig ---";
 
 // A value read from the file, or the default when it does not parse completely.
 void readBool(const std::string& text, bool& out) {
@@ -88,8 +90,9 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
   // The first lines name the files (rig=, then bvh= for an imported clip, then pose=); the rest
   // is the pose document itself.
   out << "rig=" << std::filesystem::absolute(editor.document().rigPath, ec).string() << "\n";
-  if (bvh) {  // so the clip is imported again as it was: scale, and Blender's position reading
-    out << "bvh=" << formatDouble(bvh->scale) << ' ' << (bvh->positionsReplaceOffset ? 1 : 0) << "\n";
+  if (bvh) {  // so the clip is imported again as it was: scale, Blender's position reading, the Euler filter
+    out << "bvh=" << formatDouble(bvh->scale) << ' ' << (bvh->positionsReplaceOffset ? 1 : 0) << ' '
+        << (bvh->eulerFilter ? 1 : 0) << "\n";
   }
   out << "pose=" << (editor.document().posePath.empty() ? std::string()
                                                          : std::filesystem::absolute(editor.document().posePath, ec).string())
@@ -104,6 +107,8 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
         << "\n"
         << io::writeAnimation(editor.skeleton(), editor.animation());
   }
+  // A rig changed since it was opened (Euler orders) comes last: the pose's angles are in its orders.
+  if (editor.rigChanged()) out << kRigSeparator << "\n" << io::writeRig(editor.skeleton());
   return io::writeTextFileAtomic(file, out.str());
 }
 
@@ -120,14 +125,21 @@ std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
     int replace = 0;
     if (!(fields >> options.scale >> replace) || !(options.scale > 0.0) || !std::isfinite(options.scale)) return std::nullopt;
     options.positionsReplaceOffset = replace != 0;
+    int filter = 1;  // files written before the Euler filter existed have two fields
+    if (fields >> filter) options.eulerFilter = filter != 0;
     bvh = options;
     if (!std::getline(in, poseLine)) return std::nullopt;
   }
   if (!rigLine.starts_with("rig=") || !poseLine.starts_with("pose=")) return std::nullopt;
-  Recovery recovery{rigLine.substr(4), bvh, poseLine.substr(5), {}, {}, {}};
+  Recovery recovery{rigLine.substr(4), bvh, poseLine.substr(5), {}, {}, {}, {}};
   std::ostringstream rest;
   rest << in.rdbuf();
   recovery.poseJson = rest.str();
+  if (const std::size_t separator = recovery.poseJson.find(std::string(kRigSeparator) + "\n");
+      separator != std::string::npos) {
+    recovery.rigJson = recovery.poseJson.substr(separator + kRigSeparator.size() + 1);
+    recovery.poseJson.resize(separator);
+  }
   if (const std::size_t separator = recovery.poseJson.find(std::string(kAnimationSeparator) + "\n");
       separator != std::string::npos) {
     std::string animation = recovery.poseJson.substr(separator + kAnimationSeparator.size() + 1);

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "posekit/animation/euler_tools.hpp"
 #include "posekit/math/euler.hpp"
+#include "posekit/skeleton/skeleton_builder.hpp"
 #include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
@@ -44,6 +46,7 @@ void Editor::replaceDocument(Document document) {
   document_ = std::move(document);
   savedPose_ = document_.pose;
   savedAnimation_ = document_.animation;
+  savedSkeleton_ = openedSkeleton_ = document_.skeleton;
   frame_ = document_.animation->start();
   selected_.reset();
   locked_.assign(document_.skeleton->paramCount(), 0);
@@ -53,6 +56,14 @@ void Editor::replaceDocument(Document document) {
   undoBytes_ = 0;
   snapshot_.reset();
   dragBefore_.reset();
+  changed_ = true;
+}
+
+void Editor::restoreRig(std::shared_ptr<const Skeleton> skeleton) {
+  if (!skeleton || skeleton->jointCount() != this->skeleton().jointCount() || skeleton->paramCount() != this->skeleton().paramCount()) {
+    throw std::invalid_argument("Editor::restoreRig: the rig does not fit the document");
+  }
+  document_.skeleton = std::move(skeleton);
   changed_ = true;
 }
 
@@ -114,7 +125,7 @@ std::vector<int> Editor::changedParams(const Pose& before, const Pose& after) co
 void Editor::commit(Pose next, std::string label) {
   enforce(next);
   if (next == document_.pose) return;
-  UndoStep step{std::move(label), document_.pose, next, nullptr, nullptr, 0};
+  UndoStep step{std::move(label), document_.pose, next, nullptr, nullptr, 0, nullptr, nullptr};
   if (autoKey_) {
     step.animationBefore = animationSnapshot();
     document_.animation = withKeys(*document_.animation, next, changedParams(document_.pose, next));
@@ -128,7 +139,7 @@ void Editor::commit(Pose next, std::string label) {
 
 void Editor::commitAnimation(Animation next, std::string label) {
   if (next == *document_.animation) return;
-  UndoStep step{std::move(label), document_.pose, document_.pose, animationSnapshot(), nullptr, 0};
+  UndoStep step{std::move(label), document_.pose, document_.pose, animationSnapshot(), nullptr, 0, nullptr, nullptr};
   document_.animation = std::move(next);
   snapshot_.reset();
   step.animationAfter = animationSnapshot();
@@ -394,6 +405,70 @@ bool Editor::useAlternateEuler(JointIndex joint) {
   return true;
 }
 
+bool Editor::setEulerOrder(JointIndex joint, EulerOrder order, bool resolveKeys, std::string* why) {
+  if (joint < 0 || joint >= skeleton().jointCount()) return false;
+  const JointDesc& desc = skeleton().joint(joint);
+  if (!traits(desc.type).hasOrder || desc.order == order) return false;
+  const auto refuse = [why](std::string reason) {
+    if (why) *why = std::move(reason);
+    return false;
+  };
+  if (dragBefore_) endDrag();
+  std::shared_ptr<const Skeleton> next;
+  try {
+    next = std::make_shared<const Skeleton>(withEulerOrder(skeleton(), joint, order));
+  } catch (const SkeletonError& e) {
+    return refuse("The default angles of " + desc.name + " in " + std::string(toString(order)) +
+                  " would lie outside its limits (" + e.detail() + ")");
+  }
+  Pose pose = document_.pose;
+  reorderPose(skeleton(), *next, pose.params);
+  if (!withinLimits(*next, pose)) {
+    return refuse("The angles of " + desc.name + " in " + std::string(toString(order)) + " would lie outside its limits");
+  }
+  const std::string label = "Euler order " + desc.name + " " + std::string(toString(order));
+  UndoStep step{label, document_.pose, pose, nullptr, nullptr, 0, document_.skeleton, next};
+  if (resolveKeys) {
+    Animation animation = *document_.animation;
+    reorderAnimation(skeleton(), *next, animation);
+    // A key outside the limits would be clamped when played: the joint would move.
+    const int e = desc.eulerParam();
+    for (int a = 0; a < 3; ++a) {
+      const Curve* curve = animation.curve(e + a);
+      if (!curve) continue;
+      const ParamLimit& limit = next->paramLimit(e + a);
+      for (const Key& key : curve->keys()) {
+        if (key.value < limit.min || key.value > limit.max) {
+          return refuse("The key of " + desc.name + " at frame " + formatFrame(key.frame) + " in " +
+                        std::string(toString(order)) + " would lie outside its limits (without re-solving keys they stay as they are)");
+        }
+      }
+    }
+    if (animation != *document_.animation) {
+      step.animationBefore = animationSnapshot();
+      document_.animation = std::move(animation);
+      snapshot_.reset();
+      step.animationAfter = animationSnapshot();
+    }
+  }
+  document_.skeleton = std::move(next);
+  document_.pose = std::move(pose);
+  if (step.animationAfter) setFrame(frame_);  // the pose follows the re-solved curves at the playhead
+  step.after = document_.pose;
+  pushStep(std::move(step));
+  changed_ = true;
+  return true;
+}
+
+int Editor::filterEulerCurves(std::optional<JointIndex> joint) {
+  if (joint && (*joint < 0 || *joint >= skeleton().jointCount())) return 0;
+  Animation next = *document_.animation;
+  const EulerFilterResult result = filterEuler(skeleton(), next, joint);
+  if (result.keysChanged == 0) return 0;
+  commitAnimation(std::move(next), "Filter Euler " + (joint ? skeleton().joint(*joint).name : std::string("all joints")));
+  return result.keysChanged;
+}
+
 void Editor::beginDrag(std::string label) {
   if (dragBefore_) return;  // already started by the drag's first dragParam()
   dragBefore_ = document_.pose;
@@ -436,7 +511,7 @@ void Editor::endDrag() {
   Pose before = std::move(*dragBefore_);
   dragBefore_.reset();
   if (before == document_.pose) return;
-  UndoStep step{std::move(dragLabel_), before, document_.pose, nullptr, nullptr, 0};
+  UndoStep step{std::move(dragLabel_), before, document_.pose, nullptr, nullptr, 0, nullptr, nullptr};
   if (autoKey_) {  // the drag's end value is keyed, in the same step
     step.animationBefore = animationSnapshot();
     document_.animation = withKeys(*document_.animation, document_.pose, changedParams(before, document_.pose));
@@ -494,6 +569,7 @@ void Editor::undo() {
   undo_.pop_back();
   undoBytes_ -= step.bytes;
   document_.pose = step.before;
+  if (step.skeletonBefore) document_.skeleton = step.skeletonBefore;
   if (step.animationBefore) {
     document_.animation = *step.animationBefore;
     snapshot_ = step.animationBefore;
@@ -508,6 +584,7 @@ void Editor::redo() {
   UndoStep step = std::move(redo_.back());
   redo_.pop_back();
   document_.pose = step.after;
+  if (step.skeletonAfter) document_.skeleton = step.skeletonAfter;
   if (step.animationAfter) {
     document_.animation = *step.animationAfter;
     snapshot_ = step.animationAfter;

@@ -89,7 +89,7 @@ bool Session::savePose(const std::filesystem::path& path) {
   }
   editor_.markSaved(path);
   noteOpened(path);
-  if (!editor_.animationDirty()) removeRecovery();  // nothing left that only the recovery file holds
+  if (!editor_.animationDirty() && !editor_.rigDirty()) removeRecovery();  // nothing left that only the recovery file holds
   setStatus("Saved " + path.string());
   return true;
 }
@@ -117,7 +117,7 @@ bool Session::saveAnimation(const std::filesystem::path& path) {
   }
   editor_.markAnimationSaved(path);
   noteOpened(path);
-  if (!editor_.dirty()) removeRecovery();
+  if (!editor_.dirty() && !editor_.rigDirty()) removeRecovery();
   setStatus("Saved " + path.string());
   return true;
 }
@@ -127,6 +127,8 @@ bool Session::saveRig(const std::filesystem::path& path) {
     setStatus(*error, true);
     return false;
   }
+  editor_.markRigSaved();
+  if (!unsaved()) removeRecovery();
   setStatus("Saved the rig to " + path.string());
   return true;
 }
@@ -269,6 +271,7 @@ SaveStep Session::saveThenContinue() {
     if (document().animationPath.empty()) return SaveStep::NeedAnimationPath;
     if (!saveAnimation(document().animationPath)) return stopped();
   }
+  if (editor_.rigDirty()) return SaveStep::NeedRigPath;
   pending_ = saving_;
   pendingPath_ = savingPath_;
   saving_ = PendingAction::None;
@@ -277,7 +280,9 @@ SaveStep Session::saveThenContinue() {
 }
 
 SaveStep Session::saveAs(const std::filesystem::path& path) {
-  const bool saved = editor_.dirty() ? savePose(path) : saveAnimation(path);
+  const bool saved = editor_.dirty()            ? savePose(path)
+                     : editor_.animationDirty() ? saveAnimation(path)
+                                                : saveRig(path);
   if (!saved) {
     saving_ = PendingAction::None;
     return SaveStep::Stopped;
@@ -353,11 +358,21 @@ bool Session::restoreRecovery(const Recovery& recovery) {
   auto figure = io::openFigureFile(recovery.rigPath, options);
   if (!figure) return fail(figure.error().toString());
   Document document = makeDocument(std::move(figure).value(), recovery.rigPath);
-  auto pose = io::readPose(recovery.poseJson, "recovered pose", *document.skeleton);
+  std::shared_ptr<const Skeleton> changedRig;  // the unsaved rig: the file's, with other Euler orders
+  if (!recovery.rigJson.empty()) {
+    auto rig = io::readRig(recovery.rigJson, "recovered rig");
+    if (!rig) return fail(rig.error().toString());
+    if (rig.value().paramCount() != document.skeleton->paramCount() || rig.value().jointCount() != document.skeleton->jointCount()) {
+      return fail("the recovered rig does not fit " + recovery.rigPath.string());
+    }
+    changedRig = std::make_shared<const Skeleton>(std::move(rig).value());
+  }
+  const Skeleton& rig = changedRig ? *changedRig : *document.skeleton;
+  auto pose = io::readPose(recovery.poseJson, "recovered pose", rig);
   if (!pose) return fail(pose.error().toString());
   std::optional<Animation> animation;
   if (!recovery.animationJson.empty()) {
-    auto read = io::readAnimation(recovery.animationJson, "recovered animation", *document.skeleton);
+    auto read = io::readAnimation(recovery.animationJson, "recovered animation", rig);
     if (!read) return fail(read.error().toString());
     animation = std::move(read).value();
   }
@@ -365,6 +380,7 @@ bool Session::restoreRecovery(const Recovery& recovery) {
   stop();
   rigImportOptions_ = options;
   editor_.replaceDocument(std::move(document));
+  if (changedRig) editor_.restoreRig(changedRig);
   fk_ = FkBuffers(editor_.skeleton());
   rigOpened_ = true;
   if (!recovery.posePath.empty()) editor_.markSaved(recovery.posePath);  // keeps the file name for Save

@@ -13,11 +13,12 @@ using editor::SaveStep;
 // dialog's callback runs in a later frame, so it holds the session and the UI state, which live
 // as long as the window, not the frame's Context.
 void followSaveStep(editor::Session& session, UiState& ui, SaveStep step) {
-  if (step != SaveStep::NeedPosePath && step != SaveStep::NeedAnimationPath) return;
-  const bool pose = step == SaveStep::NeedPosePath;
-  ui.dialog.open(FileDialog::Mode::Save, pose ? "Save pose as" : "Save animation as", std::filesystem::current_path(), {".json"},
+  if (step != SaveStep::NeedPosePath && step != SaveStep::NeedAnimationPath && step != SaveStep::NeedRigPath) return;
+  const bool pose = step == SaveStep::NeedPosePath, rig = step == SaveStep::NeedRigPath;
+  ui.dialog.open(FileDialog::Mode::Save, pose ? "Save pose as" : rig ? "Save rig as" : "Save animation as",
+                 std::filesystem::current_path(), {".json"},
                  [&session, &ui](const std::filesystem::path& p) { followSaveStep(session, ui, session.saveAs(p)); },
-                 session.skeleton().name() + (pose ? "-pose.json" : "-anim.json"));
+                 session.skeleton().name() + (pose ? "-pose.json" : rig ? "-rig.json" : "-anim.json"));
 }
 
 void drawUnsavedPrompt(Context& context) {
@@ -33,6 +34,7 @@ void drawUnsavedPrompt(Context& context) {
     ImGui::Text("The animation %s has unsaved changes.",
                 doc.animationPath.empty() ? "(untitled)" : doc.animationPath.filename().string().c_str());
   }
+  if (session.editor().rigDirty()) ImGui::Text("The rig has unsaved changes (Euler orders).");
   ImGui::TextUnformatted(session.pending() == PendingAction::Quit ? "Save them before quitting?"
                                                                   : "Save them before opening another file?");
   if (ImGui::Button("Save")) {

@@ -117,7 +117,13 @@ void handleColumnEdits(Context& context, const Track& track) {
   }
 }
 
-// The right-click menu of a key column: interpolation, copy, go to, delete.
+void runEulerFilter(Context& context, std::optional<JointIndex> joint) {
+  const int changed = context.session.editor().filterEulerCurves(joint);
+  context.session.setStatus(changed == 0 ? std::string("Filter Euler: the curves have no jumps or flips")
+                                         : "Filter Euler: " + std::to_string(changed) + " keys changed");
+}
+
+// The right-click menu of a key column: interpolation, copy, go to, delete, the Euler filter.
 void drawKeyMenu(Context& context) {
   if (!ImGui::BeginPopup("key")) return;
   editor::Editor& editor = context.session.editor();
@@ -137,6 +143,11 @@ void drawKeyMenu(Context& context) {
       editor.deleteKeys(joint, frame, param);
       dope.selection.reset();
     }
+    ImGui::Separator();
+    // The Euler continuity filter, on the whole curves: this row's joint, or every joint.
+    if (joint && ImGui::MenuItem(("Filter Euler: " + skeleton.joint(*joint).name).c_str())) runEulerFilter(context, joint);
+    if (ImGui::MenuItem("Filter Euler: all joints")) runEulerFilter(context, std::nullopt);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Takes whole-turn jumps and flips out of rotation curves; the pose at every key stays");
   }
   ImGui::EndPopup();
 }

@@ -35,6 +35,36 @@ void drawGimbalWarning(Context& context, JointIndex index) {
   }
 }
 
+// The Euler order of a spherical or free joint: a new one keeps the orientation (the pose's
+// angles re-solved, and the keys with "re-solve keys"), as one undo step.
+void drawEulerOrder(Context& context, JointIndex index) {
+  editor::Editor& editor = context.session.editor();
+  const JointDesc& joint = editor.skeleton().joint(index);
+  const std::string current(toString(joint.order));
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
+  if (ImGui::BeginCombo("Euler order", current.c_str())) {
+    for (EulerOrder order : kAllEulerOrders) {
+      const std::string name(toString(order));
+      if (ImGui::Selectable(name.c_str(), order == joint.order) && order != joint.order) {
+        std::string why;
+        if (!editor.setEulerOrder(index, order, context.ui.resolveKeysOnOrderChange, &why)) {
+          context.session.setStatus(why, true);
+        }
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("The order the angles compose in (XYZ: x first). A new order keeps the joint's orientation.");
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("re-solve keys", &context.ui.resolveKeysOnOrderChange);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("With a new order, every key of the joint's rotation curves is re-solved too, so the animation plays "
+                      "the same");
+  }
+}
+
 }  // namespace
 
 void drawJointPanel(Context& context, const Layout& layout) {
@@ -54,7 +84,10 @@ void drawJointPanel(Context& context, const Layout& layout) {
     if (joint.parent != kNoParent) ImGui::TextDisabled("parent %s", skeleton.joint(joint.parent).name.c_str());
     for (int p = 0; p < joint.paramCount(); ++p) dofSlider(context, joint.firstParam + p);
     if (joint.paramCount() == 0) ImGui::TextDisabled("A fixed joint: nothing to pose.");
-    if (traits(joint.type).hasOrder) drawGimbalWarning(context, *selected);
+    if (traits(joint.type).hasOrder) {
+      drawEulerOrder(context, *selected);
+      drawGimbalWarning(context, *selected);
+    }
     if (joint.paramCount() > 0) {
       if (ImGui::Button("Reset joint")) editor.resetJoint(*selected);
       ImGui::SameLine();

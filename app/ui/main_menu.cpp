@@ -94,6 +94,8 @@ void drawFileMenu(Context& context) {
     if (ImGui::InputDouble("scale", &scale, 0.0, 0.0, "%.6g") && !(scale > 0.0)) scale = 1.0;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Multiplies lengths: 0.01 for a clip in centimetres");
     ImGui::Checkbox("positions replace OFFSET (Blender)", &session.importOptions().bvh.positionsReplaceOffset);
+    ImGui::Checkbox("Euler continuity filter", &session.importOptions().bvh.eulerFilter);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Takes whole-turn jumps and flips out of the rotation curves (same pose at every frame)");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Export")) {

@@ -45,6 +45,7 @@ struct Recovery {
   std::string poseJson;            // a posekit-pose document
   std::filesystem::path animationPath;  // may be empty
   std::string animationJson;            // a posekit-anim document; empty when the animation was saved
+  std::string rigJson;  // a posekit rig document when the rig changed since it was opened (Euler orders); else empty
 };
 
 // `bvh`: the options the rig was imported with, when the rig path is a BVH clip.

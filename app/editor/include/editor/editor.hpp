@@ -40,6 +40,8 @@ struct UndoStep {
   std::shared_ptr<const Animation> animationBefore;  // set only by steps that change the animation
   std::shared_ptr<const Animation> animationAfter;
   std::size_t bytes = 0;
+  std::shared_ptr<const Skeleton> skeletonBefore;  // set only by steps that change the rig (Euler orders)
+  std::shared_ptr<const Skeleton> skeletonAfter;
 };
 
 class Editor {
@@ -62,6 +64,16 @@ class Editor {
   bool dirty() const { return document_.pose != savedPose_; }
   // Unsaved changes to the animation.
   bool animationDirty() const { return *document_.animation != *savedAnimation_; }
+  // Unsaved changes to the rig (an Euler order changed since it was opened or saved).
+  bool rigDirty() const { return document_.skeleton != savedSkeleton_; }
+  // Call after saving the rig (to any file: the document keeps the path it was opened from).
+  void markRigSaved() { savedSkeleton_ = document_.skeleton; }
+  // The rig differs from the one rigPath holds (saved elsewhere or not): the recovery file keeps it.
+  bool rigChanged() const { return document_.skeleton != openedSkeleton_; }
+  // Puts in a rig of the same shape (a recovered one with other Euler orders), right after
+  // replaceDocument: not an undo step, and it counts as unsaved. Throws std::invalid_argument
+  // when its joints or parameters do not match.
+  void restoreRig(std::shared_ptr<const Skeleton> skeleton);
   // Call after saving the pose to `path`.
   void markSaved(const std::filesystem::path& path);
   void markAnimationSaved(const std::filesystem::path& path);
@@ -122,6 +134,20 @@ class Editor {
   // Switches a spherical or free joint to the other Euler triple with the same orientation.
   // Returns false (and changes nothing) when the alternate lies outside the joint's limits.
   bool useAlternateEuler(JointIndex joint);
+  // Changes the Euler order of a spherical or free joint and keeps its orientation, as one undo
+  // step: the rig gets the new order (withEulerOrder: its default angles re-solved), the pose's
+  // angles are re-solved nearest their values (reorderPose; locks do not stop this, the joint does
+  // not move), and with `resolveKeys` every key of the joint's rotation curves is re-solved, each
+  // nearest the previous key (reorderAnimation), and the pose follows the new curves at the
+  // playhead. Without it the keys keep their values, which now compose in the new order.
+  // Returns false and changes nothing for another joint type or the order it has; or with the
+  // reason in `*why` when the re-solved default angles, pose angles or (with `resolveKeys`) keys
+  // do not fit the joint's limits (played, they would be clamped and the joint would move).
+  bool setEulerOrder(JointIndex joint, EulerOrder order, bool resolveKeys = true, std::string* why = nullptr);
+  // The Euler continuity filter (filterEuler) on the rotation curves of `joint` (every joint when
+  // nullopt) as one undo step: no whole-turn jumps or flips left, the orientation at every key
+  // unchanged. Returns the keys changed (0: nothing changed, no step).
+  int filterEulerCurves(std::optional<JointIndex> joint);
 
   // A continuous edit (a slider drag): everything between begin and end is one undo step.
   // dragParam() starts a drag when none is under way, and beginDrag() during one does nothing,
@@ -202,6 +228,8 @@ class Editor {
   std::shared_ptr<const Animation> snapshot_;  // null, or equal to *document_.animation
   std::optional<Pose> dragBefore_;
   std::optional<Animation> savedAnimation_;  // always set after construction
+  std::shared_ptr<const Skeleton> savedSkeleton_;   // the rig as opened or last saved
+  std::shared_ptr<const Skeleton> openedSkeleton_;  // the rig as read from rigPath
   double frame_ = 0.0;
   bool autoKey_ = false;
   std::string dragLabel_;

@@ -37,7 +37,9 @@ enum class PendingAction { None, Quit, OpenRig, OpenPose, OpenAnimation };
 // Where a "save, then go on" stands: every file is written and the action ran (Done), a save
 // failed or was cancelled (Stopped: the action did not run), or the pose or animation has no file
 // name yet and the UI must ask for one (NeedPosePath, NeedAnimationPath), then call saveAs().
-enum class SaveStep { Done, Stopped, NeedPosePath, NeedAnimationPath };
+// A changed rig (an Euler order) is always asked a name for (NeedRigPath): it may have come from
+// an imported file, and its own file is the user's to replace.
+enum class SaveStep { Done, Stopped, NeedPosePath, NeedAnimationPath, NeedRigPath };
 
 struct Status {
   std::string message;
@@ -66,7 +68,8 @@ class Session {
   bool savePose(const std::filesystem::path& path);       // atomic; marks saved
   bool openAnimation(const std::filesystem::path& path);  // one undo step
   bool saveAnimation(const std::filesystem::path& path);
-  bool saveRig(const std::filesystem::path& path);  // as a posekit rig file (an imported one, say)
+  // As a posekit rig file (an imported one, say, or one whose Euler orders changed); marks it saved.
+  bool saveRig(const std::filesystem::path& path);
   // The animation (when it has keys; else the pose) in the format the extension names
   // (io::exportFigure). PNG is the window's business.
   bool exportFile(const std::filesystem::path& path);
@@ -96,7 +99,7 @@ class Session {
   const IkDrag& ikDrag() const { return ikDrag_; }
 
   // --- unsaved changes before quit or open ---
-  bool unsaved() const { return editor_.dirty() || editor_.animationDirty(); }
+  bool unsaved() const { return editor_.dirty() || editor_.animationDirty() || editor_.rigDirty(); }
   // Quits now, or asks first (pending() becomes Quit) when something is unsaved.
   void requestQuit();
   void quitNow() { quit_ = true; }

@@ -70,6 +70,7 @@ struct UiState {
   scene::Overlay gizmoOverlay;               // its drawing, reused frame after frame
   editor::ModalTransform modalTransform;    // R or G under way
   bool ikTool = false;                      // a plain left drag on a box is an IK drag (T)
+  bool resolveKeysOnOrderChange = true;     // the joint panel's "re-solve keys" for an Euler order change
   bool escapeTaken = false;                 // this frame's Esc cancelled a drag (and clears nothing else)
   std::array<char, 128> hierarchyFilter{};
   std::optional<JointIndex> hierarchyScrolledTo;  // the selection the hierarchy last scrolled to
