@@ -58,7 +58,7 @@ target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL
 
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.
-add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp)
+add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp editor/time_axis.cpp)
 target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 

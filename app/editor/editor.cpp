@@ -275,6 +275,51 @@ bool Editor::setKey(int param, std::size_t index, const Key& key) {
   return true;
 }
 
+bool Editor::moveCurveKeys(std::span<const KeyRef> keys, double dframe, std::span<const float> dvalues) {
+  if (dvalues.size() != keys.size()) {
+    throw std::invalid_argument("Editor::moveCurveKeys: " + std::to_string(dvalues.size()) + " value changes for " +
+                                std::to_string(keys.size()) + " keys");
+  }
+  if (keys.empty() || !std::isfinite(dframe)) return false;
+  Animation next = *document_.animation;
+  // Per curve: which of its keys move, and by how much in value.
+  std::vector<int> params;
+  for (const KeyRef& ref : keys) {
+    if (std::find(params.begin(), params.end(), ref.param) == params.end()) params.push_back(ref.param);
+  }
+  bool changes = false;
+  for (int param : params) {
+    const Curve* curve = next.curve(param);
+    if (!curve) return false;
+    std::vector<Key> moved(curve->keys().begin(), curve->keys().end());
+    std::vector<std::uint8_t> moves(moved.size(), 0);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i].param != param) continue;
+      if (!std::isfinite(dvalues[i])) return false;
+      const auto at = std::find_if(moved.begin(), moved.end(), [&](const Key& k) { return sameFrame(k.frame, keys[i].frame); });
+      if (at == moved.end()) return false;
+      const std::size_t k = static_cast<std::size_t>(at - moved.begin());
+      if (moves[k]) continue;  // named twice
+      moves[k] = 1;
+      at->value += dvalues[i];
+      changes = changes || dframe != 0.0 || dvalues[i] != 0.0f;
+    }
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      if (moves[k]) moved[k].frame += dframe;
+    }
+    std::sort(moved.begin(), moved.end(), [](const Key& a, const Key& b) { return a.frame < b.frame; });
+    for (std::size_t k = 1; k < moved.size(); ++k) {
+      if (sameFrame(moved[k - 1].frame, moved[k].frame)) return false;  // two keys on one frame
+    }
+    next.setCurve(param, Curve(std::move(moved), curve->extrapolation()));
+  }
+  if (!changes) return false;
+  const std::string label = keys.size() == 1 ? "Move key " + paramLabel(skeleton(), keys[0].param) + " at " + formatFrame(keys[0].frame)
+                                             : "Move " + std::to_string(keys.size()) + " keys";
+  commitAnimation(std::move(next), label);
+  return true;
+}
+
 bool Editor::copyKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam) {
   std::vector<std::pair<int, Key>> copied;
   for (const Channel& channel : document_.animation->channels()) {

@@ -2,7 +2,10 @@
 // range and rate, and their undo steps.
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -243,6 +246,63 @@ TEST_CASE("editor anim: setKey edits one key's value, frame, interpolation and h
   editor.undo();
   CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
   CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);
+}
+
+TEST_CASE("editor anim: keys selected across curves move together by frames and values, as one step") {
+  Editor editor = keyedEditor();  // elbow 0.2 at 0, 0.8 at 10; ball's DOFs at 0 and 10
+  const float ballX10 = editor.animation().curve(kBallX)->keys()[1].value;
+  const std::size_t depth = editor.undoDepth();
+  const std::vector<posekit::editor::KeyRef> keys{{kElbow, 10}, {kBallX, 10}};
+  const std::vector<float> dvalues{-0.1f, 0.25f};
+  CHECK(editor.moveCurveKeys(keys, 4.0, dvalues));
+  CHECK(editor.undoDepth() == depth + 1);
+  CHECK(editor.undoLabel() == "Move 2 keys");
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 14});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 14});
+  CHECK(framesOf(editor, kBallX + 1) == std::vector<double>{0, 10});  // not selected: stays
+  CHECK(editor.animation().curve(kElbow)->keys()[1].value == doctest::Approx(0.7f));
+  CHECK(editor.animation().curve(kElbow)->keys()[0].value == 0.2f);
+  CHECK(editor.animation().curve(kBallX)->keys()[1].value == doctest::Approx(ballX10 + 0.25f));
+  editor.setFrame(14);
+  CHECK(editor.pose().params[kElbow] == doctest::Approx(0.7f));  // the pose follows at the playhead
+  editor.undo();
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 10});
+  CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);
+  // A key named twice moves once; a fractional move is allowed.
+  const std::vector<posekit::editor::KeyRef> twice{{kElbow, 0}, {kElbow, 0}};
+  CHECK(editor.moveCurveKeys(twice, -2.5, std::vector<float>{0.0f, 0.0f}));
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{-2.5, 10});
+  CHECK(editor.undoLabel() == "Move 2 keys");
+}
+
+TEST_CASE("editor anim: moving selected keys refuses collisions and missing keys, changing nothing") {
+  Editor editor = keyedEditor();
+  editor.setFrame(20);
+  editor.setParam(kElbow, 1.0f);
+  editor.keyJoint(1);  // elbow keys at 0, 10, 20
+  const posekit::Animation before = editor.animation();
+  const std::size_t depth = editor.undoDepth();
+  using posekit::editor::KeyRef;
+  const auto refuse = [&](std::vector<KeyRef> keys, double dframe) {
+    CHECK_FALSE(editor.moveCurveKeys(keys, dframe, std::vector<float>(keys.size(), 0.1f)));
+    CHECK(editor.animation() == before);
+    CHECK(editor.undoDepth() == depth);
+  };
+  refuse({{kElbow, 0}}, 10.0);                 // onto the key at 10
+  refuse({{kElbow, 0}, {kElbow, 10}}, 10.0);   // 10 lands on the unmoved 20
+  refuse({{kElbow, 5}}, 1.0);                  // no key at 5
+  refuse({{kElbow, 10}, {kBallX, 7}}, 1.0);    // one of them missing: the other does not move either
+  refuse({{kElbow, 10}}, std::numeric_limits<double>::quiet_NaN());
+  CHECK_FALSE(editor.moveCurveKeys(std::vector<KeyRef>{}, 1.0, std::vector<float>{}));
+  CHECK_FALSE(editor.moveCurveKeys(std::vector<KeyRef>{{kElbow, 10}}, 0.0, std::vector<float>{0.0f}));  // no change
+  CHECK_FALSE(editor.moveCurveKeys(std::vector<KeyRef>{{kElbow, 10}}, 0.0,
+                                   std::vector<float>{std::numeric_limits<float>::infinity()}));
+  CHECK_THROWS_AS(editor.moveCurveKeys(std::vector<KeyRef>{{kElbow, 10}}, 1.0, std::vector<float>{}), std::invalid_argument);
+  CHECK(editor.animation() == before);
+  // All three together by 10 frames: no collision, since each lands where none stays.
+  CHECK(editor.moveCurveKeys(std::vector<KeyRef>{{kElbow, 0}, {kElbow, 10}, {kElbow, 20}}, 10.0, std::vector<float>(3, 0.0f)));
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{10, 20, 30});
 }
 
 TEST_CASE("editor anim: a DOF row's column edits touch only that DOF") {

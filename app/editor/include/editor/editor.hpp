@@ -42,6 +42,14 @@ struct UndoStep {
   std::size_t bytes = 0;
 };
 
+// One key of one curve, named by its DOF and frame (the curve view's selection: frames, not
+// indices, so it survives edits that reorder a curve's keys).
+struct KeyRef {
+  int param = 0;
+  double frame = 0.0;
+  bool operator==(const KeyRef&) const = default;
+};
+
 class Editor {
  public:
   static constexpr std::size_t kUndoLimit = 500;
@@ -92,6 +100,13 @@ class Editor {
   // Replaces key `index` of `param`'s curve (the curve view's edits: value, frame, interpolation,
   // handles) as one undo step. Refuses a frame that another key of the curve holds.
   bool setKey(int param, std::size_t index, const Key& key);
+  // Moves each of `keys` by `dframe` frames and its value by `dvalues[i]` (radians or metres; one
+  // entry per key, as the curves' units differ) as one undo step: the curve view's drag of keys
+  // selected across curves. A key named twice moves once. Refuses (false, nothing changed) when
+  // a key is not there (within kFrameTolerance), a number is not finite, or a moved key would
+  // land on another key of its curve; false too when nothing would change. Throws
+  // std::invalid_argument when `dvalues` and `keys` differ in size.
+  bool moveCurveKeys(std::span<const KeyRef> keys, double dframe, std::span<const float> dvalues);
   // Copies those keys; pasting puts them at `frame` on the same DOFs (keys there are replaced).
   bool copyKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam = std::nullopt);
   bool pasteKeys(double frame);

@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "editor/time_axis.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
 #include "scene/gizmo.hpp"
@@ -34,6 +35,8 @@ struct View {
   scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
   ViewportRect viewport;
   std::optional<JointIndex> hovered;
+  TimeAxis timeAxis;       // the frames the timeline's ruler, the dope sheet and the curve view show
+  TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
