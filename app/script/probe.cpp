@@ -51,6 +51,70 @@ void string(std::ostream& out, const std::string& text) {
   out << '"';
 }
 
+void axisPart(std::ostream& out, const editor::TimeAxisPart& part) {
+  if (!part.shown) {
+    out << "null";
+    return;
+  }
+  out << "{\"x0\": ";
+  number(out, part.x0);
+  out << ", \"x1\": ";
+  number(out, part.x1);
+  out << ", \"top\": ";
+  number(out, part.top);
+  out << ", \"bottom\": ";
+  number(out, part.bottom);
+  out << ", \"keys\": [";
+  for (std::size_t k = 0; k < part.keys.size(); ++k) {
+    out << (k ? ",[" : "[");
+    number(out, part.keys[k].frame);
+    out << ',';
+    number(out, part.keys[k].x);
+    out << ',';
+    number(out, part.keys[k].y);
+    out << (part.keys[k].selected ? ",1]" : ",0]");
+  }
+  out << "]}";
+}
+
+// The shared time axis and where the timeline's parts drew on it (window pixels, as ImGui and
+// xdotool count them).
+void timeAxis(std::ostream& out, const editor::View& view, double playhead) {
+  const editor::TimeAxis& axis = view.timeAxis;
+  const editor::TimelineDrawn& drawn = view.timeline;
+  out << "{\"f0\": ";
+  number(out, axis.f0());
+  out << ", \"f1\": ";
+  number(out, axis.f1());
+  out << ", \"x0\": ";
+  number(out, axis.x0());
+  out << ", \"x1\": ";
+  number(out, axis.x1());
+  out << ", \"tickStep\": ";
+  number(out, drawn.tickStep);
+  out << ", \"playhead\": ";
+  number(out, playhead);
+  out << ", \"playheadLine\": ";
+  if (drawn.playheadShown) {
+    out << "{\"x\": ";
+    number(out, drawn.playheadX);
+    out << ", \"top\": ";
+    number(out, drawn.playheadTop);
+    out << ", \"bottom\": ";
+    number(out, drawn.playheadBottom);
+    out << '}';
+  } else {
+    out << "null";
+  }
+  out << ",\n  \"ruler\": ";
+  axisPart(out, drawn.ruler);
+  out << ",\n  \"dopeSheet\": ";
+  axisPart(out, drawn.dopeSheet);
+  out << ",\n  \"curves\": ";
+  axisPart(out, drawn.curves);
+  out << '}';
+}
+
 }  // namespace
 
 std::optional<std::string> writeProbe(const std::string& path, const editor::Session& session,
@@ -129,7 +193,9 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
       out << "]}";
     }
   }
-  out << "]\n}\n";
+  out << "],\n\"timeAxis\": ";
+  timeAxis(out, view, session.editor().frame());
+  out << "\n}\n";
 
   // Whole or not at all: a test polls for the file and must never read half of it.
   const std::string temporary = path + ".partial";

@@ -12,6 +12,8 @@
 namespace posekit::ui {
 namespace {
 
+constexpr std::size_t kMaxProbedKeys = 2000;  // key marks the probe hears of, per part
+
 // A row of the dope sheet: the summary (no joint), a joint, or one DOF of a joint.
 struct Row {
   std::optional<JointIndex> joint;
@@ -34,12 +36,12 @@ std::vector<Row> dopeSheetRows(const editor::Editor& editor, const std::vector<J
   return rows;
 }
 
-// The frame axis of the key tracks: frame <-> screen x.
+// The key tracks on the view's time axis, whole frames.
 struct Track {
-  float left = 0, width = 1;
-  double start = 0, end = 1;
-  float x(double frame) const { return left + static_cast<float>((frame - start) / (end - start)) * width; }
-  double frame(float screenX) const { return std::round(start + (screenX - left) / width * (end - start)); }
+  const editor::TimeAxis& axis;
+  float x(double frame) const { return axis.frameToX(frame); }
+  double frame(float screenX) const { return std::round(axis.xToFrame(screenX)); }
+  bool visible(double frame) const { return frame >= axis.f0() && frame <= axis.f1(); }
 };
 
 // The row's name at the left; a joint row gets a button that opens or closes its DOF rows.
@@ -66,20 +68,22 @@ void drawRowName(Context& context, const Row& row) {
 
 // The row's diamonds, one per key column; a click selects (and starts a drag), right-click opens
 // the key menu.
-void drawRowKeys(Context& context, const Row& row, const Track& track, float y, float rowHeight) {
+void drawRowKeys(Context& context, const Row& row, const Track& track, float y, float rowHeight,
+                 editor::TimeAxisPart& drawn) {
   editor::Editor& editor = context.session.editor();
   DopeSheetState& dope = context.ui.dopeSheet;
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddLine(ImVec2(track.left, y), ImVec2(track.left + track.width, y), theme::kGuideLine);
+  draw->AddLine(ImVec2(track.axis.x0(), y), ImVec2(track.axis.x1(), y), theme::kGuideLine);
   for (double frame : editor.keyFrames(row.joint, row.param)) {
-    if (frame < track.start || frame > track.end) continue;
+    if (!track.visible(frame)) continue;
     const bool selected = dope.selection && dope.selection->joint == row.joint && dope.selection->param == row.param &&
                           dope.selection->frame == frame;
     const float x = selected && dope.dragging ? track.x(track.frame(io.MousePos.x)) : track.x(frame);
     const float r = (row.param ? 0.22f : 0.3f) * rowHeight;
     draw->AddQuadFilled(ImVec2(x, y - r), ImVec2(x + r, y), ImVec2(x, y + r), ImVec2(x - r, y),
                         selected ? theme::kKeySelected : theme::kKey);
+    if (!row.joint && drawn.keys.size() < kMaxProbedKeys) drawn.keys.push_back({frame, x, y});
     // Hit test: the diamond's square, for clicks that start on it.
     const bool over = std::abs(io.MousePos.x - x) <= r + 2 && std::abs(io.MousePos.y - y) <= r + 2 && ImGui::IsWindowHovered();
     if (over && ImGui::IsMouseClicked(0)) {
@@ -145,28 +149,27 @@ void drawKeyMenu(Context& context) {
 
 // The dope sheet: a summary row and one row per animated joint, a diamond per key column. Click
 // selects a column, dragging moves it (whole frames), right-click edits it, Delete removes it.
-void drawDopeSheet(Context& context) {
+void drawDopeSheet(Context& context, float height) {
   const editor::Editor& editor = context.session.editor();
-  const Animation& animation = editor.animation();
   const std::vector<Row> rows = dopeSheetRows(editor, context.ui.dopeSheet.expanded);
-  const float nameWidth = ImGui::GetFontSize() * 9.0f;
   const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
-  ImGui::BeginChild("dopesheet", ImVec2(0, 0), true);
-  Track track;
-  track.left = ImGui::GetCursorScreenPos().x + nameWidth;
-  track.width = std::max(10.0f, ImGui::GetContentRegionAvail().x - nameWidth - 8.0f);
-  track.start = animation.start();
-  track.end = std::max(animation.end(), animation.start() + 1.0);
-
-  // The playhead across every row.
-  const float top = ImGui::GetCursorScreenPos().y;
-  const float bottom = top + rowHeight * static_cast<float>(rows.size());
-  ImGui::GetWindowDrawList()->AddLine(ImVec2(track.x(editor.frame()), top), ImVec2(track.x(editor.frame()), bottom),
-                                      theme::kPlayhead, 2.0f);
+  const ImGuiWindowFlags flags = ImGui::GetIO().KeyCtrl ? ImGuiWindowFlags_NoScrollWithMouse : 0;  // ctrl+wheel zooms time
+  ImGui::BeginChild("dopesheet", ImVec2(0, height), true, flags);
+  const Track track{context.view.timeAxis};
+  editor::TimeAxisPart& drawn = context.view.timeline.dopeSheet;
+  const ImVec2 childLo = ImGui::GetWindowPos();
+  drawn = {true, track.axis.x0(), track.axis.x1(), childLo.y, childLo.y + ImGui::GetWindowSize().y, {}};
+  // Names in the gutter, keys on the axis: each clipped to its own side.
+  const float gutterRight = track.axis.x0() - 4.0f;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
   for (const Row& row : rows) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::PushClipRect(ImVec2(childLo.x, origin.y), ImVec2(gutterRight, origin.y + rowHeight), true);
     drawRowName(context, row);
-    drawRowKeys(context, row, track, origin.y + 0.5f * rowHeight, rowHeight);
+    ImGui::PopClipRect();
+    draw->PushClipRect(ImVec2(track.axis.x0() - 8, childLo.y), ImVec2(track.axis.x1() + 8, drawn.bottom), true);
+    drawRowKeys(context, row, track, origin.y + 0.5f * rowHeight, rowHeight, drawn);
+    draw->PopClipRect();
     ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + rowHeight));
   }
   ImGui::Dummy(ImVec2(1, 1));

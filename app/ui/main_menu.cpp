@@ -245,7 +245,7 @@ void handleShortcuts(Context& context) {
   if (keys.pressed(GLFW_KEY_Q, kModCtrl)) session.requestQuit();
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys
   const auto pressed = [&keys](int key) { return keys.pressed(key); };
-  if (pressed(GLFW_KEY_HOME)) frameAll(view, session);
+  if (pressed(GLFW_KEY_HOME) && !context.ui.timeline.hovered) frameAll(view, session);  // over the timeline: its own
   if (pressed(GLFW_KEY_F)) frameSelected(view, session);
   if (keys.pressed(GLFW_KEY_KP_1, 0, kModCtrl)) applyPreset(view, session, CameraPreset::Front);
   if (keys.pressed(GLFW_KEY_KP_1, kModCtrl)) applyPreset(view, session, CameraPreset::Back);

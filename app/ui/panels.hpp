@@ -27,8 +27,14 @@ void drawJointPanel(Context& context, const Layout& layout);  // also holds the 
 void drawPosePanel(Context& context);
 void drawStatusBar(Context& context, const Layout& layout);
 void drawTimelinePanel(Context& context, const Layout& layout);
-void drawDopeSheet(Context& context);
-void drawCurveView(Context& context);
+// The ruler, the dope sheet and the curve view share the view's time axis: each leaves this much
+// room for its labels at the left of the timeline window, so a frame sits at the same x in all
+// three.
+float timeGutterWidth();
+void drawDopeSheet(Context& context, float height);
+// Returns the draw list of its child window, the timeline's last part: the playhead goes there
+// to run over all three.
+ImDrawList* drawCurveView(Context& context);
 void drawDialogs(Context& context);  // unsaved changes, recovery, help, about
 
 // Keyboard shortcuts (undo, redo, save, open, camera keys); skipped while typing in a field.

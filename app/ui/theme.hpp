@@ -7,7 +7,20 @@ namespace posekit::ui::theme {
 
 // Curves, keys and the playhead in the timeline, dope sheet and curve view.
 inline const ImU32 kPlayhead = IM_COL32(90, 160, 255, 200);
-inline const ImU32 kKeyMarker = IM_COL32(255, 200, 60, 255);  // ticks on the scrubber
+inline const ImU32 kKeyMarker = IM_COL32(255, 200, 60, 255);  // ticks on the ruler
+inline const ImU32 kRulerBackground = IM_COL32(0, 0, 0, 60);
+inline const ImU32 kRulerTick = IM_COL32(160, 160, 160, 200);
+inline const ImU32 kRulerLabel = IM_COL32(200, 200, 200, 255);
+inline const ImU32 kOutsideRange = IM_COL32(0, 0, 0, 70);  // frames outside the playback range
+inline const ImU32 kValueGrid = IM_COL32(255, 255, 255, 16);    // the curve view's value lines
+inline const ImU32 kValueLabel = IM_COL32(150, 150, 150, 200);
+inline const ImU32 kSelectBox = IM_COL32(120, 170, 255, 60);
+inline const ImU32 kSelectBoxEdge = IM_COL32(120, 170, 255, 200);
+// The curve view's curves, coloured like the axes (and the gizmo's rings); a DOF with no axis
+// (a revolute angle, a prismatic offset) takes kCurve.
+inline const ImU32 kCurveX = IM_COL32(235, 85, 85, 255);
+inline const ImU32 kCurveY = IM_COL32(120, 205, 90, 255);
+inline const ImU32 kCurveZ = IM_COL32(90, 145, 255, 255);
 inline const ImU32 kKey = IM_COL32(220, 220, 220, 255);
 inline const ImU32 kKeySelected = IM_COL32(255, 170, 40, 255);
 inline const ImU32 kCurve = IM_COL32(240, 200, 80, 255);
@@ -29,6 +42,7 @@ inline const ImVec4 kRowSelected(1.0f, 0.7f, 0.3f, 1.0f);
 
 // The camera under the mouse.
 inline constexpr float kOrbitRadiansPerPixel = 0.008f;
+inline constexpr float kTimeZoomPerWheelStep = 1.2f;  // the time axis's zoom per wheel notch
 inline constexpr float kZoomPerWheelStep = 0.88f;    // distance factor per wheel notch
 inline constexpr float kClickSlopPixels = 3.0f;      // a press that moves less is a click
 

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -8,30 +10,141 @@
 #include "theme.hpp"
 
 namespace posekit::ui {
+
+float timeGutterWidth() { return ImGui::GetFontSize() * 11.0f; }
+
 namespace {
 
-// The frame ruler: a scrubber over the playback range with a tick per key of the selection
-// (or of every DOF when nothing is selected). Dragging it moves the playhead.
-void drawScrubber(editor::Session& session) {
+// The frame ruler on the shared time axis: frame numbers by the axis's tick step (smaller ticks
+// between them), the frames outside the playback range shaded, a tick per key of the selection
+// (or of every DOF when nothing is selected) and the playhead's frame. A click or drag moves the
+// playhead, on whole frames. The gutter at the left shows the current frame.
+void drawRuler(Context& context) {
+  editor::Session& session = context.session;
   editor::Editor& editor = session.editor();
   const Animation& animation = editor.animation();
-  float frame = static_cast<float>(editor.frame());
-  const float start = static_cast<float>(animation.start());
-  const float end = static_cast<float>(std::max(animation.end(), animation.start() + 1.0));
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##frame", &frame, start, end, "frame %.0f", ImGuiSliderFlags_AlwaysClamp)) {
-    session.goToFrame(std::round(frame));
+  editor::TimeAxis& axis = context.view.timeAxis;
+  editor::TimeAxisPart& drawn = context.view.timeline.ruler;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float height = ImGui::GetTextLineHeight() * 1.6f;
+
+  ImGui::TextDisabled("frame %g", editor.frame());
+  ImGui::SetCursorScreenPos(ImVec2(axis.x0(), origin.y));
+  ImGui::InvisibleButton("ruler", ImVec2(std::max(1.0f, axis.x1() - axis.x0()), height));
+  const bool active = ImGui::IsItemActive();
+  if (active) {
+    const double frame = std::round(axis.xToFrame(ImGui::GetIO().MousePos.x));
+    if (frame != editor.frame() || session.playing()) session.goToFrame(frame);
   }
-  // Key markers over the slider.
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  const float grab = ImGui::GetStyle().GrabMinSize;
+  context.ui.timeline.scrubbing = active;
+  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + height + ImGui::GetStyle().ItemSpacing.y));
+
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  for (double key : editor.keyFrames(editor.selected())) {
-    if (key < start || key > end) continue;
-    const float t = static_cast<float>((key - start) / (end - start));
-    const float x = lo.x + grab * 0.5f + t * (hi.x - lo.x - grab);
-    draw->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6), theme::kKeyMarker);
+  const float top = origin.y, bottom = origin.y + height;
+  draw->PushClipRect(ImVec2(axis.x0(), top), ImVec2(axis.x1(), bottom), true);
+  draw->AddRectFilled(ImVec2(axis.x0(), top), ImVec2(axis.x1(), bottom), theme::kRulerBackground);
+  const float startX = axis.frameToX(animation.start()), endX = axis.frameToX(animation.end());
+  if (startX > axis.x0()) draw->AddRectFilled(ImVec2(axis.x0(), top), ImVec2(startX, bottom), theme::kOutsideRange);
+  if (endX < axis.x1()) draw->AddRectFilled(ImVec2(endX, top), ImVec2(axis.x1(), bottom), theme::kOutsideRange);
+
+  // Labels at least five digits' width apart; minor ticks between them where they have room.
+  const double step = axis.tickStep(ImGui::CalcTextSize("00000").x + 6.0f);
+  context.view.timeline.tickStep = step;
+  const double leading = std::round(step / std::pow(10.0, std::floor(std::log10(step) + 1e-9)));  // 1, 2 or 5
+  const double minor = step / (leading == 2.0 ? 2.0 : 5.0);
+  if (minor >= 1.0 && minor * axis.pixelsPerFrame() >= 4.0) {
+    for (double f = std::ceil(axis.f0() / minor) * minor; f <= axis.f1(); f += minor) {
+      const float x = std::round(axis.frameToX(f));
+      draw->AddLine(ImVec2(x, bottom - 4), ImVec2(x, bottom), theme::kRulerTick);
+    }
   }
+  char label[32];
+  for (double f = std::ceil(axis.f0() / step) * step; f <= axis.f1(); f += step) {
+    const float x = std::round(axis.frameToX(f));
+    draw->AddLine(ImVec2(x, bottom - 9), ImVec2(x, bottom), theme::kRulerTick);
+    std::snprintf(label, sizeof label, "%.0f", f + 0.0);  // + 0.0: no "-0"
+    draw->AddText(ImVec2(x + 3, top + 1), theme::kRulerLabel, label);
+  }
+  drawn = {true, axis.x0(), axis.x1(), top, bottom, {}};
+  for (double key : editor.keyFrames(editor.selected())) {
+    if (key < axis.f0() || key > axis.f1()) continue;
+    const float x = axis.frameToX(key);
+    draw->AddTriangleFilled(ImVec2(x - 4, bottom), ImVec2(x + 4, bottom), ImVec2(x, bottom - 6), theme::kKeyMarker);
+    drawn.keys.push_back({key, x, bottom - 3});
+  }
+  draw->PopClipRect();
+}
+
+// Zoom (the wheel over the ruler or the curve view, ctrl+wheel over any of them), pan (middle
+// drag) and follow (the playhead kept in view during playback and when it jumps) of the shared time axis;
+// `top` is the ruler's top edge, the key areas lie below it. Home anywhere over the timeline
+// but the curve view (which frames its curves) frames the playback range.
+void handleTimeAxisInput(Context& context, float top) {
+  const ImGuiIO& io = ImGui::GetIO();
+  editor::TimeAxis& axis = context.view.timeAxis;
+  TimelineState& state = context.ui.timeline;
+  const editor::TimelineDrawn& drawn = context.view.timeline;
+  const bool overWindow = ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows | ImGuiHoveredFlags_AllowWhenBlockedByActiveItem);
+  const auto inside = [&](const editor::TimeAxisPart& part) {
+    return part.shown && io.MousePos.y >= part.top && io.MousePos.y <= part.bottom;
+  };
+  const bool overAxis = overWindow && io.MousePos.y >= top;
+  const bool overRuler = overAxis && inside(drawn.ruler);
+  state.hovered = overWindow;
+  state.curvesHovered = overAxis && inside(drawn.curves);
+  if (io.MouseWheel != 0.0f && ((overRuler || state.curvesHovered) || (overAxis && io.KeyCtrl))) {
+    // Over the gutter: about the axis's left end, not a frame off to its left.
+    axis.zoomAbout(std::clamp(io.MousePos.x, axis.x0(), axis.x1()), std::pow(theme::kTimeZoomPerWheelStep, io.MouseWheel));
+  }
+  // The pan from where the press found the axis, by the cursor's travel since (not summed
+  // frame deltas, which drop motion between frames).
+  if (overAxis && ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+    state.panning = true;
+    state.panFrom = io.MousePos.x;
+    state.panFromY = io.MousePos.y;
+    state.panOverCurves = state.curvesHovered;
+    state.panFrames = {axis.f0(), axis.f1()};
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle)) state.panning = false;
+  if (state.panning) {
+    axis.setFrames(state.panFrames.first, state.panFrames.second);
+    axis.pan(io.MousePos.x - state.panFrom);
+  }
+  // Follow: during playback, and when the playhead jumps (the arrows, first / last key, a script),
+  // but not while the ruler drags it (it is under the cursor).
+  const double frame = context.session.editor().frame();
+  if ((context.session.playing() || state.lastFrame != frame) && !state.scrubbing) axis.follow(frame);
+  state.lastFrame = frame;
+  if (overWindow && !state.curvesHovered && !io.WantTextInput && context.ui.keys.pressed(GLFW_KEY_HOME)) {
+    const Animation& animation = context.session.editor().animation();
+    axis.frameRange(animation.start(), animation.end());
+  }
+}
+
+// The playhead: one line from the ruler's top through the dope sheet and the curve view, in
+// `over`, the draw list of the timeline's last part (child windows draw after their parent, and
+// popups after them all), clipped to the timeline window's axis columns.
+void drawPlayhead(Context& context, ImDrawList* over) {
+  const editor::TimeAxis& axis = context.view.timeAxis;
+  editor::TimelineDrawn& drawn = context.view.timeline;
+  const double frame = context.session.editor().frame();
+  drawn.playheadShown = frame >= axis.f0() && frame <= axis.f1();
+  if (!drawn.playheadShown) return;
+  const float x = axis.frameToX(frame);
+  float bottom = drawn.ruler.bottom;
+  if (drawn.dopeSheet.shown) bottom = std::max(bottom, drawn.dopeSheet.bottom);
+  if (drawn.curves.shown) bottom = std::max(bottom, drawn.curves.bottom);
+  drawn.playheadX = x;
+  drawn.playheadTop = drawn.ruler.top;
+  drawn.playheadBottom = bottom;
+  const ImVec2 lo = ImGui::GetWindowPos();
+  const ImVec2 hi(lo.x + ImGui::GetWindowSize().x, lo.y + ImGui::GetWindowSize().y);
+  over->PushClipRect(ImVec2(std::max(lo.x, axis.x0() - 6), lo.y), ImVec2(std::min(hi.x, axis.x1() + 6), hi.y), false);
+  // A filled rectangle rather than a line: no antialiased fringe, the same two pixels all the way down.
+  over->AddRectFilled(ImVec2(x - 1.0f, drawn.ruler.top), ImVec2(x + 1.0f, bottom), theme::kPlayhead);
+  over->AddTriangleFilled(ImVec2(x - 5, drawn.ruler.top), ImVec2(x + 5, drawn.ruler.top), ImVec2(x, drawn.ruler.top + 6),
+                          theme::kPlayhead);
+  over->PopClipRect();
 }
 
 }  // namespace
@@ -44,7 +157,7 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
                                  viewport->Pos.y + viewport->Size.y - layout.statusHeight - layout.timelineHeight));
   ImGui::SetNextWindowSize(ImVec2(viewport->Size.x - layout.leftWidth - layout.rightWidth, layout.timelineHeight));
   ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoScrollbar);
+                                        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const Animation& animation = editor.animation();
   const auto keys = editor.keyFrames(editor.selected());
 
@@ -110,18 +223,27 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
     }
   }
 
-  drawScrubber(session);
-  if (context.view.showKeys && ImGui::BeginTabBar("keys")) {
-    if (ImGui::BeginTabItem("Dope sheet")) {
-      drawDopeSheet(context);
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Curves")) {
-      drawCurveView(context);
-      ImGui::EndTabItem();
-    }
-    ImGui::EndTabBar();
+  // The shared time axis: from the gutter's right edge to the window's, less room for a scrollbar.
+  editor::TimeAxis& axis = context.view.timeAxis;
+  const float left = ImGui::GetCursorScreenPos().x;
+  axis.setPixels(left + timeGutterWidth(),
+                 left + ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize - ImGui::GetStyle().WindowPadding.x);
+  const std::pair<double, double> playback{animation.start(), animation.end()};
+  if (context.ui.timeline.framedRange != playback) {  // the first frame, a new animation or range
+    axis.frameRange(playback.first, playback.second);
+    context.ui.timeline.framedRange = playback;
   }
+  handleTimeAxisInput(context, ImGui::GetCursorScreenPos().y);  // on where the parts were last frame
+  context.view.timeline = {};
+  drawRuler(context);
+  ImDrawList* last = ImGui::GetWindowDrawList();
+  if (context.view.showKeys) {
+    // The dope sheet above the curve view, both on the ruler's axis.
+    const float avail = ImGui::GetContentRegionAvail().y;
+    drawDopeSheet(context, std::max(ImGui::GetTextLineHeightWithSpacing() * 2.5f, std::floor(avail * 0.4f)));
+    last = drawCurveView(context);
+  }
+  drawPlayhead(context, last);
   ImGui::End();
 }
 

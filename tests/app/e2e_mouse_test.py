@@ -19,6 +19,14 @@ Cases:
   taps              instant key taps (xdotool key, down and up at once, between two frames): ctrl+z
                     after a `set` undoes it, K / I / K at three frames key all three, and R X 30
                     Enter turns the joint 30 degrees about its own x
+  align             the keys area open, keys at frames 5, 12 and 30: the ruler's key ticks, the
+                    dope sheet's diamonds and the curve view's keys sit at the same x (within a
+                    pixel, and where the axis puts the frame), the playhead is one line through
+                    all three; a click on the ruler at frame 27's x moves the playhead to 27, a
+                    drag along it to 8, ctrl+wheel zooms about the cursor, a middle drag pans by
+                    the dragged pixels, Home frames the playback range: aligned after each
+  curves            box-select on empty space takes the keys of all three curves at one frame, a
+                    drag of one moves them together by whole frames, one ctrl+z undoes it
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -146,26 +154,26 @@ class Window:
         touch(os.path.join(self.work, name + ".flag"))
         wait_for(os.path.join(self.work, name + ".json"), self.process, f"the pose at {name}")
 
-    def drag(self, start, end, button=1, before_release=None, ctrl=False):
+    def drag(self, start, end, button=1, before_release=None, ctrl=False, prefix=""):
         """Moves to `start`, presses (sync "pressed"), moves to `end` in STEPS steps as a hand
-        would (sync "held"), calls before_release, releases (sync "released"). The script runs
-        drag_lines()."""
+        would (sync "held"), calls before_release, releases (sync "released"); each sync name
+        after `prefix`, so one script can hold several drags. The script runs drag_lines()."""
         self.move(*start)
         if ctrl:
             self.xdotool("keydown", "ctrl")
         self.xdotool("mousedown", button)
-        self.sync("pressed")
+        self.sync(prefix + "pressed")
         for i in range(1, STEPS + 1):
             t = i / STEPS
             self.move(start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1]))
             time.sleep(STEP_SECONDS)
-        self.sync("held")
+        self.sync(prefix + "held")
         if before_release:
             before_release()
         self.xdotool("mouseup", button)
         if ctrl:
             self.xdotool("keyup", "ctrl")
-        self.sync("released")
+        self.sync(prefix + "released")
 
     def key(self, name, *keys):
         """Holds `keys` down in order, syncs `name` while they are down (an instant tap can fall
@@ -342,8 +350,8 @@ def sync_lines(work, *names):
     return "".join(f"wait-file {work}/{n}.flag\nwait 2\nsave-pose {work}/{n}.json\n" for n in names)
 
 
-def drag_lines(work):
-    return sync_lines(work, "pressed", "held", "released")
+def drag_lines(work, prefix=""):
+    return sync_lines(work, prefix + "pressed", prefix + "held", prefix + "released")
 
 
 def script(rig, work, body, setup=""):
@@ -617,6 +625,185 @@ def taps_case(posekit, rig, display, work):
     log(f"ok: ctrl+z undid the set; K / I / K keyed {[c['dof'] for c in channels]} at 5, 10, 15; R X 30 Enter: {turned}")
 
 
+ALIGN_KEYS = (5, 12, 30)
+PAN_PIXELS = 120
+
+
+def axis_x(axis, frame):
+    """Where the probed time axis puts `frame` (window x)."""
+    return axis["x0"] + (frame - axis["f0"]) * (axis["x1"] - axis["x0"]) / (axis["f1"] - axis["f0"])
+
+
+def check_aligned(axis, what):
+    """Every key frame's mark sits at the same x in the ruler, the dope sheet and the curve view,
+    within a pixel, and there the axis says; the playhead's line runs through all three at its
+    frame's x. Returns the problems found."""
+    problems = []
+    for part in ("ruler", "dopeSheet", "curves"):
+        if not axis[part]:
+            return [f"{what}: the {part} is not shown"]
+    for frame in ALIGN_KEYS:
+        if not axis["f0"] <= frame <= axis["f1"]:
+            continue
+        expected = axis_x(axis, frame)
+        for part in ("ruler", "dopeSheet", "curves"):
+            xs = [x for f, x, *_ in axis[part]["keys"] if abs(f - frame) < 1e-6]
+            if not xs:
+                problems.append(f"{what}: the {part} drew no key mark at frame {frame}; it drew {axis[part]['keys']}")
+            elif any(abs(x - expected) > 1.0 for x in xs):
+                problems.append(f"{what}: the {part} drew frame {frame} at x {xs}, the axis puts it at {expected:.2f}")
+    line = axis["playheadLine"]
+    if not line:
+        problems.append(f"{what}: no playhead line (playhead {axis['playhead']}, view {axis['f0']}..{axis['f1']})")
+    else:
+        if abs(line["x"] - axis_x(axis, axis["playhead"])) > 1.0:
+            problems.append(f"{what}: the playhead line is at x {line['x']:.2f}, frame {axis['playhead']} is at "
+                            f"{axis_x(axis, axis['playhead']):.2f}")
+        if line["top"] > axis["ruler"]["top"] + 1 or line["bottom"] < axis["curves"]["bottom"] - 1:
+            problems.append(f"{what}: the playhead line runs {line['top']}..{line['bottom']}, not from the ruler's top "
+                            f"({axis['ruler']['top']}) to the curve view's bottom ({axis['curves']['bottom']})")
+    return problems
+
+
+def align_case(posekit, rig, display, work):
+    setup = ("select upper_arm_l\ndope-sheet on\n" +
+             "".join(f"frame {f}\nset upper_arm_l.rz {v}\nset upper_arm_l.rx {v / 2}\nkey\n"
+                     for f, v in zip(ALIGN_KEYS, (10, 40, -20))) + "frame 20")
+    body = (sync_lines(work, "clicked") + f"probe {work}/clicked.probe.json\n" +
+            drag_lines(work) + f"probe {work}/dragged.probe.json\n" +
+            sync_lines(work, "zoomed") + f"probe {work}/zoomed.probe.json\n" +
+            drag_lines(work, "pan-") + f"probe {work}/panned.probe.json\n" +
+            sync_lines(work, "home") + f"probe {work}/home.probe.json\n")
+    win = Window(posekit, display, work, script(rig, work, body, setup=setup))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        win.screenshot("align-start")
+        axis = read_json(f"{work}/probe.json")["timeAxis"]
+        problems = check_aligned(axis, "at the start")
+        ruler_y = (axis["ruler"]["top"] + axis["ruler"]["bottom"]) / 2
+        click_x = axis_x(axis, 27)
+        win.move(click_x, ruler_y)
+        win.xdotool("click", 1)
+        win.sync("clicked")
+        win.drag((click_x, ruler_y), (axis_x(axis, 8), ruler_y))
+        # Zoom in two wheel notches with ctrl, about frame 12's key.
+        zoom_x = axis_x(axis, 12)
+        win.move(zoom_x, ruler_y)
+        win.xdotool("keydown", "ctrl")
+        win.xdotool("click", 4)
+        win.xdotool("click", 4)
+        win.xdotool("keyup", "ctrl")
+        win.sync("zoomed")
+        win.screenshot("align-zoomed")
+        # Pan: a middle drag 120 px right over the dope sheet (its rows keep their place).
+        wait_for(f"{work}/zoomed.probe.json", win.process, "the probe after the zoom")
+        zoomed = read_json(f"{work}/zoomed.probe.json")["timeAxis"]
+        dope_y = (zoomed["dopeSheet"]["top"] + zoomed["dopeSheet"]["bottom"]) / 2
+        pan_x = axis_x(zoomed, 10)
+        win.drag((pan_x, dope_y), (pan_x + PAN_PIXELS, dope_y), button=2, prefix="pan-")
+        win.screenshot("align-panned")
+        # Home over the ruler: the playback range again.
+        win.move(axis_x(zoomed, 10), ruler_y)
+        win.key("home", "Home")
+        win.screenshot("align-home")
+        win.finish()
+    finally:
+        win.kill()
+    clicked = read_json(f"{work}/clicked.probe.json")["timeAxis"]
+    if clicked["playhead"] != 27:
+        problems.append(f"a click on the ruler at frame 27's x (x {click_x:.1f}) put the playhead at {clicked['playhead']}")
+    problems += check_aligned(clicked, "after the click")
+    dragged = read_json(f"{work}/dragged.probe.json")["timeAxis"]
+    if dragged["playhead"] != 8:
+        problems.append(f"a drag along the ruler to frame 8's x put the playhead at {dragged['playhead']}")
+    zoomed = read_json(f"{work}/zoomed.probe.json")["timeAxis"]
+    if not zoomed["f1"] - zoomed["f0"] < 0.9 * (axis["f1"] - axis["f0"]):
+        problems.append(f"ctrl+wheel up over the ruler should zoom in: {axis['f0']}..{axis['f1']} -> "
+                        f"{zoomed['f0']}..{zoomed['f1']}")
+    if abs(axis_x(zoomed, 12) - zoom_x) > 1.0:
+        problems.append(f"the zoom should keep frame 12 under the cursor (x {zoom_x:.1f}); it is at {axis_x(zoomed, 12):.1f}")
+    problems += check_aligned(zoomed, "zoomed in")
+    panned = read_json(f"{work}/panned.probe.json")["timeAxis"]
+    # The frame under the press ends under the release: the view moved PAN_PIXELS worth of frames left.
+    moved = (zoomed["f0"] - panned["f0"]) / (zoomed["f1"] - zoomed["f0"]) * (zoomed["x1"] - zoomed["x0"])
+    if abs(moved - PAN_PIXELS) > 2.0 or abs((panned["f1"] - panned["f0"]) - (zoomed["f1"] - zoomed["f0"])) > 1e-6:
+        problems.append(f"a {PAN_PIXELS} px middle drag should pan the view by as many pixels, keeping the zoom: "
+                        f"{zoomed['f0']}..{zoomed['f1']} -> {panned['f0']}..{panned['f1']} ({moved:.2f} px)")
+    problems += check_aligned(panned, "panned")
+    home = read_json(f"{work}/home.probe.json")["timeAxis"]
+    # The playback range is the new document's 0..48; Home shows it with a margin under 2 frames a side.
+    if not (-2.0 < home["f0"] <= 0.0 and 48.0 <= home["f1"] < 50.0):
+        problems.append(f"Home over the ruler should frame the playback range 0..48; it shows {home['f0']}..{home['f1']}")
+    problems += check_aligned(home, "after Home")
+    if problems:
+        raise Fail("\n".join(problems))
+    log(f"ok: keys {ALIGN_KEYS} at the same x (within 1 px) in ruler, dope sheet and curve view, before and after a "
+        f"zoom to {zoomed['f0']:.1f}..{zoomed['f1']:.1f}, a pan to {panned['f0']:.1f}..{panned['f1']:.1f} and Home "
+        f"({home['f0']:.1f}..{home['f1']:.1f}); the ruler click went to 27, the drag to 8")
+
+
+def anim_frames(path, joint_name):
+    """{dof: [(frame, value), ...]} of a saved animation's channels of one joint."""
+    return {c["dof"]: [(k["frame"], k["value"]) for k in c["keys"]]
+            for c in read_json(path)["channels"] if c["joint"] == joint_name}
+
+
+def curves_case(posekit, rig, display, work):
+    setup = ("select upper_arm_l\ndope-sheet on\n" +
+             "".join(f"frame {f}\nset upper_arm_l.rz {v}\nset upper_arm_l.rx {v / 2}\nkey\n"
+                     for f, v in zip(ALIGN_KEYS, (10, 40, -20))) + f"frame 20\nsave-anim {work}/keyed.anim.json")
+    body = (drag_lines(work, "box-") + f"probe {work}/boxed.probe.json\n" + drag_lines(work) +
+            f"save-anim {work}/moved.anim.json\n" + sync_lines(work, "undone") + f"save-anim {work}/undone.anim.json\n")
+    win = Window(posekit, display, work, script(rig, work, body, setup=setup))
+    try:
+        wait_for(f"{work}/probe.json", win.process, "the probe")
+        win.find()
+        axis = read_json(f"{work}/probe.json")["timeAxis"]
+        curves = axis["curves"]
+        if not curves:
+            raise Fail("the curve view is not shown")
+        at12 = [(x, y) for f, x, y, _ in curves["keys"] if f == 12]
+        if len(at12) != 3:
+            raise Fail(f"the curve view should draw upper_arm_l's rx, ry and rz keys at frame 12; it drew {curves['keys']}")
+        # A box on empty space from between frames 8 and 9 to between 15 and 16, over the curves'
+        # whole height: it holds the three keys at 12 and no others.
+        top, bottom = curves["top"] + 10, curves["bottom"] - 10
+        win.drag((axis_x(axis, 8.5), top), (axis_x(axis, 15.5), bottom), prefix="box-",
+                 before_release=lambda: win.screenshot("curves-box"))
+        wait_for(f"{work}/boxed.probe.json", win.process, "the probe after the box")
+        boxed = read_json(f"{work}/boxed.probe.json")["timeAxis"]["curves"]["keys"]
+        selected = sorted((f, round(y)) for f, _, y, on in boxed if on)
+        if selected != sorted((12, round(y)) for _, y in at12):
+            raise Fail(f"the box should select the three keys at frame 12 and no others; selected (frame, y) {selected}")
+        win.screenshot("curves-boxed")
+        # Drag one of them (the topmost) 3.3 frames right, level: whole frames, so all to 15.
+        x, y = min(at12, key=lambda p: p[1])
+        win.drag((round(x), round(y)), (round(x + axis_x(axis, 15.3) - axis_x(axis, 12)), round(y)),
+                 before_release=lambda: win.screenshot("curves-drag"))
+        win.screenshot("curves-moved")
+        win.key("undone", "ctrl", "z")
+        win.finish()
+    finally:
+        win.kill()
+    keyed = anim_frames(f"{work}/keyed.anim.json", "upper_arm_l")
+    moved = anim_frames(f"{work}/moved.anim.json", "upper_arm_l")
+    undone = anim_frames(f"{work}/undone.anim.json", "upper_arm_l")
+    if sorted(keyed) != ["rx", "ry", "rz"]:
+        raise Fail(f"the setup should key upper_arm_l's rx, ry, rz; keyed {sorted(keyed)}")
+    problems = []
+    for dof, keys in keyed.items():
+        expected = [(15 if f == 12 else f, v) for f, v in keys]
+        if moved.get(dof) != expected:
+            problems.append(f"upper_arm_l.{dof}: the key at 12 should move to 15 with its value, the others stay: "
+                            f"expected {expected}, got {moved.get(dof)}")
+    if undone != keyed:
+        problems.append(f"one ctrl+z should undo the whole move: keyed {keyed}, after undo {undone}")
+    if problems:
+        raise Fail("\n".join(problems))
+    log(f"ok: the box selected rx, ry, rz at 12; the drag moved all three to 15 with their values; ctrl+z put them back")
+
+
 CASES = {
     "ring-rz": lambda p, r, d, w: ring_case(p, r, d, w, "rz"),
     "ring-ry": lambda p, r, d, w: ring_case(p, r, d, w, "ry"),
@@ -625,6 +812,8 @@ CASES = {
     "ik": ik_case,
     "pin": pin_case,
     "taps": taps_case,
+    "align": align_case,
+    "curves": curves_case,
 }
 
 

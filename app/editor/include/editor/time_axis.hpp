@@ -4,7 +4,6 @@
 // the same x in all three. Zoom about the cursor, pan, framing the playback range, following the
 // playhead during playback and the ruler's label step are all here, testable without a window.
 
-#include <utility>
 #include <vector>
 
 namespace posekit::editor {
@@ -61,10 +60,16 @@ class TimeAxis {
 // Where the timeline drew the axis in its last frame (window pixels), for the probe: each part's
 // span and rectangle, and the frame and x of each key mark it drew (the ruler's ticks, the dope
 // sheet's summary row, the curve view's keys); the playhead's x and how far down its line ran.
+struct KeyMark {
+  double frame = 0.0;
+  float x = 0, y = 0;     // the mark's centre
+  bool selected = false;  // drawn as selected (the curve view's selection)
+};
+
 struct TimeAxisPart {
   bool shown = false;
   float x0 = 0, x1 = 0, top = 0, bottom = 0;
-  std::vector<std::pair<double, float>> keys;  // frame, x
+  std::vector<KeyMark> keys;
 };
 
 struct TimelineDrawn {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "editor/app_files.hpp"
@@ -39,13 +40,41 @@ struct DopeSheetState {
   std::vector<JointIndex> expanded;
 };
 
-// What a drag in the curve view holds.
-enum class CurveDrag { None, Key, InHandle, OutHandle };
+// What a drag in the curve view holds: the selected keys, a Bezier handle of the one selected
+// key, or a selection box.
+enum class CurveDrag { None, Keys, InHandle, OutHandle, Box };
 
+// The curve view: the joint whose DOFs it shows, the DOFs hidden by their checkbox, the value
+// range (fitted to the shown curves until a middle drag moves it; Home fits it again), and the
+// selected keys across curves.
 struct CurveViewState {
-  std::optional<int> param;  // the DOF shown
-  std::optional<std::size_t> key;
+  std::optional<JointIndex> joint;
+  std::vector<int> hidden;  // params
+  bool normalize = false;   // every curve scaled to the same height
+  bool fitValues = true;
+  float v0 = -1.0f, v1 = 1.0f;  // shown values (degrees / metres, or 0..1 normalized)
+  std::vector<editor::KeyRef> selection;
   CurveDrag drag = CurveDrag::None;
+  float pressX = 0, pressY = 0;  // where the drag began (window pixels)
+  double dragFrames = 0.0;       // the key drag's offset as last shown: frames and shown value
+  float dragValue = 0.0f;
+  std::optional<std::pair<float, float>> panValues;  // v0, v1 as a middle-drag pan found them
+};
+
+// The time axis's own mouse state (the axis itself is the view's): a ruler scrub or a middle-drag
+// pan under way, the playback range the axis last framed, the playhead's frame at the last
+// frame (a jump is followed), and whether the mouse is over the timeline and over the curve view
+// (Home then frames the time axis or the curves, not the figure).
+struct TimelineState {
+  bool scrubbing = false;
+  bool panning = false;
+  float panFrom = 0, panFromY = 0;                  // the pan's press and the frames shown then
+  std::pair<double, double> panFrames{0.0, 0.0};
+  bool panOverCurves = false;                       // it began over the curve view (values pan too)
+  std::optional<std::pair<double, double>> framedRange;
+  std::optional<double> lastFrame;
+  bool hovered = false;
+  bool curvesHovered = false;
 };
 
 struct UiState {
@@ -76,6 +105,7 @@ struct UiState {
   std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
   DopeSheetState dopeSheet;
   CurveViewState curveView;
+  TimelineState timeline;
   bool showShortcuts = false;
   bool showAbout = false;
 };
