@@ -82,6 +82,22 @@ bool isSelected(const CurveViewState& state, int param, double frame) {
                      [&](const editor::KeyRef& k) { return k.param == param && std::abs(k.frame - frame) < kFrameTolerance; });
 }
 
+bool isShown(const editor::Editor& editor, const CurveViewState& state, int param) {
+  return editor.animation().curve(param) && std::find(state.hidden.begin(), state.hidden.end(), param) == state.hidden.end();
+}
+
+// Whether the shown curves are normalized: as the checkbox was set, or else when they mix degrees
+// and metres (a free joint's), where the translations would lie flat beside the angles.
+bool normalizes(const editor::Editor& editor, const CurveViewState& state, const JointDesc& joint) {
+  if (state.normalize) return *state.normalize;
+  bool angles = false, lengths = false;
+  for (int p = 0; p < joint.paramCount(); ++p) {
+    if (!isShown(editor, state, joint.firstParam + p)) continue;
+    (joint.paramKind(p) == ParamKind::Length ? lengths : angles) = true;
+  }
+  return angles && lengths;
+}
+
 // The DOF list in the gutter: a checkbox per DOF in its curve's colour, "normalize", and for one
 // selected key its interpolation and value.
 void drawCurveList(Context& context, const JointDesc& joint) {
@@ -106,9 +122,12 @@ void drawCurveList(Context& context, const JointDesc& joint) {
     if (!animated && ImGui::IsItemHovered()) ImGui::SetTooltip("No keys yet: K keys the joint");
     if (p % 3 != 2 && p + 1 < joint.paramCount()) ImGui::SameLine();
   }
-  if (ImGui::Checkbox("normalize", &state.normalize)) state.fitValues = true;
+  bool normalize = normalizes(editor, state, joint);
+  if (ImGui::Checkbox("normalize", &normalize)) state.normalize = normalize;
   ImGui::PopStyleVar(2);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Scale every curve to the same height");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Scale every curve to the same height (until set, on when degrees and metres are shown together)");
+  }
   if (state.selection.size() != 1) {
     if (!state.selection.empty()) ImGui::TextDisabled("%d keys", static_cast<int>(state.selection.size()));
     return;
@@ -162,21 +181,33 @@ void drawValueGrid(const Canvas& canvas) {
   }
 }
 
-// Samples every `step` pixels across the visible frames; translations dashed.
+// Samples every `step` pixels across the visible frames, one polyline (no seams between
+// segments); translations dashed, a polyline per dash.
 void drawCurve(const Canvas& canvas, const Shown& shown) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const editor::TimeAxis& axis = canvas.axis;
-  constexpr float kStep = 2.0f, kDash = 6.0f;
+  constexpr float kStep = 2.0f, kDash = 6.0f, kThickness = 1.5f;
   int hint = 0;
-  ImVec2 previous(axis.x0(), canvas.y(shown.display(shown.curve->evaluate(axis.f0(), hint))));
-  float travelled = 0.0f;
-  for (float x = axis.x0() + kStep; x <= axis.x1() + kStep; x += kStep) {
+  std::vector<ImVec2> run;
+  const auto flush = [&] {
+    if (run.size() > 1) draw->AddPolyline(run.data(), static_cast<int>(run.size()), shown.color, 0, kThickness);
+    run.clear();
+  };
+  float travelled = 0.0f;  // along the curve, for the dashes
+  ImVec2 previous;
+  for (float x = axis.x0(); x <= axis.x1() + kStep; x += kStep) {
     const ImVec2 point(x, canvas.y(shown.display(shown.curve->evaluate(axis.xToFrame(x), hint))));
-    const float length = std::hypot(point.x - previous.x, point.y - previous.y);
-    if (!shown.dashed || static_cast<int>(travelled / kDash) % 2 == 0) draw->AddLine(previous, point, shown.color, 1.5f);
-    travelled += length;
+    if (x > axis.x0()) travelled += std::hypot(point.x - previous.x, point.y - previous.y);
     previous = point;
+    const bool on = !shown.dashed || static_cast<int>(travelled / kDash) % 2 == 0;
+    if (on) {
+      run.push_back(point);
+    } else if (!run.empty()) {
+      run.push_back(point);  // the dash ends here
+      flush();
+    }
   }
+  flush();
 }
 
 // Where a key of `shown` appears, moved by the drag under way when it is selected.
@@ -347,7 +378,8 @@ void drawAndEditKeys(Context& context, const Canvas& canvas, const std::vector<S
 }  // namespace
 
 // The curve view: every DOF of the selected joint on the shared time axis (angles in degrees,
-// translations in metres, or each scaled to the same height with "normalize"), coloured like the
+// translations in metres, or each scaled to the same height with "normalize", which is on by
+// itself while both units are shown, until set), coloured like the
 // axes, translations dashed; a checkbox per DOF shows or hides it. A click selects a key (shift
 // adds or removes), a drag on empty space box-selects (shift adds), dragging a selected key moves
 // every selected key in whole frames and value as one undo step; the one selected
@@ -383,18 +415,22 @@ ImDrawList* drawCurveView(Context& context) {
   ImGui::EndGroup();
   ImGui::PopClipRect();
 
+  const bool normalized = normalizes(editor, state, joint);
+  if (normalized != state.normalized) {  // toggled, or curves shown or hidden: the value range again
+    state.normalized = normalized;
+    state.fitValues = true;
+  }
   std::vector<Shown> shown;
   for (int p = 0; p < joint.paramCount(); ++p) {
     const int param = joint.firstParam + p;
-    const Curve* curve = editor.animation().curve(param);
-    if (!curve || std::find(state.hidden.begin(), state.hidden.end(), param) != state.hidden.end()) continue;
+    if (!isShown(editor, state, param)) continue;
     Shown s;
     s.param = param;
-    s.curve = curve;
+    s.curve = editor.animation().curve(param);
     s.dashed = joint.paramKind(p) == ParamKind::Length;
     s.unit = s.dashed ? 1.0f : radiansToDegrees(1.0f);
     s.color = axisColor(joint.paramName(p));
-    s.normalize = state.normalize;
+    s.normalize = normalized;
     measure(s);
     shown.push_back(s);
   }
@@ -405,7 +441,8 @@ ImDrawList* drawCurveView(Context& context) {
   });
 
   // Home: the shown curves' frames on the shared axis, and their values.
-  if (context.ui.timeline.curvesHovered && context.ui.keys.pressed(GLFW_KEY_HOME) && !shown.empty()) {
+  if (context.ui.timeline.curvesHovered && !ImGui::GetIO().WantTextInput && context.ui.keys.pressed(GLFW_KEY_HOME) &&
+      !shown.empty()) {
     double first = shown.front().curve->firstFrame(), last = shown.front().curve->lastFrame();
     for (const Shown& s : shown) {
       first = std::min(first, s.curve->firstFrame());
@@ -416,10 +453,10 @@ ImDrawList* drawCurveView(Context& context) {
   }
   Canvas canvas{axis, childLo.y + border, childLo.y + childSize.y - border, state.v0, state.v1};
   if (state.fitValues && state.drag == CurveDrag::None && !shown.empty()) {
-    float lo = state.normalize ? 0.0f : shown.front().lo, hi = state.normalize ? 1.0f : shown.front().hi;
+    float lo = normalized ? 0.0f : shown.front().lo, hi = normalized ? 1.0f : shown.front().hi;
     for (const Shown& s : shown) {
-      lo = std::min(lo, state.normalize ? 0.0f : s.lo);
-      hi = std::max(hi, state.normalize ? 1.0f : s.hi);
+      lo = std::min(lo, normalized ? 0.0f : s.lo);
+      hi = std::max(hi, normalized ? 1.0f : s.hi);
     }
     const float pad = 0.06f * (hi - lo);
     state.v0 = canvas.v0 = lo - pad;
@@ -443,7 +480,7 @@ ImDrawList* drawCurveView(Context& context) {
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(ImVec2(axis.x0() - 6, childLo.y), ImVec2(axis.x1() + 6, childLo.y + childSize.y), true);
-  if (!state.normalize) drawValueGrid(canvas);
+  if (!normalized) drawValueGrid(canvas);
   if (shown.empty()) {
     draw->AddText(ImVec2(axis.x0() + 8, canvas.top + 4), ImGui::GetColorU32(ImGuiCol_TextDisabled),
                   ("no curves shown: K keys " + joint.name).c_str());

@@ -50,7 +50,8 @@ enum class CurveDrag { None, Keys, InHandle, OutHandle, Box };
 struct CurveViewState {
   std::optional<JointIndex> joint;
   std::vector<int> hidden;  // params
-  bool normalize = false;   // every curve scaled to the same height
+  std::optional<bool> normalize;  // every curve scaled to the same height; unset: when degrees and metres mix
+  bool normalized = false;        // as last drawn
   bool fitValues = true;
   float v0 = -1.0f, v1 = 1.0f;  // shown values (degrees / metres, or 0..1 normalized)
   std::vector<editor::KeyRef> selection;
