@@ -151,7 +151,7 @@ if(POSEKIT_BUILD_APP)
       "ik|ctrl-dragging the hand brings it to the dragged point within a pixel's worth"
       "pin|a pinned foot stays put while the hips are ctrl-dragged"
       "taps|instant key taps (ctrl+z, K, I, R X 30 Enter) are none of them missed"
-      "align|ruler, dope sheet and curve view put a frame at the same x, also after zoom, pan and Home, and a ruler click moves the playhead there"
+      "align|ruler, dope sheet and curve view put a frame at the same x, also after zoom, pan, Home and a followed jump, and a ruler click moves the playhead there"
       "curves|a box selects keys across curves and a drag moves them together, one undo step")
     string(REPLACE "|" ";" parts "${case_and_name}")
     list(GET parts 0 case)

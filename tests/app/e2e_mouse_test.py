@@ -24,7 +24,8 @@ Cases:
                     pixel, and where the axis puts the frame), the playhead is one line through
                     all three; a click on the ruler at frame 27's x moves the playhead to 27, a
                     drag along it to 8, ctrl+wheel zooms about the cursor, a middle drag pans by
-                    the dragged pixels, Home frames the playback range: aligned after each
+                    the dragged pixels, Home frames the playback range, the view follows a
+                    jump of the playhead out of it (shift+right): aligned after each
   curves            box-select on empty space takes the keys of all three curves at one frame, a
                     drag of one moves them together by whole frames, one ctrl+z undoes it
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
@@ -673,7 +674,9 @@ def align_case(posekit, rig, display, work):
             drag_lines(work) + f"probe {work}/dragged.probe.json\n" +
             sync_lines(work, "zoomed") + f"probe {work}/zoomed.probe.json\n" +
             drag_lines(work, "pan-") + f"probe {work}/panned.probe.json\n" +
-            sync_lines(work, "home") + f"probe {work}/home.probe.json\n")
+            sync_lines(work, "home") + f"probe {work}/home.probe.json\n" +
+            sync_lines(work, "close") + f"probe {work}/close.probe.json\n" +
+            sync_lines(work, "jumped") + f"probe {work}/jumped.probe.json\n" + sync_lines(work, "end"))
     win = Window(posekit, display, work, script(rig, work, body, setup=setup))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
@@ -707,6 +710,16 @@ def align_case(posekit, rig, display, work):
         win.move(axis_x(zoomed, 10), ruler_y)
         win.key("home", "Home")
         win.screenshot("align-home")
+        # Zoom in close about frame 10 (ten notches: under 9 frames across), then shift+right
+        # jumps to the last key, 30, out of that view: the view follows it.
+        win.xdotool("keydown", "ctrl")
+        for _ in range(10):
+            win.xdotool("click", 4)
+        win.xdotool("keyup", "ctrl")
+        win.sync("close")
+        win.key("jumped", "shift", "Right")
+        win.screenshot("align-jumped")
+        win.sync("end")
         win.finish()
     finally:
         win.kill()
@@ -736,11 +749,24 @@ def align_case(posekit, rig, display, work):
     if not (-2.0 < home["f0"] <= 0.0 and 48.0 <= home["f1"] < 50.0):
         problems.append(f"Home over the ruler should frame the playback range 0..48; it shows {home['f0']}..{home['f1']}")
     problems += check_aligned(home, "after Home")
+    close = read_json(f"{work}/close.probe.json")["timeAxis"]
+    jumped = read_json(f"{work}/jumped.probe.json")["timeAxis"]
+    if not close["f1"] < 30:
+        problems.append(f"ten ctrl+wheel notches about frame 10 should leave frame 30 out of view; it shows "
+                        f"{close['f0']}..{close['f1']}")
+    elif jumped["playhead"] != 30 or not jumped["f0"] <= 30 <= jumped["f1"]:
+        problems.append(f"shift+right should jump to the last key, 30, and the view follow it: playhead "
+                        f"{jumped['playhead']}, view {jumped['f0']}..{jumped['f1']}")
+    elif abs((jumped["f1"] - jumped["f0"]) - (close["f1"] - close["f0"])) > 1e-6:
+        problems.append(f"following the playhead should keep the zoom: {close['f0']}..{close['f1']} -> "
+                        f"{jumped['f0']}..{jumped['f1']}")
+    problems += check_aligned(jumped, "after the jump")
     if problems:
         raise Fail("\n".join(problems))
     log(f"ok: keys {ALIGN_KEYS} at the same x (within 1 px) in ruler, dope sheet and curve view, before and after a "
         f"zoom to {zoomed['f0']:.1f}..{zoomed['f1']:.1f}, a pan to {panned['f0']:.1f}..{panned['f1']:.1f} and Home "
-        f"({home['f0']:.1f}..{home['f1']:.1f}); the ruler click went to 27, the drag to 8")
+        f"({home['f0']:.1f}..{home['f1']:.1f}); the ruler click went to 27, the drag to 8; the view followed a jump "
+        f"to 30 ({jumped['f0']:.1f}..{jumped['f1']:.1f})")
 
 
 def anim_frames(path, joint_name):
