@@ -175,9 +175,9 @@ void drawValueGrid(const Canvas& canvas) {
   for (double k = first; k <= last && k - first < 100; ++k) {
     const float value = static_cast<float>(k * step);
     const float y = std::round(canvas.y(value));
-    draw->AddLine(ImVec2(axis.x0(), y), ImVec2(axis.x1(), y), k == 0.0 ? theme::kGuideLine : theme::kValueGrid);
+    draw->AddLine(ImVec2(axis.x0(), y), ImVec2(axis.x1(), y), k == 0.0 ? theme::kGuideLine : theme::valueGrid());
     std::snprintf(label, sizeof label, "%g", k * step + 0.0);  // + 0.0: no "-0"
-    draw->AddText(ImVec2(axis.x0() + 3, y - ImGui::GetTextLineHeight()), theme::kValueLabel, label);
+    draw->AddText(ImVec2(axis.x0() + 3, y - ImGui::GetTextLineHeight()), theme::valueLabel(), label);
   }
 }
 

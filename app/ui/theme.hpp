@@ -9,11 +9,7 @@ namespace posekit::ui::theme {
 inline const ImU32 kPlayhead = IM_COL32(90, 160, 255, 200);
 inline const ImU32 kKeyMarker = IM_COL32(255, 200, 60, 255);  // ticks on the ruler
 inline const ImU32 kRulerBackground = IM_COL32(0, 0, 0, 60);
-inline const ImU32 kRulerTick = IM_COL32(160, 160, 160, 200);
-inline const ImU32 kRulerLabel = IM_COL32(200, 200, 200, 255);
 inline const ImU32 kOutsideRange = IM_COL32(0, 0, 0, 70);  // frames outside the playback range
-inline const ImU32 kValueGrid = IM_COL32(255, 255, 255, 16);    // the curve view's value lines
-inline const ImU32 kValueLabel = IM_COL32(150, 150, 150, 200);
 inline const ImU32 kSelectBox = IM_COL32(120, 170, 255, 60);
 inline const ImU32 kSelectBoxEdge = IM_COL32(120, 170, 255, 200);
 // The curve view's curves, coloured like the axes (and the gizmo's rings); a DOF with no axis
@@ -34,6 +30,12 @@ inline const ImU32 kCursorLabelBackground = IM_COL32(0, 0, 0, 150);  // behind t
 inline const ImU32 kChain = IM_COL32(90, 230, 205, 255);
 inline const ImU32 kPin = IM_COL32(255, 90, 160, 255);
 inline const ImVec4 kPinText(1.0f, 0.35f, 0.63f, 1.0f);
+// The ruler's ticks and labels and the curve view's value grid: from ImGui's text colours, so
+// they read in the light theme too.
+inline ImU32 rulerLabel() { return ImGui::GetColorU32(ImGuiCol_Text); }
+inline ImU32 rulerTick() { return ImGui::GetColorU32(ImGuiCol_TextDisabled); }
+inline ImU32 valueGrid() { return ImGui::GetColorU32(ImGuiCol_Text, 0.07f); }
+inline ImU32 valueLabel() { return ImGui::GetColorU32(ImGuiCol_TextDisabled); }
 // Text.
 inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
 inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);

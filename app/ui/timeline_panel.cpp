@@ -55,15 +55,15 @@ void drawRuler(Context& context) {
   if (minor >= 1.0 && minor * axis.pixelsPerFrame() >= 4.0) {
     for (double f = std::ceil(axis.f0() / minor) * minor; f <= axis.f1(); f += minor) {
       const float x = std::round(axis.frameToX(f));
-      draw->AddLine(ImVec2(x, bottom - 4), ImVec2(x, bottom), theme::kRulerTick);
+      draw->AddLine(ImVec2(x, bottom - 4), ImVec2(x, bottom), theme::rulerTick());
     }
   }
   char label[32];
   for (double f = std::ceil(axis.f0() / step) * step; f <= axis.f1(); f += step) {
     const float x = std::round(axis.frameToX(f));
-    draw->AddLine(ImVec2(x, bottom - 9), ImVec2(x, bottom), theme::kRulerTick);
+    draw->AddLine(ImVec2(x, bottom - 9), ImVec2(x, bottom), theme::rulerTick());
     std::snprintf(label, sizeof label, "%.0f", f + 0.0);  // + 0.0: no "-0"
-    draw->AddText(ImVec2(x + 3, top + 1), theme::kRulerLabel, label);
+    draw->AddText(ImVec2(x + 3, top + 1), theme::rulerLabel(), label);
   }
   drawn = {true, axis.x0(), axis.x1(), top, bottom, {}};
   for (double key : editor.keyFrames(editor.selected())) {
