@@ -262,7 +262,7 @@ void handleShortcuts(Context& context) {
   if (keys.pressed(GLFW_KEY_Q, kModCtrl)) session.requestQuit();
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys
   const auto pressed = [&keys](int key) { return keys.pressed(key); };
-  if (keys.pressed(GLFW_KEY_HOME, 0, kModShift)) frameAll(view, session);
+  if (keys.pressed(GLFW_KEY_HOME, 0, kModShift) && !context.ui.timeline.hovered) frameAll(view, session);  // over the timeline: its own
   if (keys.pressed(GLFW_KEY_HOME, kModShift)) frameAnimation(view, session);
   if (keys.pressed(GLFW_KEY_F, 0, kModShift)) frameSelected(view, session);
   if (keys.count(GLFW_KEY_F, kModShift) % 2 == 1) setFollow(view, session, !view.follow);

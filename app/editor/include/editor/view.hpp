@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "editor/panel_layout.hpp"
+#include "editor/time_axis.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
@@ -44,6 +45,8 @@ struct View {
   bool follow = false;
   std::optional<glm::vec3> followedRoot;  // the root's place at the last trackFigure
   double followedFrame = 0.0;             // and the playhead's
+  TimeAxis timeAxis;       // the frames the timeline's ruler, the dope sheet and the curve view show
+  TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
