@@ -63,7 +63,8 @@ void drawRuler(Context& context) {
     const float x = std::round(axis.frameToX(f));
     draw->AddLine(ImVec2(x, bottom - 9), ImVec2(x, bottom), theme::rulerTick());
     std::snprintf(label, sizeof label, "%.0f", f + 0.0);  // + 0.0: no "-0"
-    draw->AddText(ImVec2(x + 3, top + 1), theme::rulerLabel(), label);
+    // A label the right edge would cut ("3" of 300) is left out; its tick stays.
+    if (x + 3 + ImGui::CalcTextSize(label).x <= axis.x1()) draw->AddText(ImVec2(x + 3, top + 1), theme::rulerLabel(), label);
   }
   drawn = {true, axis.x0(), axis.x1(), top, bottom, {}};
   for (double key : editor.keyFrames(editor.selected())) {

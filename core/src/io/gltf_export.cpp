@@ -39,6 +39,8 @@ constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
 constexpr std::uint32_t kGlbVersion = 2;
 constexpr std::uint32_t kGlbJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kGlbBinChunk = 0x004E4942;   // "BIN\0"
+// Bytes the animation buffer reserves beyond its data for writeGlb's header and JSON chunk.
+constexpr std::size_t kGlbHeadroom = 64 * 1024;
 
 // Numbers people read (node TRS): the shortest decimal that reads back as the float.
 double readable(float value) { return detail::shortestForFloat(value); }
@@ -49,10 +51,10 @@ OrderedJson vec3Json(const glm::vec3& v) { return OrderedJson::array({readable(v
 
 // The rotation of a rigid 4x4 as a unit quaternion, worked in double so it is unit to float
 // precision however the matrix was rounded.
-glm::quat rotationOf(const glm::mat4& m) {
-  const glm::dquat q = glm::normalize(glm::quat_cast(glm::dmat3(glm::mat3(m))));
-  return glm::quat(static_cast<float>(q.w), static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z));
-}
+// In float and not renormalized: Shepperd's method (glm's quat_cast, from the largest of w, x, y,
+// z) on FK's orthonormal rotation gives a unit quaternion within a few ulp, and every animation
+// sample pays for this call.
+glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
 
 OrderedJson quatJson(const glm::quat& q) {
   return OrderedJson::array({readable(q.x), readable(q.y), readable(q.z), readable(q.w)});
@@ -275,7 +277,9 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
   if (tracks.empty()) return nullptr;
   std::size_t bytesPerFrame = sizeof(float);  // the time
   for (const Track& track : tracks) bytesPerFrame += (track.rotation ? 16 : 0) + (track.translation ? 12 : 0);
-  buffer.reserveCapacity(bytesPerFrame * frameCount + 4 * (2 * tracks.size() + 1));  // + alignment
+  // + alignment, + room for a GLB container's header and JSON, which writeGlb puts in front of the
+  // bytes by moving them within this allocation.
+  buffer.reserveCapacity(bytesPerFrame * frameCount + 4 * (2 * tracks.size() + 1) + kGlbHeadroom);
 
   const int timeAccessor = buffer.addAccessor(
       buffer.addView(buffer.append(times), times.size() * sizeof(float), 0), kFloat, frameCount, "SCALAR",
@@ -412,12 +416,6 @@ GltfDocument buildDocument(const Skeleton& skeleton, const Pose& pose, const Ani
   return {detail::formatJson(root), std::move(buffer.bytes())};
 }
 
-void appendU32(std::string& out, std::uint32_t value) {
-  char bytes[4];
-  std::memcpy(bytes, &value, 4);
-  out.append(bytes, 4);
-}
-
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c); });
@@ -437,22 +435,31 @@ std::string writeGlb(const Skeleton& skeleton, const Pose& pose, const Animation
   GltfDocument document = buildDocument(skeleton, pose, animation, nullptr);
   // Chunks are 4-byte aligned: the JSON padded with spaces, the BIN with zeros.
   document.json.append((4 - document.json.size() % 4) % 4, ' ');
-  document.bin.append((4 - document.bin.size() % 4) % 4, '\0');
-  const std::size_t total = 12 + 8 + document.json.size() + 8 + document.bin.size();
+  const std::size_t binLength = (document.bin.size() + 3) & ~std::size_t{3};
+  const std::size_t head = 12 + 8 + document.json.size() + 8;
+  const std::size_t total = head + binLength;
   if (total > std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("the GLB would be " + std::to_string(total) + " bytes, above the 4 GiB limit");
   }
-  std::string out;
-  out.reserve(total);
-  appendU32(out, kGlbMagic);
-  appendU32(out, kGlbVersion);
-  appendU32(out, static_cast<std::uint32_t>(total));
-  appendU32(out, static_cast<std::uint32_t>(document.json.size()));
-  appendU32(out, kGlbJsonChunk);
-  out += document.json;
-  appendU32(out, static_cast<std::uint32_t>(document.bin.size()));
-  appendU32(out, kGlbBinChunk);
-  out += document.bin;
+  // The container is the buffer itself, its bytes moved up to make room for the header and the
+  // JSON chunk (within its allocation, which has room for them: no second copy of a long clip).
+  std::string out = std::move(document.bin);
+  out.resize(binLength, '\0');
+  out.insert(0, head, '\0');
+  char* at = out.data();
+  const auto put = [&](std::uint32_t value) {
+    std::memcpy(at, &value, 4);
+    at += 4;
+  };
+  put(kGlbMagic);
+  put(kGlbVersion);
+  put(static_cast<std::uint32_t>(total));
+  put(static_cast<std::uint32_t>(document.json.size()));
+  put(kGlbJsonChunk);
+  std::memcpy(at, document.json.data(), document.json.size());
+  at += document.json.size();
+  put(static_cast<std::uint32_t>(binLength));
+  put(kGlbBinChunk);
   return out;
 }
 
