@@ -14,6 +14,7 @@ add_library(posekit_core
   src/skeleton/skeleton_builder.cpp
   src/pose/pose.cpp
   src/pose/mirror.cpp
+  src/pose/randomize.cpp
   src/fk/forward_kinematics.cpp
   src/fk/fk_explain.cpp
   src/ik/ik_solver.cpp

@@ -3,6 +3,8 @@
 #include "cli/cli_support.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -21,6 +23,7 @@
 #include "posekit/io/pose_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "posekit/io/world_json.hpp"
+#include "posekit/pose/randomize.hpp"
 #include "posekit/text/number_text.hpp"
 
 #ifndef POSEKIT_ASSET_DIR
@@ -48,6 +51,8 @@ constexpr std::string_view kMainUsage =
     "                                                    read another tool's file into a rig (and animation)\n"
     "  ik RIG [--pose POSE] --target JOINT=X,Y,Z [...] --out POSE.json\n"
     "                                                    solve a pose for world targets (inverse kinematics)\n"
+    "  randomize RIG --seed N [--joint JOINT [--subtree]] [--pose POSE] --pose-out POSE.json\n"
+    "                                                    write a random pose within the limits, the same for a seed\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -392,6 +397,84 @@ int runLint(std::span<const std::string_view> args, std::ostream& out, std::ostr
   return errors > 0 ? kExitBadFile : kExitOk;
 }
 
+constexpr std::string_view kRandomizeUsage =
+    "usage: posekit randomize RIG --seed N [--joint JOINT [--subtree]] [--pose POSE] --pose-out POSE.json\n";
+constexpr std::string_view kRandomizeHelp =
+    "\n"
+    "Writes a pose with random values within the DOFs' limits, the same for a seed on every machine\n"
+    "(the window's Randomize with the same seed and scope gives the same values).\n"
+    "  RIG              a posekit-rig file\n"
+    "  --seed N         a whole number from 0 to 4294967295\n"
+    "  --joint JOINT    randomize only JOINT's DOFs (default: every joint)\n"
+    "  --subtree        with --joint: JOINT and every joint below it\n"
+    "  --pose POSE      the values the other DOFs keep (default: every DOF at its default)\n"
+    "  --pose-out FILE  the posekit-pose file to write\n"
+    "Unlimited angles are drawn from -180 to 180 deg; translations without both limits keep their\n"
+    "values; mimic joints follow their leaders. Spherical and free joints draw each Euler angle\n"
+    "within its own limits.\n";
+
+int runRandomize(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  FigureArgs figureArgs;
+  std::optional<std::uint32_t> seed;
+  std::optional<std::string> jointName, outPath;
+  bool subtree = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (isHelp(arg)) {
+      out << kRandomizeUsage << kRandomizeHelp;
+      return kExitOk;
+    }
+    if (arg == "--seed" || arg == "--joint" || arg == "--pose" || arg == "--pose-out") {
+      if (i + 1 == args.size()) throw UsageError{std::string(arg) + " needs a value", kRandomizeUsage};
+      const std::string_view value = args[++i];
+      if (arg == "--seed") {
+        std::uint32_t n = 0;
+        const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+        if (ec != std::errc() || end != value.data() + value.size()) {
+          throw UsageError{"--seed " + std::string(value) + ": expected a whole number from 0 to 4294967295",
+                           kRandomizeUsage};
+        }
+        seed = n;
+      } else if (arg == "--joint") {
+        jointName = std::string(value);
+      } else if (arg == "--pose") {
+        figureArgs.posePath = std::string(value);
+      } else {
+        outPath = std::string(value);
+      }
+    } else if (arg == "--subtree") {
+      subtree = true;
+    } else if (arg.starts_with("--")) {
+      throw UsageError{"unknown option " + std::string(arg), kRandomizeUsage};
+    } else if (figureArgs.rigPath) {
+      throw UsageError{"unexpected argument " + std::string(arg), kRandomizeUsage};
+    } else {
+      figureArgs.rigPath = std::string(arg);
+    }
+  }
+  if (!figureArgs.rigPath) throw UsageError{"missing RIG", kRandomizeUsage};
+  if (!seed) throw UsageError{"missing --seed N", kRandomizeUsage};
+  if (!outPath) throw UsageError{"missing --pose-out POSE.json", kRandomizeUsage};
+  if (subtree && !jointName) throw UsageError{"--subtree needs --joint JOINT", kRandomizeUsage};
+  auto figure = loadFigure(figureArgs, kRandomizeUsage, err);
+  if (!figure) return kExitBadFile;
+  std::optional<JointIndex> joint;
+  if (jointName) {
+    joint = figure->skeleton.findJoint(*jointName);
+    if (!joint) {
+      throw UsageError{"--joint " + *jointName + ": unknown joint \"" + *jointName + "\" in rig \"" +
+                           figure->skeleton.name() + "\"",
+                       kRandomizeUsage};
+    }
+  }
+  randomizePose(figure->skeleton, *seed, randomizeScope(figure->skeleton, joint, subtree), figure->pose);
+  if (const auto error = io::savePoseFile(*outPath, figure->skeleton, figure->pose)) {
+    err << *error << '\n';
+    return kExitBadFile;
+  }
+  return kExitOk;
+}
+
 using CommandFunction = int (*)(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 struct Command {
@@ -402,7 +485,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"fk", runFk},         {"validate", runValidate}, {"render", runRender},
     {"sample", runSample}, {"export", runExport},     {"import", runImport},
-    {"ik", runIk},         {"lint", runLint},
+    {"ik", runIk},         {"lint", runLint},         {"randomize", runRandomize},
 };
 
 }  // namespace

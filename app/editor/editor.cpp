@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "posekit/math/euler.hpp"
+#include "posekit/pose/randomize.hpp"
 #include "posekit/text/number_text.hpp"
 
 namespace posekit::editor {
@@ -53,6 +54,8 @@ void Editor::replaceDocument(Document document) {
   undoBytes_ = 0;
   snapshot_.reset();
   dragBefore_.reset();
+  ignoreLimits_ = false;
+  dragScratch_.assign(document_.pose.params.size(), 0.0f);
   changed_ = true;
 }
 
@@ -71,7 +74,55 @@ void Editor::enforce(Pose& next) const {
   for (int p = 0; p < skeleton().paramCount(); ++p) {
     if (locked_[p]) next.params[p] = document_.pose.params[p];
   }
-  clampToLimits(skeleton(), next);
+  limitEdited(document_.pose.params, next.params);
+}
+
+void Editor::limitEdited(std::span<const float> before, std::span<float> next) const {
+  const Skeleton& rig = skeleton();
+  const auto limitParam = [&](int p) {
+    const ParamLimit& limit = rig.paramLimit(p);
+    float& value = next[static_cast<std::size_t>(p)];
+    if (std::isnan(value)) value = limit.defaultValue;
+    else if (!ignoreLimits_) value = std::clamp(value, limit.min, limit.max);
+  };
+  // A DOF the edit leaves alone keeps its value, even one outside its limits (left there while
+  // they were ignored): turning limits back on does not move joints nobody touched.
+  for (int p = 0; p < rig.paramCount(); ++p) {
+    if (rig.joint(rig.jointOfParam(p)).mimic) continue;
+    if (!(next[static_cast<std::size_t>(p)] == before[static_cast<std::size_t>(p)])) limitParam(p);
+  }
+  // Leaders come before their followers (clampToLimits' order), so a follower's leader is final here.
+  for (const JointIndex follower : rig.mimicOrder()) {
+    const JointDesc& joint = rig.joint(follower);
+    const auto at = static_cast<std::size_t>(joint.firstParam);
+    const auto leader = static_cast<std::size_t>(rig.joint(joint.mimic->leader).firstParam);
+    if (next[leader] == before[leader] && next[at] == before[at]) continue;
+    next[at] = joint.mimic->multiplier * next[leader] + joint.mimic->offset;
+    limitParam(joint.firstParam);
+  }
+}
+
+bool Editor::outOfLimits(int param) const {
+  const ParamLimit& limit = skeleton().paramLimit(param);
+  const float value = document_.pose.params.at(static_cast<std::size_t>(param));
+  return !(value >= limit.min && value <= limit.max);
+}
+
+bool Editor::jointOutOfLimits(JointIndex joint) const {
+  const JointDesc& desc = skeleton().joint(joint);
+  for (int p = 0; p < desc.paramCount(); ++p) {
+    if (outOfLimits(desc.firstParam + p)) return true;
+  }
+  return false;
+}
+
+bool Editor::randomize(std::uint32_t seed, std::optional<JointIndex> joint, bool subtree) {
+  Pose next = document_.pose;
+  randomizePose(skeleton(), seed, randomizeScope(skeleton(), joint, subtree), next);
+  const std::string what = joint ? skeleton().joint(*joint).name + (subtree ? " and below" : "") : std::string("all");
+  const Pose before = document_.pose;
+  commit(std::move(next), "Randomize " + what + " (seed " + std::to_string(seed) + ")");
+  return document_.pose != before;
 }
 
 namespace {
@@ -425,12 +476,13 @@ void Editor::dragPose(const Pose& pose) {
   }
   if (!dragBefore_) beginDrag("Edit pose");
   // In place, unlike enforce() on a copy: an IK drag calls this every frame.
+  std::copy(document_.pose.params.begin(), document_.pose.params.end(), dragScratch_.begin());
   for (std::size_t p = 0; p < pose.params.size(); ++p) {
     if (locked_[p] != 0 || document_.pose.params[p] == pose.params[p]) continue;
     document_.pose.params[p] = pose.params[p];
-    changed_ = true;
   }
-  clampToLimits(skeleton(), document_.pose);
+  limitEdited(dragScratch_, document_.pose.params);
+  if (!std::equal(dragScratch_.begin(), dragScratch_.end(), document_.pose.params.begin())) changed_ = true;
 }
 
 bool Editor::anyPinned() const {

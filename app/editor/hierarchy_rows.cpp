@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include "posekit/math/conventions.hpp"
+#include "posekit/math/euler.hpp"
+#include "scene/gizmo.hpp"
+
 namespace posekit::editor {
 namespace {
 
@@ -125,6 +129,21 @@ std::size_t breadcrumbFirst(std::span<const float> widths, float available, floa
     used += widths[first];
   }
   return first;
+}
+
+std::optional<GimbalMeter> gimbalMeter(const Skeleton& skeleton, const Pose& pose, JointIndex joint) {
+  const JointDesc& desc = skeleton.joint(joint);
+  const int first = desc.eulerParam();
+  if (first < 0) return std::nullopt;
+  const auto& params = pose.params;
+  const glm::vec3 angles(params.at(static_cast<std::size_t>(first)), params.at(static_cast<std::size_t>(first) + 1),
+                         params.at(static_cast<std::size_t>(first) + 2));
+  GimbalMeter meter;
+  meter.distance = gimbalLockDistance(desc.order, angles);
+  meter.fill = std::clamp(1.0f - meter.distance / (0.5f * kPiF), 0.0f, 1.0f);
+  meter.warning = meter.distance < scene::kGimbalWarningRadians;
+  meter.middleAxis = eulerAxis(desc.order, 1);
+  return meter;
 }
 
 }  // namespace posekit::editor

@@ -1,6 +1,7 @@
 #include "script/script.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
 
@@ -98,6 +99,27 @@ Result selected(const Env& env, std::string_view what, JointIndex& joint) {
   return std::string(what);
 }
 
+// randomize SEED joint|subtree|all: the pose panel's Randomize buttons.
+Result randomizeArgs(const Line& line) {
+  const auto seed = io::parseNumber(line.args[0]);
+  if (!seed || *seed < 0 || *seed > 4294967295.0 || *seed != std::floor(*seed)) {
+    return "randomize: \"" + line.args[0] + "\" is not a whole number from 0 to 4294967295";
+  }
+  if (line.args[1] == "joint" || line.args[1] == "subtree" || line.args[1] == "all") return std::nullopt;
+  return "randomize: expected joint, subtree or all, found \"" + line.args[1] + "\"";
+}
+Result randomize(Env& env) {
+  const auto seed = static_cast<std::uint32_t>(env.number(0));
+  if (env.arg(1) == "all") {
+    env.editor().randomize(seed, std::nullopt, false);
+    return std::nullopt;
+  }
+  JointIndex joint = 0;
+  if (auto error = selected(env, "randomize: no joint is selected (select one, or use randomize SEED all)", joint)) return error;
+  env.editor().randomize(seed, joint, env.arg(1) == "subtree");
+  return std::nullopt;
+}
+
 Result mirror(Env& env) {
   const std::string& mode = env.arg(0);
   if (mode == "left-to-right") env.editor().mirror(MirrorMode::LeftToRight);
@@ -187,6 +209,8 @@ constexpr Command kCommands[] = {
     {"frame-animation", 0, nullptr, [](Env& e) -> Result { editor::frameAnimation(e.view, e.session); return std::nullopt; }},
     {"pin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), true)); }},
     {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
+    {"ignore-limits", 1, onOrOff, [](Env& e) -> Result { e.editor().setIgnoreLimits(e.arg(0) == "on"); return std::nullopt; }},
+    {"randomize", 2, randomizeArgs, randomize},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

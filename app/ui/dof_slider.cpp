@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "panels.hpp"
+#include "theme.hpp"
 #include "posekit/math/conventions.hpp"
 
 namespace posekit::ui {
@@ -18,9 +19,18 @@ void dofSlider(Context& context, int param) {
 
   // Sliders show degrees and metres. Unlimited ends get a range a hand can drag through.
   const float scale = angle ? radiansToDegrees(1.0f) : 1.0f;
-  const float lo = std::isfinite(limit.min) ? limit.min * scale : (angle ? -180.0f : -2.0f);
-  const float hi = std::isfinite(limit.max) ? limit.max * scale : (angle ? 180.0f : 2.0f);
+  // With limits ignored, the range reaches past them (at least +-180 deg or +-2 m, and always
+  // the current value) and typed values are not clamped.
+  const float reach = angle ? 180.0f : 2.0f;
+  const bool ignore = editor.ignoreLimits();
+  float lo = std::isfinite(limit.min) ? limit.min * scale : -reach;
+  float hi = std::isfinite(limit.max) ? limit.max * scale : reach;
   float shown = editor.pose().params[param] * scale;
+  if (ignore) {
+    lo = std::min({lo, -reach, std::isfinite(shown) ? shown : lo});
+    hi = std::max({hi, reach, std::isfinite(shown) ? shown : hi});
+  }
+  const bool outside = editor.outOfLimits(param);
 
   ImGui::PushID(param);
   bool locked = editor.locked(param);
@@ -33,14 +43,22 @@ void dofSlider(Context& context, int param) {
   const float trailing = ImGui::CalcTextSize(label.c_str()).x + ImGui::CalcTextSize("reset").x + ImGui::CalcTextSize("lock").x +
                          ImGui::GetFrameHeight() + style.ItemSpacing.x * 4 + style.FramePadding.x * 2;
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - trailing));
-  if (ImGui::SliderFloat(label.c_str(), &shown, lo, hi, angle ? "%.1f deg" : "%.3f m", ImGuiSliderFlags_AlwaysClamp)) {
-    editor.dragParam(param, shown / scale);
+  if (outside) {  // outside its limits (left there while they were ignored): the warning colour
+    ImGui::PushStyleColor(ImGuiCol_FrameBg, theme::kOutOfLimitsFrame);
+    ImGui::PushStyleColor(ImGuiCol_Text, theme::kWarning);
   }
+  const bool edited = ImGui::SliderFloat(label.c_str(), &shown, lo, hi, angle ? "%.1f deg" : "%.3f m",
+                                         ignore ? ImGuiSliderFlags_None : ImGuiSliderFlags_AlwaysClamp);
+  if (outside) ImGui::PopStyleColor(2);
+  if (edited) editor.dragParam(param, shown / scale);
   if (ImGui::IsItemActivated()) editor.beginDrag("Set " + editor::paramLabel(skeleton, param));
   if (ImGui::IsItemDeactivated()) editor.endDrag();
   if (follows && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::SetTooltip("Follows %s: %g x its value %+g", skeleton.joint(joint.mimic->leader).name.c_str(),
                       static_cast<double>(joint.mimic->multiplier), static_cast<double>(joint.mimic->offset * scale));
+  } else if (outside && ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Outside its limits [%.1f, %.1f]: Ignore limits left it there; an edit with limits on clamps it",
+                      static_cast<double>(limit.min * scale), static_cast<double>(limit.max * scale));
   } else if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("Drag, or ctrl+click to type a value");
   }

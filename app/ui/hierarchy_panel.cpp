@@ -5,6 +5,7 @@
 
 #include "editor/hierarchy_rows.hpp"
 #include "panels.hpp"
+#include "posekit/math/conventions.hpp"
 #include "theme.hpp"
 
 namespace posekit::ui {
@@ -52,7 +53,27 @@ struct RowStyle {
   float least = 0.0f;   // the deepest levels' indent
   float arrow = 0.0f;   // the open/close arrow's width
   float height = 0.0f;  // one row
+  float meter = 0.0f;   // a gimbal meter's width (right-aligned in the visible part of the row)
 };
+
+// A spherical or free joint's gimbal meter at the right edge of its row: a bar filling up as
+// the middle Euler angle nears +-90 degrees, in the warning colour within 10 degrees of it (when
+// the joint panel shows its warning too).
+void drawGimbalMeter(const JointDesc& desc, const editor::GimbalMeter& meter, const RowStyle& style, float right, float top) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float rowHeight = style.height - ImGui::GetStyle().ItemSpacing.y;
+  const float barHeight = std::max(3.0f, rowHeight * 0.4f);
+  const ImVec2 a(right - style.meter, top + (rowHeight - barHeight) * 0.5f);
+  const ImVec2 b(right, a.y + barHeight);
+  draw->AddRectFilled(a, b, theme::kMeterTrack);
+  draw->AddRectFilled(a, ImVec2(a.x + style.meter * meter.fill, b.y), meter.warning ? theme::kMeterWarning : theme::kMeterFill);
+  if (ImGui::IsMouseHoveringRect(a, ImVec2(b.x, top + rowHeight)) && ImGui::IsWindowHovered()) {
+    ImGui::SetTooltip("%s: the middle angle (%c, order %s) is %.1f deg from +-90 (gimbal lock)%s", desc.name.c_str(),
+                      "XYZ"[meter.middleAxis], std::string(toString(desc.order)).c_str(),
+                      static_cast<double>(radiansToDegrees(meter.distance)),
+                      meter.warning ? ": the first and last axes almost coincide" : "");
+  }
+}
 
 float rowIndent(const RowStyle& style, int depth) { return editor::hierarchyIndent(depth, style.base, style.least); }
 
@@ -104,10 +125,15 @@ void drawRow(Context& context, const editor::HierarchyRow& row, const RowStyle& 
     else draw->AddTriangleFilled(ImVec2(cx - r * 0.6f, cy - r), ImVec2(cx - r * 0.6f, cy + r), ImVec2(cx + r * 0.8f, cy), colour);
   }
   const ImVec2 text(x + style.arrow, origin.y);
-  draw->AddText(text, ImGui::GetColorU32(ImGuiCol_Text), desc.name.c_str());
+  // A joint with a DOF outside its limits (left there while limits were ignored) reads in orange.
+  const bool outside = editor.jointOutOfLimits(row.joint);
+  draw->AddText(text, outside ? ImGui::GetColorU32(theme::kWarning) : ImGui::GetColorU32(ImGuiCol_Text), desc.name.c_str());
   if (editor.pinned(row.joint)) {
     const float w = ImGui::CalcTextSize(desc.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
     draw->AddText(ImVec2(text.x + w, text.y), ImGui::GetColorU32(theme::kPinText), "(pinned)");
+  }
+  if (const auto meter = editor::gimbalMeter(skeleton, editor.pose(), row.joint)) {
+    drawGimbalMeter(desc, *meter, style, clipRight - ImGui::GetStyle().ScrollbarSize, origin.y);
   }
   ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + style.height));
   ImGui::PopID();
@@ -152,11 +178,13 @@ void drawHierarchyPanel(Context& context, const Layout& layout) {
   style.least = std::max(1.0f, ImGui::GetFontSize() * 0.08f);
   style.arrow = ImGui::GetFontSize();
   style.height = ImGui::GetTextLineHeightWithSpacing();
+  style.meter = ImGui::GetFontSize() * 2.5f;
   // The widest row sets how far the tree scrolls sideways (the clipper draws only the rows in view).
   float widest = 0.0f;
   for (const editor::HierarchyRow& row : rows) {
     widest = std::max(widest, rowIndent(style, row.depth) + style.arrow + ImGui::CalcTextSize(skeleton.joint(row.joint).name.c_str()).x +
-                                  (editor.pinned(row.joint) ? ImGui::CalcTextSize(" (pinned)").x : 0.0f));
+                                  (editor.pinned(row.joint) ? ImGui::CalcTextSize(" (pinned)").x : 0.0f) +
+                                  (traits(skeleton.joint(row.joint).type).hasOrder ? style.meter + ImGui::GetStyle().ScrollbarSize : 0.0f));
   }
   // At least the panel's width, so a row's highlight spans the panel even when every name is short.
   ImGui::SetNextWindowContentSize(ImVec2(std::max(widest + ImGui::GetStyle().ItemSpacing.x,

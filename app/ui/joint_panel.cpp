@@ -4,13 +4,14 @@
 
 #include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
+#include "scene/gizmo.hpp"
 #include "theme.hpp"
 #include "panels.hpp"
 
 namespace posekit::ui {
 namespace {
 
-constexpr float kGimbalWarning = degreesToRadians(10.0f);
+constexpr float kGimbalWarning = scene::kGimbalWarningRadians;  // the hierarchy's gimbal meter turns orange there too
 
 void drawGimbalWarning(Context& context, JointIndex index) {
   editor::Editor& editor = context.session.editor();

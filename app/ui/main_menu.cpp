@@ -222,6 +222,9 @@ void drawMainMenu(Context& context) {
     ImGui::MenuItem("IK drag tool", "T", &context.ui.ikTool);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A left drag on a box moves its chain by IK (ctrl+drag does so always)");
     editor::Editor& editor = context.session.editor();
+    bool ignoreLimits = editor.ignoreLimits();
+    if (ImGui::MenuItem("Ignore limits", nullptr, &ignoreLimits)) editor.setIgnoreLimits(ignoreLimits);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Sliders and drags may go past the DOFs' limits (shown in orange)");
     const auto selected = editor.selected();
     if (ImGui::MenuItem("Pin selected joint", "P", selected && editor.pinned(*selected), selected.has_value())) {
       editor.setPinned(*selected, !editor.pinned(*selected));

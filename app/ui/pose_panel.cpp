@@ -1,3 +1,7 @@
+#include <cstdint>
+#include <random>
+#include <string>
+
 #include <imgui.h>
 
 #include "posekit/io/pose_json.hpp"
@@ -35,6 +39,39 @@ void drawPosePanel(Context& context) {
     }
     if (context.ui.presets.empty()) ImGui::TextDisabled("no presets in assets/poses");
     ImGui::EndCombo();
+  }
+
+  // Randomize: the seed is shown and editable, so a pose can be made again (or on the command
+  // line: posekit randomize RIG --seed N).
+  ImGui::TextUnformatted("Randomize");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  ImGui::InputScalar("##seed", ImGuiDataType_U32, &context.ui.randomSeed);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The seed: the same seed and scope give the same values, on any machine");
+  ImGui::SameLine();
+  if (ImGui::Button("New seed")) context.ui.randomSeed = static_cast<std::uint32_t>(std::random_device{}());
+  const auto randomized = [&](bool changed) {
+    if (!changed) context.session.setStatus("Randomize changed nothing (locked or fixed joints)", true);
+  };
+  const auto selection = editor.selected();
+  ImGui::BeginDisabled(!selection);
+  if (ImGui::Button("Joint")) randomized(editor.randomize(context.ui.randomSeed, selection, false));
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("The selected joint's DOFs, within their limits");
+  ImGui::SameLine();
+  if (ImGui::Button("Subtree")) randomized(editor.randomize(context.ui.randomSeed, selection, true));
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("The selected joint and every joint below it");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Figure")) randomized(editor.randomize(context.ui.randomSeed, std::nullopt, false));
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Every DOF within its limits (unlimited angles within +-180 deg; unlimited translations stay)");
+  }
+  ImGui::SameLine();
+  bool ignore = editor.ignoreLimits();
+  if (ImGui::Checkbox("Ignore limits", &ignore)) editor.setIgnoreLimits(ignore);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Sliders and drags may go past the limits; values outside them show in orange.\n"
+                      "Off: edits clamp again (values already outside stay until edited).");
   }
 
   // The channel box: every joint's DOFs, one collapsible group per joint.

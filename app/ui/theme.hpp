@@ -25,7 +25,13 @@ inline const ImVec4 kPinText(1.0f, 0.35f, 0.63f, 1.0f);
 inline const ImVec4 kStatusError(1.0f, 0.45f, 0.35f, 1.0f);
 inline const ImVec4 kStatusOk(0.6f, 0.85f, 0.6f, 1.0f);
 inline const ImVec4 kWarning(1.0f, 0.75f, 0.2f, 1.0f);
+inline const ImVec4 kOutOfLimitsFrame(0.45f, 0.28f, 0.05f, 1.0f);  // a slider whose value is outside its limits
 inline const ImVec4 kRowSelected(1.0f, 0.7f, 0.3f, 1.0f);
+
+// The hierarchy's gimbal meters: the track, the fill, and the fill within 10 degrees of lock.
+inline const ImU32 kMeterTrack = IM_COL32(70, 70, 70, 255);
+inline const ImU32 kMeterFill = IM_COL32(120, 170, 220, 255);
+inline const ImU32 kMeterWarning = IM_COL32(255, 190, 50, 255);  // theme::kWarning
 
 // The camera under the mouse.
 inline constexpr float kOrbitRadiansPerPixel = 0.008f;

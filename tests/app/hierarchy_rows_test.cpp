@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include "editor/hierarchy_rows.hpp"
+#include "posekit/math/conventions.hpp"
 #include "support/fixtures.hpp"
 
 using namespace posekit;
@@ -108,4 +109,38 @@ TEST_CASE("hierarchy: a joint's path, and the breadcrumb's first part in a given
   CHECK(editor::breadcrumbFirst(widths, 100, 20) == 2);  // "..." 20 + 70
   CHECK(editor::breadcrumbFirst(widths, 10, 20) == 2);   // the last is always shown
   CHECK(editor::breadcrumbFirst({}, 10, 20) == 0);
+}
+
+TEST_CASE("hierarchy: the gimbal meter fills as the middle Euler angle nears +-90 degrees") {
+  using posekit::degreesToRadians;
+  JointSpec yxz = test::spec("neck", "root", JointType::Spherical);
+  yxz.order = EulerOrder::YXZ;  // the middle angle is about x
+  const Skeleton skeleton = test::build({test::spec("root", std::nullopt, JointType::Free),
+                                         test::spec("ball", "root", JointType::Spherical), yxz,
+                                         test::spec("hinge", "root", JointType::Revolute)});
+  Pose pose = defaultPose(skeleton);
+  const auto first = [&](const char* name) { return skeleton.joint(*skeleton.findJoint(name)).eulerParam(); };
+  // Hand-worked: fill = 1 - distance / 90 degrees; the warning within 10 degrees of lock.
+  const struct { const char* joint; int angle; float degrees; float distance; float fill; bool warning; int middle; } kRows[] = {
+      {"ball", 1, 0.0f, 90.0f, 0.0f, false, 1},
+      {"ball", 1, 30.0f, 60.0f, 1.0f / 3.0f, false, 1},
+      {"ball", 1, -85.0f, 5.0f, 17.0f / 18.0f, true, 1},
+      {"ball", 0, 85.0f, 90.0f, 0.0f, false, 1},  // the first angle does not matter
+      {"neck", 0, -70.0f, 20.0f, 7.0f / 9.0f, false, 0},
+      {"neck", 0, 89.0f, 1.0f, 89.0f / 90.0f, true, 0},
+      {"root", 1, 45.0f, 45.0f, 0.5f, false, 1},  // free: its rx ry rz
+  };
+  for (const auto& row : kRows) {
+    CAPTURE(row.joint);
+    CAPTURE(row.degrees);
+    Pose p = pose;
+    p.params[first(row.joint) + row.angle] = degreesToRadians(row.degrees);
+    const auto meter = editor::gimbalMeter(skeleton, p, *skeleton.findJoint(row.joint));
+    REQUIRE(meter);
+    CHECK(meter->distance == Approx(degreesToRadians(row.distance)).epsilon(1e-4));
+    CHECK(meter->fill == Approx(row.fill).epsilon(1e-4));
+    CHECK(meter->warning == row.warning);
+    CHECK(meter->middleAxis == row.middle);
+  }
+  CHECK_FALSE(editor::gimbalMeter(skeleton, pose, *skeleton.findJoint("hinge")));
 }

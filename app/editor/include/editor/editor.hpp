@@ -113,14 +113,33 @@ class Editor {
   std::optional<JointIndex> selected() const { return selected_; }
   void select(std::optional<JointIndex> joint);
 
-  // --- edits: each is one undo step; values are radians and metres, clamped to limits, and a
-  // locked parameter keeps its value. A no-op edit records nothing. ---
+  // --- edits: each is one undo step; values are radians and metres, clamped to limits (unless
+  // limits are ignored), and a locked parameter keeps its value. A no-op edit records nothing.
+  // Only the DOFs an edit changes are clamped: a value left outside its limits while they were
+  // ignored stays until it is edited (and is shown, see outOfLimits). ---
   void setParam(int param, float value);
   void resetParam(int param);
   void resetJoint(JointIndex joint);
   void resetAll();
   void mirror(MirrorMode mode);
   void applyPose(const Pose& pose, std::string label);  // presets, opened pose files, paste
+  // Random values within limits from `seed` (posekit/pose/randomize.hpp) for `joint`'s DOFs
+  // (with `subtree`, also every joint below it), or the whole figure when `joint` is nullopt:
+  // one undo step ("Randomize knee_l (seed 42)"). Locked DOFs keep their values and still take
+  // their draws, so a seed gives the same values with or without locks. False when nothing changed.
+  bool randomize(std::uint32_t seed, std::optional<JointIndex> joint, bool subtree);
+
+  // Ignore limits: while on, edits (sliders, gizmo and IK drags, typed values) keep values outside
+  // the DOFs' limits (a NaN still becomes the default; mimic joints still follow, unclamped).
+  // Editor state like locks, not an undo step; off after a new document opens. Saving keeps the
+  // values; opening a pose file clamps them again, and lint reports them.
+  bool ignoreLimits() const { return ignoreLimits_; }
+  void setIgnoreLimits(bool on) { ignoreLimits_ = on; }
+  // True when the DOF's current value lies outside its limits (or is not a number).
+  bool outOfLimits(int param) const;
+  // True when any of the joint's DOFs is outOfLimits.
+  bool jointOutOfLimits(JointIndex joint) const;
+
   // Switches a spherical or free joint to the other Euler triple with the same orientation.
   // Returns false (and changes nothing) when the alternate lies outside the joint's limits.
   bool useAlternateEuler(JointIndex joint);
@@ -191,6 +210,9 @@ class Editor {
   bool inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const;
   std::vector<int> changedParams(const Pose& before, const Pose& after) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
+  // Clamps the values of `next` that differ from `before` (all of them but NaNs kept when limits
+  // are ignored) and sets the mimic joints whose leader or own value changed. Allocates nothing.
+  void limitEdited(std::span<const float> before, std::span<float> next) const;
 
   Document document_;
   Pose savedPose_;
@@ -206,6 +228,8 @@ class Editor {
   std::optional<Animation> savedAnimation_;  // always set after construction
   double frame_ = 0.0;
   bool autoKey_ = false;
+  bool ignoreLimits_ = false;
+  std::vector<float> dragScratch_;  // dragPose's copy of the pose before each call
   std::string dragLabel_;
   struct Clipboard {
     JointType type = JointType::Fixed;

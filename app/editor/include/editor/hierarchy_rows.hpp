@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
 namespace posekit::editor {
@@ -45,5 +46,16 @@ std::vector<JointIndex> jointPath(const Skeleton& skeleton, JointIndex joint);
 // the last, plus `ellipsis` when some are left out at the front, fit in `available`. The last part
 // is always shown, even when it alone is too wide.
 std::size_t breadcrumbFirst(std::span<const float> widths, float available, float ellipsis);
+
+// The gimbal meter a spherical or free joint's row shows: how close its middle Euler angle is to
+// +-90 degrees (gimbal lock), so trouble shows before it happens.
+struct GimbalMeter {
+  float distance = 0.0f;  // gimbalLockDistance: radians from +-90 degrees, 0 at lock, pi/2 at most
+  float fill = 0.0f;      // what the meter shows: 1 - distance / 90 degrees, 0 (far) to 1 (locked)
+  bool warning = false;   // within scene::kGimbalWarningRadians (10 degrees), as the joint panel warns
+  int middleAxis = 0;     // the middle angle's axis (0 = x, 1 = y, 2 = z)
+};
+// nullopt for a joint without Euler angles (fixed, revolute, prismatic).
+std::optional<GimbalMeter> gimbalMeter(const Skeleton& skeleton, const Pose& pose, JointIndex joint);
 
 }  // namespace posekit::editor

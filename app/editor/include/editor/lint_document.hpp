@@ -9,8 +9,9 @@
 namespace posekit::editor {
 
 // The animation's problems when it has keys, else the pose's (both as the session holds them,
-// so already within the limits: what lint finds here is gimbal lock, boxes running into each
-// other, the range and fps, and what BVH export cannot say).
+// so within the limits unless Editor::ignoreLimits left values outside, which are errors here;
+// otherwise what lint finds is gimbal lock, boxes running into each other, the range and fps,
+// and what BVH export cannot say).
 std::vector<io::LintProblem> lintDocument(const Session& session);
 
 // Selects the problem's joint (when it names one) and moves the playhead to its frame (when it

@@ -13,6 +13,7 @@
 //   ik JOINT X,Y,Z (the joint's origin to a world point in metres, as an IK drag: auto chain root,
 //   pins held; not reaching it within 1e-5 m fails the line, the closest pose applied)
 //   pin JOINT | unpin JOINT
+//   ignore-limits on|off | randomize SEED joint|subtree|all (the selection, its subtree, or all)
 // "open" takes a BVH file too (File > Import).
 // Blank lines and lines starting with # are skipped. Relative paths are relative to the
 // working directory.

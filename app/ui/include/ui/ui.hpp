@@ -4,6 +4,7 @@
 // hands the UI what it needs (asset folders, the GL description) here.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -81,6 +82,7 @@ struct UiState {
   std::optional<JointIndex> channelBoxOpened;     // the selection whose pose-panel group was last opened
   DopeSheetState dopeSheet;
   CurveViewState curveView;
+  std::uint32_t randomSeed = 1;  // the pose panel's Randomize seed
   bool showFkInspector = false;  // View > FK inspector
   bool showLint = false;  // File > Lint
   std::vector<io::LintProblem> lintProblems;  // what it found
