@@ -313,7 +313,7 @@ void GizmoDrag::rotateBy(Editor& editor, const glm::mat3& turn, bool snapAngles)
   const glm::mat3 target = turn * eulerOrientation(desc, rest, start_);
   const Pose& previous = editor.pose();
   const glm::mat3 step = target * glm::transpose(eulerOrientation(desc, rest, previous));
-  Pose next = rotateJoint(skeleton, world_, previous, joint_, step);
+  Pose next = rotateJoint(skeleton, world_, previous, joint_, step, !editor.ignoreLimits());
   if (snapAngles) {
     const int first = desc.eulerParam();
     for (int a = 0; a < 3; ++a) next.params[first + a] = snapTo(next.params[first + a], kSnap);

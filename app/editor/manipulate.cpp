@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -12,7 +13,9 @@
 namespace posekit::editor {
 namespace {
 
-float clampToLimit(const ParamLimit& limit, float value) { return std::clamp(value, limit.min, limit.max); }
+float clampToLimit(const ParamLimit& limit, float value, bool clamp) {
+  return clamp ? std::clamp(value, limit.min, limit.max) : value;
+}
 
 // The angle of `rotation` about the unit `axis`: its swing-twist decomposition's twist.
 float twistAbout(const glm::mat3& rotation, const glm::vec3& axis) {
@@ -37,7 +40,7 @@ bool canRotate(const JointDesc& joint) {
 bool canTranslate(const JointDesc& joint) { return joint.type == JointType::Prismatic || joint.type == JointType::Free; }
 
 Pose rotateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, const Pose& pose, JointIndex joint,
-                 const glm::mat3& worldRotation) {
+                 const glm::mat3& worldRotation, bool clamp) {
   const JointDesc& desc = skeleton.joint(joint);
   Pose next = pose;
   const glm::mat3 rest = restFrameRotation(skeleton, world, joint);
@@ -46,7 +49,7 @@ Pose rotateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, con
   if (desc.type == JointType::Revolute) {
     const int p = desc.firstParam;
     const float turn = twistAbout(delta, desc.axis);
-    next.params[p] = clampToLimit(desc.limits[0], pose.params[p] + turn);
+    next.params[p] = clampToLimit(desc.limits[0], pose.params[p] + turn, clamp);
     return next;
   }
   if (desc.type != JointType::Spherical && desc.type != JointType::Free) return next;
@@ -54,28 +57,28 @@ Pose rotateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, con
   const int offset = first - desc.firstParam;
   const glm::vec3 current(pose.params[first], pose.params[first + 1], pose.params[first + 2]);
   const glm::mat3 turned = delta * eulerToMatrix(desc.order, current);
-  glm::vec3 lo, hi;
-  for (int i = 0; i < 3; ++i) {
+  glm::vec3 lo(-std::numeric_limits<float>::infinity()), hi(std::numeric_limits<float>::infinity());
+  for (int i = 0; clamp && i < 3; ++i) {
     lo[i] = desc.limits[offset + i].min;
     hi[i] = desc.limits[offset + i].max;
   }
   const glm::vec3 angles = nearestEuler(desc.order, turned, current, lo, hi);
-  for (int i = 0; i < 3; ++i) next.params[first + i] = clampToLimit(desc.limits[offset + i], angles[i]);
+  for (int i = 0; i < 3; ++i) next.params[first + i] = clampToLimit(desc.limits[offset + i], angles[i], clamp);
   return next;
 }
 
 Pose translateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, const Pose& pose, JointIndex joint,
-                    const glm::vec3& worldDelta) {
+                    const glm::vec3& worldDelta, bool clamp) {
   const JointDesc& desc = skeleton.joint(joint);
   Pose next = pose;
   const glm::mat3 rest = restFrameRotation(skeleton, world, joint);
   if (desc.type == JointType::Prismatic) {
     const int p = desc.firstParam;
-    next.params[p] = clampToLimit(desc.limits[0], pose.params[p] + glm::dot(rest * desc.axis, worldDelta));
+    next.params[p] = clampToLimit(desc.limits[0], pose.params[p] + glm::dot(rest * desc.axis, worldDelta), clamp);
   } else if (desc.type == JointType::Free) {
     const glm::vec3 local = glm::transpose(rest) * worldDelta;
     for (int i = 0; i < 3; ++i) {
-      next.params[desc.firstParam + i] = clampToLimit(desc.limits[i], pose.params[desc.firstParam + i] + local[i]);
+      next.params[desc.firstParam + i] = clampToLimit(desc.limits[i], pose.params[desc.firstParam + i] + local[i], clamp);
     }
   }
   return next;

@@ -240,7 +240,7 @@ void ModalTransform::apply(Editor& editor, bool snap) {
       next.params[desc.firstParam] += angle;  // directly: turns beyond 180 degrees stay what they are
     } else {
       next = rotateJoint(skeleton, startWorld_, startPose_, joint_,
-                         glm::mat3(glm::rotate(glm::mat4(1.0f), angle, axis)));
+                         glm::mat3(glm::rotate(glm::mat4(1.0f), angle, axis)), !editor.ignoreLimits());
     }
   } else if (type_ == JointType::Prismatic) {
     float distance = typed ? static_cast<float>(*typed) : alongAxis(jointAxis_);
@@ -254,7 +254,7 @@ void ModalTransform::apply(Editor& editor, bool snap) {
       for (int i = 0; i < 3; ++i) local[i] = snapTo(local[i], kSnapMetres);
     }
     moved_ = local;
-    next = translateJoint(skeleton, startWorld_, startPose_, joint_, rest_ * local);
+    next = translateJoint(skeleton, startWorld_, startPose_, joint_, rest_ * local, !editor.ignoreLimits());
   } else {
     // Along one axis; a number typed with no axis goes along local X, as in Blender.
     const bool local = space_ != AxisSpace::World;
@@ -270,10 +270,10 @@ void ModalTransform::apply(Editor& editor, bool snap) {
       next.params[desc.firstParam + axis] += distance;
     } else {
       moved_ = glm::transpose(rest_) * (direction * distance);
-      next = translateJoint(skeleton, startWorld_, startPose_, joint_, direction * distance);
+      next = translateJoint(skeleton, startWorld_, startPose_, joint_, direction * distance, !editor.ignoreLimits());
     }
   }
-  // Through the editor's drag, which keeps locked DOFs and clamps to limits.
+  // Through the editor's drag, which keeps locked DOFs and clamps to limits (unless ignored).
   for (int i = 0; i < paramCount(desc.type); ++i) editor.dragParam(desc.firstParam + i, next.params[desc.firstParam + i]);
 }
 

@@ -7,7 +7,11 @@
 
 #include <doctest/doctest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "editor/editor.hpp"
+#include "editor/manipulate.hpp"
+#include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/pose/pose.hpp"
 #include "posekit/pose/randomize.hpp"
 #include "support/fixtures.hpp"
@@ -174,4 +178,27 @@ TEST_CASE("editor: turning ignore limits off keeps values left outside until the
   editor.setIgnoreLimits(true);
   editor.replaceDocument(Document{std::make_shared<const Skeleton>(makeRig()), "rig.json", defaultPose(makeRig()), {}, std::nullopt, {}});
   CHECK_FALSE(editor.ignoreLimits());
+}
+
+TEST_CASE("editor: the gizmo's and R's rotation reach past the limits only when asked") {
+  Editor editor = makeEditor();
+  const Skeleton& skeleton = editor.skeleton();
+  FkBuffers buffers(skeleton);
+  computeForwardKinematics(skeleton, editor.pose(), buffers);
+  const int arm = param(editor, "arm");
+  // A 2 rad turn about the arm's own axis (z; the root at rest, so its rest frame is the world's)
+  // from 0.5: 2.5, past its maximum 2.
+  const glm::mat3 turn(glm::rotate(glm::mat4(1.0f), 2.0f, glm::vec3(0, 0, 1)));
+  const Pose clamped = editor::rotateJoint(skeleton, buffers.world, editor.pose(), joint(editor, "arm"), turn);
+  const Pose free = editor::rotateJoint(skeleton, buffers.world, editor.pose(), joint(editor, "arm"), turn, false);
+  CHECK(clamped.params[arm] == doctest::Approx(2.0f));
+  CHECK(free.params[arm] == doctest::Approx(2.5f));
+  // Through the editor's drag: kept with limits ignored, clamped again with them on.
+  editor.setIgnoreLimits(true);
+  editor.dragPose(free);
+  editor.endDrag();
+  CHECK(editor.pose().params[arm] == doctest::Approx(2.5f));
+  CHECK(editor.outOfLimits(arm));
+  const Pose translated = editor::translateJoint(skeleton, buffers.world, editor.pose(), joint(editor, "root"), {9, 0, 0}, false);
+  CHECK(translated.params[0] == doctest::Approx(9.0f));  // the root is unlimited: the same either way
 }

@@ -24,15 +24,16 @@ glm::mat3 restFrameRotation(const Skeleton& skeleton, std::span<const glm::mat4>
 // the Euler triple of the new orientation nearest their current values (nearestEuler, preferring
 // triples within limits), then clamped to limits; revolute joints take the turn about their own
 // axis (the swing about other axes is dropped), kept continuous with the current angle. Other
-// joint types, and locks, are the caller's business: `world` is FK of `pose`.
+// joint types, and locks, are the caller's business: `world` is FK of `pose`. With `clamp`
+// false (Ignore limits), the nearest triple overall, not clamped.
 Pose rotateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, const Pose& pose, JointIndex joint,
-                 const glm::mat3& worldRotation);
+                 const glm::mat3& worldRotation, bool clamp = true);
 
 // `pose` with `joint`'s origin moved by `worldDelta` (metres): free joints add it to their
 // translation (expressed in their rest frame), prismatic joints take its component along their
-// axis. Clamped to limits. Other joint types are returned unchanged.
+// axis. Clamped to limits (unless `clamp` is false). Other joint types are returned unchanged.
 Pose translateJoint(const Skeleton& skeleton, std::span<const glm::mat4> world, const Pose& pose, JointIndex joint,
-                    const glm::vec3& worldDelta);
+                    const glm::vec3& worldDelta, bool clamp = true);
 
 // True when the joint has a rotation the rings or R can turn (revolute, spherical, free), or a
 // translation arrows or G can move (prismatic, free).
