@@ -217,7 +217,9 @@ Pose Editor::poseAt(double frame) const {
   for (int p = 0; p < skeleton().paramCount(); ++p) {
     if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) sampled.params[p] = document_.pose.params[p];
   }
-  clampToLimits(skeleton(), sampled);
+  // As an edit: the sampled values are clamped (unless limits are ignored), and a DOF the curves
+  // leave alone keeps its value even when Ignore limits left it outside its limits.
+  limitEdited(document_.pose.params, sampled.params);
   return sampled;
 }
 

@@ -96,7 +96,12 @@ TEST_CASE("editor: randomize one joint or the figure; locks keep values without 
   // A fixed-only or fully locked scope changes nothing and records nothing.
   Editor none = makeEditor();
   none.setLocked(param(none, "leg"), true);
+  const Pose before = none.pose();
   CHECK_FALSE(none.randomize(3, joint(none, "leg"), false));
+  for (int p = 0; p < none.skeleton().paramCount(); ++p) {
+    CAPTURE(p);
+    CHECK(none.pose().params[p] == before.params[p]);
+  }
   CHECK(none.undoDepth() == 0);
 }
 
@@ -201,4 +206,27 @@ TEST_CASE("editor: the gizmo's and R's rotation reach past the limits only when 
   CHECK(editor.outOfLimits(arm));
   const Pose translated = editor::translateJoint(skeleton, buffers.world, editor.pose(), joint(editor, "root"), {9, 0, 0}, false);
   CHECK(translated.params[0] == doctest::Approx(9.0f));  // the root is unlimited: the same either way
+}
+
+TEST_CASE("editor: scrubbing keeps an unanimated DOF left outside its limits, and clamps keyed values unless ignored") {
+  Editor editor = makeEditor();
+  const int arm = param(editor, "arm"), leg = param(editor, "leg");
+  editor.setIgnoreLimits(true);
+  editor.setParam(arm, 3.0f);  // outside [0, 2], not animated
+  editor.setAutoKey(true);
+  editor.setFrame(0);
+  editor.setParam(leg, 1.5f);  // outside [-1, 1], keyed at 0 and 10
+  editor.setFrame(10);
+  editor.setParam(leg, 1.8f);
+  editor.setAutoKey(false);
+  editor.setIgnoreLimits(false);
+
+  editor.setFrame(5);
+  CHECK(editor.pose().params[arm] == 3.0f);  // left alone by the curves: kept
+  CHECK(editor.pose().params[leg] == 1.0f);  // sampled: clamped with limits on
+  editor.setIgnoreLimits(true);
+  editor.setFrame(6);
+  CHECK(editor.pose().params[leg] > 1.5f);  // ignored: the curve between its keys as it is
+  CHECK(editor.pose().params[leg] < 1.8f);
+  CHECK(editor.pose().params[arm] == 3.0f);
 }

@@ -139,3 +139,12 @@ TEST_CASE("randomize: many seeds stay inside the ranges, unlimited angles within
   CHECK_FALSE(randomRange(skeleton, param(skeleton, "loose")));
   CHECK_FALSE(randomRange(skeleton, param(skeleton, "hand")));
 }
+
+TEST_CASE("randomize: a mimic joint outside the scope keeps its value") {
+  const Skeleton skeleton = makeRig();
+  Pose pose = defaultPose(skeleton);  // the hand at 0, though 0.5 x the knee's 0 is 0 too
+  pose.params[param(skeleton, "hand")] = 0.2f;  // not what the knee implies: left as it is
+  randomizePose(skeleton, 42, randomizeScope(skeleton, *skeleton.findJoint("shoulder"), false), pose);
+  CHECK(pose.params[param(skeleton, "hand")] == 0.2f);
+  CHECK(pose.params[param(skeleton, "knee")] == 0.0f);
+}

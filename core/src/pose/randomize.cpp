@@ -59,11 +59,13 @@ void randomizePose(const Skeleton& skeleton, std::uint32_t seed, std::span<const
                                 std::to_string(skeleton.paramCount()) + " parameters");
   }
   std::mt19937 generator(seed);
+  std::vector<char> touched(static_cast<std::size_t>(skeleton.paramCount()), 0);
   for (const int p : params) {
     if (p < 0 || p >= skeleton.paramCount()) {
       throw std::invalid_argument("randomizePose: parameter " + std::to_string(p) + " is out of range (" +
                                   std::to_string(skeleton.paramCount()) + " parameters)");
     }
+    touched[static_cast<std::size_t>(p)] = 1;
     const auto range = randomRange(skeleton, p);
     if (!range) continue;
     // 24 bits: every u is a float, and (draw >> 8) / 2^24 is exact in double.
@@ -72,11 +74,15 @@ void randomizePose(const Skeleton& skeleton, std::uint32_t seed, std::span<const
     const float value = static_cast<float>(lo + u * (hi - lo));
     pose.params[static_cast<std::size_t>(p)] = std::clamp(value, range->first, range->second);
   }
+  // Only followers of a leader in scope (or of such a follower) move: nothing outside the scope does.
   for (const JointIndex follower : skeleton.mimicOrder()) {
     const JointDesc& joint = skeleton.joint(follower);
     const Mimic& mimic = *joint.mimic;
+    const auto leader = static_cast<std::size_t>(skeleton.joint(mimic.leader).firstParam);
+    if (!touched[leader]) continue;
+    touched[static_cast<std::size_t>(joint.firstParam)] = 1;
     float& value = pose.params[static_cast<std::size_t>(joint.firstParam)];
-    value = mimic.multiplier * pose.params[static_cast<std::size_t>(skeleton.joint(mimic.leader).firstParam)] + mimic.offset;
+    value = mimic.multiplier * pose.params[leader] + mimic.offset;
     const ParamLimit& limit = skeleton.paramLimit(joint.firstParam);
     value = std::clamp(value, limit.min, limit.max);
   }

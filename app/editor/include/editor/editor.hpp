@@ -69,8 +69,8 @@ class Editor {
   // --- animation: the playhead, keys and the animation itself ---
   const Animation& animation() const { return *document_.animation; }
   double frame() const { return frame_; }
-  // Moves the playhead; animated DOFs take their curves' values there (clamped to limits),
-  // others keep theirs. Not an undo step: time is not an edit.
+  // Moves the playhead; animated DOFs take their curves' values there (clamped to limits unless
+  // they are ignored), others keep theirs. Not an undo step: time is not an edit.
   void setFrame(double frame);
   // The pose setFrame(frame) would make, without moving the playhead.
   Pose poseAt(double frame) const;

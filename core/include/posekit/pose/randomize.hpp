@@ -34,8 +34,8 @@ std::optional<std::pair<float, float>> randomRange(const Skeleton& skeleton, int
 std::vector<int> randomizeScope(const Skeleton& skeleton, std::optional<JointIndex> joint, bool subtree);
 
 // Writes a random value into each of `params` (ascending, as randomizeScope gives them) from
-// `seed`, then sets the mimic joints from their leaders (clamped to their limits). Other
-// parameters keep their values. Throws std::invalid_argument on a size mismatch or a bad parameter.
+// `seed`, then sets the mimic joints whose leader is among `params` from it (clamped to their
+// limits). Other parameters keep their values. Throws std::invalid_argument on a size mismatch or a bad parameter.
 void randomizePose(const Skeleton& skeleton, std::uint32_t seed, std::span<const int> params, Pose& pose);
 
 }  // namespace posekit
