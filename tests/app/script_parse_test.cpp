@@ -95,6 +95,17 @@ TEST_CASE("script: wait-file takes a path and an optional limit in seconds; prob
                                        });
 }
 
+TEST_CASE("script: the pose aids' lines parse: ignore-limits and randomize") {
+  const auto result = parseScript("ignore-limits on\nrandomize 4294967295 subtree\nrandomize 0 all\nignore-limits off\n", "a.pkscript");
+  REQUIRE(std::holds_alternative<Script>(result));
+  checkLines(std::get<Script>(result), {
+                                           {1, "ignore-limits", {"on"}},
+                                           {2, "randomize", {"4294967295", "subtree"}},
+                                           {3, "randomize", {"0", "all"}},
+                                           {4, "ignore-limits", {"off"}},
+                                       });
+}
+
 TEST_CASE("script: an empty script or one of comments only has no lines") {
   for (const char* text : {"", "\n\n", "# only\n#comments\n", "\r\n"}) {
     CAPTURE(text);
@@ -140,6 +151,16 @@ TEST_CASE("script: a bad line gives FILE:LINE: and what is wrong") {
        "t.pkscript:1: import-scale: expected auto or a number above 0, found \"-0.01\""},
       {"follow with a word", "follow yes\n", "t.pkscript:1: follow: expected on or off, found \"yes\""},
       {"frame-animation with one", "frame-animation all\n", "t.pkscript:1: frame-animation takes 0 arguments, found 1"},
+      {"ignore-limits with a word", "ignore-limits yes\n", "t.pkscript:1: ignore-limits: expected on or off, found \"yes\""},
+      {"randomize without a scope", "randomize 42\n", "t.pkscript:1: randomize takes 2 arguments, found 1"},
+      {"randomize with a negative seed", "randomize -1 all\n",
+       "t.pkscript:1: randomize: \"-1\" is not a whole number from 0 to 4294967295"},
+      {"randomize with a fractional seed", "randomize 4.5 all\n",
+       "t.pkscript:1: randomize: \"4.5\" is not a whole number from 0 to 4294967295"},
+      {"randomize with a seed too large", "randomize 4294967296 joint\n",
+       "t.pkscript:1: randomize: \"4294967296\" is not a whole number from 0 to 4294967295"},
+      {"randomize with a bad scope", "randomize 42 arm\n",
+       "t.pkscript:1: randomize: expected joint, subtree or all, found \"arm\""},
       {"a bad line after good ones", "open r.json\nset hips.tx 1\nundo\nset hips.tx\n",
        "t.pkscript:4: set takes 2 arguments, found 1"},
   };
