@@ -10,6 +10,7 @@ add_library(posekit_core
   src/math/batch_trig.cpp
   src/joint/joint_type.cpp
   src/joint/joint_motion.cpp
+  src/joint/swing_twist.cpp
   src/skeleton/skeleton.cpp
   src/skeleton/skeleton_builder.cpp
   src/pose/pose.cpp

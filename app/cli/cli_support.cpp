@@ -58,7 +58,7 @@ void Figure::sampleAt(double at) {
     clampToLimits(skeleton, pose);  // Bezier handles and slerps may leave the limits
   }
   for (const auto& [param, value] : overrides) pose.params[param] = value;
-  applyMimic(skeleton, pose.params);  // a --set leader moves its followers
+  clampToLimits(skeleton, pose);  // a --set leader moves its followers; a --set swing-twist joint stays in its cone
 }
 
 void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
@@ -119,7 +119,20 @@ std::optional<Figure> loadFigure(const FigureArgs& args, std::string_view usage,
     figure.sampleAt(args.frame ? *args.frame : figure.animation->frameAtTime(*args.time));
   } else {
     for (const auto& [param, value] : figure.overrides) figure.pose.params[param] = value;
-    applyMimic(figure.skeleton, figure.pose.params);
+    const Pose set = figure.pose;
+    clampToLimits(figure.skeleton, figure.pose);
+    // The loaded pose was inside already: a swing-twist joint that moved was taken out by --set.
+    for (const JointDesc& desc : skeleton.joints()) {
+      if (!desc.swingTwist) continue;
+      const auto e = static_cast<std::ptrdiff_t>(desc.eulerParam());
+      if (std::equal(set.params.begin() + e, set.params.begin() + e + 3, figure.pose.params.begin() + e)) continue;
+      err << "warning: --set " << desc.name << ": outside the swing cone or twist range, clamped to";
+      for (int k = 0; k < 3; ++k) {
+        err << ' ' << desc.paramName(desc.eulerParam() - desc.firstParam + k) << '='
+            << io::paramToFileUnits(ParamKind::Angle, figure.pose.params[static_cast<std::size_t>(e + k)]);
+      }
+      err << '\n';
+    }
   }
   return figure;
 }

@@ -106,7 +106,7 @@ bool inLimits(const Skeleton& skeleton, const std::vector<float>& params) {
     const ParamLimit& limit = skeleton.paramLimit(p);
     if (!(params[p] >= limit.min && params[p] <= limit.max)) return false;
   }
-  return true;
+  return withinLimits(skeleton, Pose{params});  // and every swing-twist joint inside its cone
 }
 
 bool allFinite(const std::vector<float>& params) {
@@ -173,6 +173,12 @@ std::vector<float> randomPoseWithin(std::mt19937& rng, const Skeleton& skeleton,
     const float hi = std::isfinite(limit.max) ? limit.max : (angle ? 3.0f : 0.5f);
     const float mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo) * fraction;
     params[p] = uniform(rng, mid - half, mid + half);
+  }
+  for (const JointDesc& joint : skeleton.joints()) {  // a swing-twist joint: inside its cone
+    const int e = joint.eulerParam();
+    if (!joint.swingTwist || e < 0) continue;
+    const glm::vec3 angles = test::randomInsideSwingTwist(joint, rng, 0.95f * fraction);
+    for (int k = 0; k < 3; ++k) params[e + k] = angles[k];
   }
   return params;
 }
@@ -340,6 +346,11 @@ TEST_CASE("ik: several effectors at once, one with an orientation, each with its
   std::vector<float> goal = defaultPose(human).params;
   for (const char* name : {"upper_arm_l", "elbow_l", "wrist_l", "upper_arm_r", "elbow_r", "forearm_twist_r", "wrist_r"}) {
     const JointDesc& joint = human.joint(jointNamed(human, name));
+    if (const int e = joint.eulerParam(); joint.swingTwist && e >= 0) {  // the shoulders: the middle of their cones
+      const glm::vec3 angles = test::randomInsideSwingTwist(joint, rng, 0.4f);
+      for (int k = 0; k < 3; ++k) goal[e + k] = angles[k];
+      continue;
+    }
     for (int k = 0; k < joint.paramCount(); ++k) {
       const ParamLimit& l = joint.limits[k];
       goal[joint.firstParam + k] = uniform(rng, 0.7f * l.min + 0.3f * l.max, 0.3f * l.min + 0.7f * l.max);

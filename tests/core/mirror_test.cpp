@@ -52,7 +52,8 @@ std::vector<glm::mat4> referenceWorld(const Skeleton& skeleton, const Pose& pose
   return world;
 }
 
-// Every parameter uniform in [min, max] (or [-2, 2] where a side is unlimited).
+// Every parameter uniform in [min, max] (or [-2, 2] where a side is unlimited); a swing-twist
+// joint's rotation random inside its cone and twist range.
 Pose randomPose(const Skeleton& skeleton, std::mt19937& rng) {
   Pose pose = defaultPose(skeleton);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
@@ -60,6 +61,12 @@ Pose randomPose(const Skeleton& skeleton, std::mt19937& rng) {
     const float lo = std::isfinite(limit.min) ? limit.min : -2.0f;
     const float hi = std::isfinite(limit.max) ? limit.max : 2.0f;
     pose.params[p] = std::uniform_real_distribution<float>(lo, hi)(rng);
+  }
+  for (const JointDesc& joint : skeleton.joints()) {
+    const int e = joint.eulerParam();
+    if (!joint.swingTwist || e < 0) continue;
+    const glm::vec3 angles = test::randomInsideSwingTwist(joint, rng);
+    for (int k = 0; k < 3; ++k) pose.params[e + k] = angles[k];
   }
   return pose;
 }

@@ -31,6 +31,7 @@
 #include "posekit/io/anim_json.hpp"
 #include "posekit/io/bvh.hpp"
 #include "posekit/io/rig_json.hpp"
+#include "support/fixtures.hpp"
 
 using namespace posekit;
 
@@ -125,11 +126,7 @@ Animation randomKeys(const Skeleton& skeleton, int frames, double fps, unsigned 
   std::mt19937 rng(seed);
   Animation animation(skeleton, fps, 0.0, frames - 1);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
-    const ParamLimit& limit = skeleton.paramLimit(p);
-    const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(p));
-    const bool angle = joint.paramKind(p - joint.firstParam) == ParamKind::Angle;
-    const float lo = std::isfinite(limit.min) ? limit.min : (angle ? -3.0f : -0.5f);
-    const float hi = std::isfinite(limit.max) ? limit.max : (angle ? 3.0f : 0.5f);
+    const auto [lo, hi] = test::randomKeyRange(skeleton, p);
     std::uniform_real_distribution<float> value(lo, hi);
     std::vector<Key> keys;
     for (int f = 0; f < frames; f += 4) keys.push_back(Key{static_cast<double>(f), value(rng), Interpolation::Cubic, {}, {}});

@@ -62,10 +62,7 @@ Animation keyEveryFrame(const Skeleton& skeleton, int frames, double fps, unsign
   std::mt19937 rng(seed);
   Animation animation(skeleton, fps, 0.0, frames - 1);
   for (int p = 0; p < skeleton.paramCount(); ++p) {
-    const ParamLimit& limit = skeleton.paramLimit(p);
-    const bool angle = skeleton.joint(skeleton.jointOfParam(p)).paramKind(p - skeleton.joint(skeleton.jointOfParam(p)).firstParam) == ParamKind::Angle;
-    const float lo = std::isfinite(limit.min) ? limit.min : (angle ? -3.0f : -0.5f);
-    const float hi = std::isfinite(limit.max) ? limit.max : (angle ? 3.0f : 0.5f);
+    const auto [lo, hi] = test::randomKeyRange(skeleton, p);
     std::uniform_real_distribution<float> value(lo, hi);
     std::vector<Key> keys;
     for (int f = 0; f < frames; f += 3) keys.push_back(Key{static_cast<double>(f), value(rng), Interpolation::Cubic, {}, {}});

@@ -226,6 +226,9 @@ TEST_CASE("io: pose round trip gives identical floats") {
     const ParamLimit& limit = rig.paramLimit(p);
     const double f = fractions[p % 7];
     pose.params[p] = static_cast<float>(limit.min + (static_cast<double>(limit.max) - limit.min) * f);
+    // The hips' and shoulders' angles are unlimited (swing-twist joints): small odd values, well
+    // inside their cones.
+    if (!limit.isLimited()) pose.params[p] = static_cast<float>(0.2 * f - 0.05);
   }
   pose.params[param(rig, "elbow_l", "angle")] = deg(33.3);
   pose.params[param(rig, "hips", "tx")] = 0.1f;

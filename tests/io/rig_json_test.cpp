@@ -1,5 +1,6 @@
 // Rig files ("posekit-rig" v1): what a good file becomes, what a bad one is told, and that
 // writing and reading back loses nothing. Expected numbers are worked out by hand from the text.
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -75,6 +76,7 @@ void checkSameSkeleton(const Skeleton& a, const Skeleton& b) {
     CHECK(ja.explicitProxy.has_value() == jb.explicitProxy.has_value());
     if (ja.explicitProxy && jb.explicitProxy) CHECK(*ja.explicitProxy == *jb.explicitProxy);
     CHECK(ja.proxy == jb.proxy);
+    CHECK(ja.swingTwist == jb.swingTwist);
   }
 }
 
@@ -448,7 +450,7 @@ TEST_CASE("io: malformed rigs give one error with file, line, column and field")
       {"unknown field ofset points at the key",
        rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "ofset": {"translation": [1, 0, 0]}})"),
        "rig.json:3:52: joints[1].ofset: unknown field; expected one of: name, parent, type, order, axis, offset, "
-       "dofs, proxy, mimic, comment"},
+       "dofs, proxy, mimic, swing, twist, comment"},
       {"unknown offset field",
        rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "offset": {"position": [1, 0, 0]}})"),
        "rig.json:3:63: joints[1].offset.position: unknown field; expected one of: translation, rotation, order"},
@@ -492,6 +494,51 @@ TEST_CASE("io: malformed rigs give one error with file, line, column and field")
       {"proxy with negative size",
        rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "proxy": {"center": [0, 0, 0], "size": [1, -1, 1]}})"),
        "rig.json:3:61: joints[1].proxy: negative size"},
+      {"swing on a revolute joint",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "revolute", "axis": [1, 0, 0], "swing": {"limits": [10, 10]}})"),
+       "rig.json:3:83: joints[1].swing: only spherical joints have swing-twist limits"},
+      {"twist without swing",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "twist": [-10, 10]})"),
+       "rig.json:3:65: joints[1].twist: needs \"swing\" too (its axis is the twist axis; \"limits\": [180, 180] for no cone)"},
+      {"swing without limits",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0]}})"),
+       "rig.json:3:65: joints[1].swing: missing field \"limits\""},
+      {"unknown swing field",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"limit": [10, 10]}})"),
+       "rig.json:3:66: joints[1].swing.limit: unknown field; expected one of: axis, limits"},
+      {"three swing half-angles",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20, 30]}})"),
+       "rig.json:3:95: joints[1].swing.limits: expected 2 half-angles [a, b] or 4 [+a, -a, +b, -b], found 3 values"},
+      {"swing half-angle above 180",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20, 190, 30]}})"),
+       "rig.json:3:95: joints[1].swing.limits: half-angle 190 deg is outside [0, 180] deg"},
+      {"negative swing half-angle",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [-5, 20]}})"),
+       "rig.json:3:95: joints[1].swing.limits: half-angle -5 deg is outside [0, 180] deg"},
+      {"zero swing axis",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 0, 0], "limits": [10, 20]}})"),
+       "rig.json:3:74: joints[1].swing.axis: zero-length axis"},
+      {"swing without axis or child",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"limits": [10, 20]}})"),
+       "rig.json:3:65: joints[1].swing: no axis given and no child to point it at"},
+      {"twist min above max",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20]}, "twist": [60, -30]})"),
+       "rig.json:3:115: joints[1].twist: min 60 deg is above max -30 deg"},
+      {"twist beyond 180",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20]}, "twist": [-200, 10]})"),
+       "rig.json:3:115: joints[1].twist: [-200 deg, 10 deg] is outside [-180, 180] deg"},
+      {"twist of three values",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20]}, "twist": [1, 2, 3]})"),
+       "rig.json:3:115: joints[1].twist: expected [min, max], found 3 values"},
+      {"twist not an array",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "swing": {"axis": [0, 1, 0], "limits": [10, 20]}, "twist": 30})"),
+       "rig.json:3:115: joints[1].twist: expected an array, found a number"},
+      {"per-angle min with swing",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "dofs": [{"name": "rx", "min": -10}], "swing": {"axis": [0, 1, 0], "limits": [10, 20]}})"),
+       "rig.json:3:65: joints[1].dofs[0]: a joint with swing-twist limits takes no min or max on its angles (only a default)"},
+      {"default outside the cone",
+       rigWithJoint(R"({"name": "a", "parent": "root", "type": "spherical", "dofs": [{"name": "rx", "default": 50}], "swing": {"axis": [0, 1, 0], "limits": [10, 20]}})"),
+       "rig.json:3:106: joints[1].swing: the default orientation is outside the swing cone or twist range"},
       {"deeply nested garbage, unclosed", std::string(100000, '['),
        "rig.json:1:100001: invalid JSON: unexpected end of input; expected '[', '{', or a literal"},
       {"deeply nested garbage, closed", std::string(100000, '[') + std::string(100000, ']'),
@@ -579,4 +626,35 @@ TEST_CASE("io: writeRig writes metres and degrees with the shortest exact number
   CHECK(written.find(R"("units": {"length": "m", "angle": "deg"})") != std::string::npos);
   CHECK(written.find(R"("translation": [0.1, 0, 0.95])") != std::string::npos);
   CHECK(written.find(R"({"name": "angle", "min": -90, "max": 180, "default": 0})") != std::string::npos);
+}
+
+TEST_CASE("io: rig swing and twist read in degrees, two half-angles stand for four, the axis defaults to the bone") {
+  const Skeleton rig = readOk(R"({"format": "posekit-rig", "version": 1, "joints": [
+    {"name": "root", "parent": null, "type": "fixed"},
+    {"name": "hip", "parent": "root", "type": "spherical", "swing": {"limits": [70, 40]}, "twist": [-30, 60]},
+    {"name": "knee", "parent": "hip", "type": "fixed", "offset": {"translation": [0, -0.5, 0]}},
+    {"name": "shoulder", "parent": "root", "type": "spherical", "swing": {"axis": [2, 0, 0], "limits": [60, 135, 100, 95]}},
+    {"name": "ball", "parent": "root", "type": "spherical"}]})");
+  const JointDesc& hip = jointNamed(rig, "hip");
+  REQUIRE(hip.swingTwist.has_value());
+  CHECK(hip.swingTwist->twistAxis == glm::vec3(0, -1, 0));  // toward knee
+  CHECK(hip.swingTwist->halfAngles == std::array<float, 4>{deg(70), deg(70), deg(40), deg(40)});
+  CHECK(hip.swingTwist->twistMin == deg(-30));
+  CHECK(hip.swingTwist->twistMax == deg(60));
+  // The angles themselves stay unlimited.
+  for (int p = 0; p < 3; ++p) CHECK_FALSE(hip.limits[p].isLimited());
+  const JointDesc& shoulder = jointNamed(rig, "shoulder");
+  REQUIRE(shoulder.swingTwist.has_value());
+  CHECK(shoulder.swingTwist->twistAxis == glm::vec3(1, 0, 0));  // normalized
+  CHECK(shoulder.swingTwist->halfAngles == std::array<float, 4>{deg(60), deg(135), deg(100), deg(95)});
+  CHECK(shoulder.swingTwist->twistMin == deg(-180));  // no twist given: unlimited
+  CHECK(shoulder.swingTwist->twistMax == deg(180));
+  CHECK_FALSE(jointNamed(rig, "ball").swingTwist.has_value());
+
+  // Written: the resolved axis, two half-angles when the pairs match, four otherwise; read back the same.
+  const std::string written = io::writeRig(rig);
+  CHECK(written.find(R"("swing": {"axis": [0, -1, 0], "limits": [70, 40]},)") != std::string::npos);
+  CHECK(written.find(R"("twist": [-30, 60])") != std::string::npos);
+  CHECK(written.find(R"("limits": [60, 135, 100, 95])") != std::string::npos);
+  checkSameSkeleton(rig, readOk(written));
 }

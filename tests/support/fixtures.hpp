@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <random>
 #include <span>
 #include <string>
 #include <utility>
@@ -97,6 +98,36 @@ inline glm::mat4 referenceMotion(JointType type, const glm::vec3& axis, EulerOrd
       return translation({q[0], q[1], q[2]}) * referenceEuler(order, {q[3], q[4], q[5]});
   }
   return glm::mat4(1.0f);
+}
+
+// ---- random values within limits ---------------------------------------------------------------
+
+// Euler angles (the joint's order) of a random rotation inside a swing-twist joint's limits: the
+// swing at a uniform fraction in [0, `fraction`] of the way to the cone's boundary in a uniform
+// direction, the twist uniform in the middle `fraction` of its range.
+inline glm::vec3 randomInsideSwingTwist(const posekit::JointDesc& joint, std::mt19937& rng, float fraction = 0.95f) {
+  const posekit::SwingTwistLimit& limit = *joint.swingTwist;
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const float theta = 6.2831853f * unit(rng), scale = fraction * unit(rng);
+  const float c = std::cos(theta), s = std::sin(theta);
+  const float a = scale * c * (c >= 0.0f ? limit.halfAngles[0] : limit.halfAngles[1]);
+  const float b = scale * s * (s >= 0.0f ? limit.halfAngles[2] : limit.halfAngles[3]);
+  const float mid = 0.5f * (limit.twistMin + limit.twistMax), half = 0.5f * fraction * (limit.twistMax - limit.twistMin);
+  const float twist = mid + half * (2.0f * unit(rng) - 1.0f);
+  return posekit::matrixToEuler(joint.order, posekit::composeSwingTwist(limit, {a, b, twist}));
+}
+
+// Where tests that key every DOF at random draw a DOF's keys from: its limits, or where a side is
+// unlimited [-3, 3] rad or [-0.5, 0.5] m; the (unlimited) angles of a swing-twist joint within
+// +-0.12 rad, which keeps every cone of the bundled human (its smallest half-angle is 20 degrees)
+// even where cubic curves overshoot between keys.
+inline std::pair<float, float> randomKeyRange(const posekit::Skeleton& skeleton, int param) {
+  const posekit::ParamLimit& limit = skeleton.paramLimit(param);
+  const posekit::JointDesc& joint = skeleton.joint(skeleton.jointOfParam(param));
+  const bool angle = joint.paramKind(param - joint.firstParam) == posekit::ParamKind::Angle;
+  if (joint.swingTwist) return {-0.12f, 0.12f};
+  return {std::isfinite(limit.min) ? limit.min : (angle ? -3.0f : -0.5f),
+          std::isfinite(limit.max) ? limit.max : (angle ? 3.0f : 0.5f)};
 }
 
 // ---- joint specs -------------------------------------------------------------------------------

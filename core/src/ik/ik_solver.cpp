@@ -167,8 +167,11 @@ struct IkSolveAccess {
     }
   }
 
-  // Clamps the moving parameters of `pose` into their limits and applies mimic.
-  void project(std::span<float> pose) const {
+  // Clamps the moving parameters of `pose` into their limits, projects the moving swing-twist
+  // joints onto theirs (clampSwingTwist, as clampToLimits does; Euler values nearest those in
+  // `reference` when given: the pose before the step, so a joint held at its cone does not drift
+  // by whole turns) and applies mimic.
+  void project(std::span<float> pose, std::span<const float> reference = {}) const {
     for (int v = 0; v < columns; ++v) {
       float& value = pose[ws.paramOfColumn_[v]];
       if (!(ws.lower_[v] <= ws.upper_[v])) {
@@ -179,6 +182,9 @@ struct IkSolveAccess {
       }
       value = std::isnan(value) ? std::clamp(0.0f, ws.lower_[v], ws.upper_[v])
                                 : std::clamp(value, ws.lower_[v], ws.upper_[v]);
+    }
+    for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+      if (ws.movable_[j] != 0) clampSwingTwist(skeleton.joint(j), pose, reference);
     }
     applyMimic(skeleton, pose);
   }
@@ -463,7 +469,7 @@ struct IkSolveAccess {
         const int p = ws.paramOfColumn_[v];
         trial[p] = static_cast<float>(static_cast<double>(current[p]) + ws.step_[v]);
       }
-      project(trial);
+      project(trial, current);
       if (std::equal(trial.begin(), trial.end(), current.begin())) break;  // below float resolution
       const Evaluation next = evaluate(trial, false);
       fkIsCurrent = false;

@@ -13,6 +13,7 @@
 #include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
 #include "posekit/math/transform.hpp"
+#include "posekit/pose/pose.hpp"
 
 namespace posekit {
 namespace {
@@ -276,6 +277,7 @@ TwoBoneResult solveTwoBone(const Skeleton& skeleton, const TwoBoneChain& chain, 
     }
   }
   for (int a = 0; a < 3; ++a) params[first + a] = bestAngles[a];
+  clampSwingTwist(upper, params);  // the cone, as clampToLimits applies it
 
   // The end point again, from the angles written: the upper joint's motion at its new values
   // applied to the end in its frame (the joints below it are as written already).

@@ -149,6 +149,12 @@ void appendPoseChecks(std::vector<LintProblem>& problems, const Skeleton& skelet
   }
   for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
     const JointDesc& desc = skeleton.joint(j);
+    if (desc.swingTwist) {
+      std::vector<float> clamped = params;
+      if (clampSwingTwist(desc, clamped)) {
+        problems.push_back({desc.name, j, std::nullopt, LintSeverity::Error, "outside its swing cone or twist range"});
+      }
+    }
     if (const auto state = nearGimbalLock(desc, params)) {
       problems.push_back(paramProblem(skeleton, state->param, std::nullopt, LintSeverity::Warning,
                                       gimbalMessage(desc, params, *state)));

@@ -81,7 +81,22 @@ LoadResult<Pose> detail::readPoseJson(const Json& json, std::string_view text, s
         pose.params[*param] = clamped;
       }
     }
-    if (clamp) clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
+    if (clamp) {
+      // Swing-twist joints outside their cone come onto it here, as clampToLimits would, with a warning.
+      for (const JointDesc& desc : skeleton.joints()) {
+        if (!desc.swingTwist || !values.json().contains(desc.name)) continue;
+        if (!clampSwingTwist(desc, pose.params)) continue;
+        std::string angles;
+        for (int k = 0; k < 3; ++k) {
+          angles += (k ? ", " : "") + std::string(desc.paramName(desc.eulerParam() - desc.firstParam + k)) + " " +
+                    formatForMessage(paramToFileUnits(ParamKind::Angle, pose.params[desc.eulerParam() + k]));
+        }
+        warnings.push_back(detail::toLoadError(FieldError{values.field(desc.name).path(),
+                                                          "outside the swing cone or twist range; clamped to " + angles + " deg"},
+                                               text, displayName).toString());
+      }
+      clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
+    }
     else applyMimic(skeleton, pose.params);
     return LoadResult<Pose>(std::move(pose), std::move(warnings));
   } catch (const FieldError& e) {

@@ -82,6 +82,11 @@ std::vector<PathStep> pathOfBuildError(const SkeletonError& e, const Json& joint
     }
     return path;
   }
+  if (e.field().starts_with("swing.") && joint.contains("swing")) {
+    path.emplace_back(std::string("swing"));
+    if (joint["swing"].contains(e.field().substr(6))) path.emplace_back(e.field().substr(6));
+    return path;
+  }
   if (e.field() == "offset.translation" || e.field() == "offset.rotation") {
     path.emplace_back(std::string("offset"));
     path.emplace_back(e.field().substr(7));
@@ -92,7 +97,7 @@ std::vector<PathStep> pathOfBuildError(const SkeletonError& e, const Json& joint
 }
 
 JointSpec readJoint(const Cursor& j, const Units& units) {
-  j.expectObject({"name", "parent", "type", "order", "axis", "offset", "dofs", "proxy", "mimic", "comment"});
+  j.expectObject({"name", "parent", "type", "order", "axis", "offset", "dofs", "proxy", "mimic", "swing", "twist", "comment"});
   JointSpec spec;
   spec.name = j.field("name").string();
 
@@ -179,6 +184,33 @@ JointSpec readJoint(const Cursor& j, const Units& units) {
                                                     : static_cast<float>(c->number() * units.length);
     }
     spec.mimic = m;
+  }
+
+  const auto swing = j.optionalField("swing");
+  const auto twist = j.optionalField("twist");
+  if (twist && !swing) twist->fail("needs \"swing\" too (its axis is the twist axis; \"limits\": [180, 180] for no cone)");
+  if (swing) {
+    if (spec.type != JointType::Spherical) swing->fail("only spherical joints have swing-twist limits");
+    swing->expectObject({"axis", "limits"});
+    SwingTwistSpec st;
+    if (const auto axis = swing->optionalField("axis")) st.axis = axis->vec3();
+    const Cursor limits = swing->field("limits");
+    limits.expectArray();
+    if (limits.size() == 2) {
+      st.halfAngles = {toAngle(limits.at(0), units), toAngle(limits.at(0), units), toAngle(limits.at(1), units),
+                       toAngle(limits.at(1), units)};
+    } else if (limits.size() == 4) {
+      for (std::size_t k = 0; k < 4; ++k) st.halfAngles[k] = toAngle(limits.at(k), units);
+    } else {
+      limits.fail("expected 2 half-angles [a, b] or 4 [+a, -a, +b, -b], found " + std::to_string(limits.size()) + " values");
+    }
+    if (twist) {
+      twist->expectArray();
+      if (twist->size() != 2) twist->fail("expected [min, max], found " + std::to_string(twist->size()) + " values");
+      st.twistMin = toAngle(twist->at(0), units);
+      st.twistMax = toAngle(twist->at(1), units);
+    }
+    spec.swingTwist = st;
   }
   return spec;
 }
@@ -284,6 +316,18 @@ std::string writeRig(const Skeleton& skeleton) {
       mimic["multiplier"] = detail::shortestForFloat(joint.mimic->multiplier);
       mimic["offset"] = paramJson(joint.paramKind(0), joint.mimic->offset);
       j["mimic"] = mimic;
+    }
+    if (joint.swingTwist) {
+      const SwingTwistLimit& st = *joint.swingTwist;
+      const auto angle = [](float value) { return paramJson(ParamKind::Angle, value); };
+      OrderedJson swing;
+      swing["axis"] = lengthsJson(st.twistAxis);
+      const auto& h = st.halfAngles;
+      swing["limits"] = h[0] == h[1] && h[2] == h[3]
+                            ? OrderedJson::array({angle(h[0]), angle(h[2])})
+                            : OrderedJson::array({angle(h[0]), angle(h[1]), angle(h[2]), angle(h[3])});
+      j["swing"] = swing;
+      j["twist"] = OrderedJson::array({angle(st.twistMin), angle(st.twistMax)});
     }
     joints.push_back(j);
   }

@@ -79,6 +79,38 @@ namespace {
 
 using SpecIndex = std::map<std::string_view, int>;  // spec name -> its index among the added specs
 
+std::string degrees(float radians) {
+  std::ostringstream out;
+  out << radiansToDegrees(static_cast<double>(radians)) << " deg";
+  return out.str();
+}
+
+// A spec's swing-twist fields on their own (the axis toward the first child and the default
+// orientation are checked once the tree is known, in build()).
+template <typename Fail>
+void checkSwingTwist(const JointSpec& spec, const Fail& fail) {
+  const SwingTwistSpec& st = *spec.swingTwist;
+  if (spec.type != JointType::Spherical) fail("swing", "only spherical joints have swing-twist limits");
+  if (st.axis && !isFinite(*st.axis)) fail("swing.axis", "not a finite number");
+  if (st.axis && largestComponent(*st.axis) < 1e-6f) fail("swing.axis", "zero-length axis");
+  for (const float h : st.halfAngles) {
+    if (std::isnan(h)) fail("swing.limits", "not a finite number");
+    if (h < 0.0f || h > kPiF) fail("swing.limits", "half-angle " + degrees(h) + " is outside [0, 180] deg");
+  }
+  if (std::isnan(st.twistMin) || std::isnan(st.twistMax)) fail("twist", "not a finite number");
+  if (st.twistMin < -kPiF || st.twistMax > kPiF) {
+    fail("twist", "[" + degrees(st.twistMin) + ", " + degrees(st.twistMax) + "] is outside [-180, 180] deg");
+  }
+  if (st.twistMin > st.twistMax) fail("twist", "min " + degrees(st.twistMin) + " is above max " + degrees(st.twistMax));
+  for (int p = 0; p < 3; ++p) {
+    const ParamLimit& limit = spec.limits[p];
+    if (limit.min > -std::numeric_limits<float>::infinity() || limit.max < std::numeric_limits<float>::infinity()) {
+      fail(("limits." + std::string(traits(spec.type).paramNames[p])).c_str(),
+           "a joint with swing-twist limits takes no min or max on its angles (only a default)", p);
+    }
+  }
+}
+
 // Names and numbers, joint by joint; returns the specs by name.
 SpecIndex checkSpecs(const std::vector<JointSpec>& specs) {
   const int count = static_cast<int>(specs.size());
@@ -106,6 +138,7 @@ SpecIndex checkSpecs(const std::vector<JointSpec>& specs) {
     if (spec.proxy && (spec.proxy->size.x < 0 || spec.proxy->size.y < 0 || spec.proxy->size.z < 0)) {
       fail("proxy", "negative size");
     }
+    if (spec.swingTwist) checkSwingTwist(spec, fail);
     for (int p = 0; p < paramCount(spec.type); ++p) {
       const ParamLimit& limit = spec.limits[p];
       const std::string field = "limits." + std::string(traits(spec.type).paramNames[p]);
@@ -323,6 +356,32 @@ Skeleton SkeletonBuilder::build() const {
     desc.proxy = desc.explicitProxy ? *desc.explicitProxy
                  : kids.empty()     ? ProxyBox{}
                                     : boneProxy(skeleton.joints_[kids.front()].offset.translation);
+  }
+
+  // Swing-twist limits: the twist axis as given or toward the first child; the default inside.
+  for (int i = 0; i < count; ++i) {
+    const JointSpec& spec = specs_[order[i]];
+    if (!spec.swingTwist) continue;
+    JointDesc& desc = skeleton.joints_[i];
+    const auto fail = [&](const char* field, const std::string& detail) {
+      throw SkeletonError(order[i], spec.name, field, detail);
+    };
+    glm::vec3 axis;
+    if (spec.swingTwist->axis) {
+      axis = unitAxis(*spec.swingTwist->axis);
+    } else {
+      const auto kids = skeleton.children(i);
+      if (kids.empty()) fail("swing", "no axis given and no child to point it at");
+      const glm::vec3 toChild = skeleton.joints_[kids.front()].offset.translation;
+      if (largestComponent(toChild) < 1e-6f) fail("swing", "no axis given and the first child sits on the joint");
+      axis = unitAxis(toChild);
+    }
+    SwingTwistLimit limit{axis, spec.swingTwist->halfAngles, spec.swingTwist->twistMin, spec.swingTwist->twistMax};
+    const glm::vec3 defaults(desc.limits[0].defaultValue, desc.limits[1].defaultValue, desc.limits[2].defaultValue);
+    if (!insideSwingTwist(limit, decomposeSwingTwist(limit, eulerToMatrix(desc.order, defaults)))) {
+      fail("swing", "the default orientation is outside the swing cone or twist range");
+    }
+    desc.swingTwist = limit;
   }
 
   skeleton.fkJoints_.resize(count);

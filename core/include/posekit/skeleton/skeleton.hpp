@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "posekit/joint/joint_type.hpp"
+#include "posekit/joint/swing_twist.hpp"
 #include "posekit/math/euler.hpp"
 #include "posekit/math/transform.hpp"
 
@@ -80,6 +81,10 @@ struct JointDesc {
   std::optional<ProxyBox> explicitProxy;  // as given; nullopt: derived along the bone
   ProxyBox proxy;                    // the box to draw: explicit, or derived from the first child
   std::optional<Mimic> mimic;        // a revolute or prismatic joint following another one
+  // A spherical joint's swing cone and twist range (joint/swing_twist.hpp), in place of limits on
+  // its three angles (which are then unlimited); the twist axis resolved (given, or toward the
+  // first child).
+  std::optional<SwingTwistLimit> swingTwist;
 
   int paramCount() const { return posekit::paramCount(type); }
   // The pose index of the joint's first Euler angle (rx), or -1 for a type without Euler angles.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "posekit/math/conventions.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
 namespace posekit {
@@ -20,6 +21,14 @@ struct MimicSpec {
   float offset = 0.0f;
 };
 
+// A spherical joint's swing-twist limits as a caller describes them (joint/swing_twist.hpp). Radians.
+struct SwingTwistSpec {
+  std::optional<glm::vec3> axis;  // the twist axis in the joint's frame; nullopt: toward the first child
+  std::array<float, 4> halfAngles{kPiF, kPiF, kPiF, kPiF};  // +a, -a, +b, -b, each in [0, pi]
+  float twistMin = -kPiF;  // in [-pi, pi], min <= max
+  float twistMax = kPiF;
+};
+
 // A joint as a caller describes it. Angles in radians, lengths in metres.
 struct JointSpec {
   std::string name;
@@ -31,11 +40,12 @@ struct JointSpec {
   std::array<ParamLimit, kMaxParamsPerJoint> limits{};
   std::optional<ProxyBox> proxy;
   std::optional<MimicSpec> mimic;     // revolute and prismatic only, following one of those
+  std::optional<SwingTwistSpec> swingTwist;  // spherical only; its angles then take no min or max
 };
 
 // What build() rejected. `joint` is the index of the offending spec in the order they were added
 // (-1 when the problem is not one joint's), `field` the spec field ("name", "parent", "axis",
-// "offset.translation", "offset.rotation", "limits.<param>", "proxy", "mimic"), `param` the parameter index
+// "offset.translation", "offset.rotation", "limits.<param>", "proxy", "mimic", "swing", "swing.axis", "swing.limits", "twist"), `param` the parameter index
 // within the joint for limit problems (-1 otherwise), and `detail` the message without context
 // (limits in degrees or metres, as files write them).
 class SkeletonError : public std::runtime_error {
@@ -70,7 +80,10 @@ class SkeletonBuilder {
 
   // Orders the joints parent-before-child and checks them: at least one joint, exactly one root,
   // non-empty unique names, known parents, no cycles, non-zero axes, finite numbers, limits with
-  // min <= default <= max, mimics of a known one-DOF joint without cycles. Throws SkeletonError
+  // min <= default <= max, mimics of a known one-DOF joint without cycles, swing-twist limits on
+  // spherical joints only, with a twist axis (given or a first child's), half-angles in [0, 180]
+  // degrees, twist min <= max within [-180, 180], no per-angle min or max, and the default
+  // orientation inside. Throws SkeletonError
   // naming the first problem.
   Skeleton build() const;
 
