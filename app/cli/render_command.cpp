@@ -21,6 +21,7 @@
 #include "scene/gizmo.hpp"
 #include "scene/ground_grid.hpp"
 #include "scene/image.hpp"
+#include "scene/limit_overlay.hpp"
 
 namespace posekit::cli {
 namespace {
@@ -29,7 +30,7 @@ constexpr std::string_view kRenderUsage =
     "usage: posekit render RIG [--pose POSE | --anim ANIM (--frame N | --time S | --frames A:B)] [--set JOINT.DOF=VALUE ...]\n"
     "                      --out OUT.png [--size 1280x720]\n"
     "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT]\n"
-    "                      [--gizmo gimbal|local|none] [--no-grid] [--ids] [--verbose]\n";
+    "                      [--gizmo gimbal|local|none] [--limits] [--no-grid] [--ids] [--verbose]\n";
 constexpr std::string_view kRenderHelp =
     "\n"
     "Draws the posed figure's proxy boxes headless (EGL, else OSMesa; no display or window system\n"
@@ -47,6 +48,8 @@ constexpr std::string_view kRenderHelp =
     "                     proportion at other sizes)\n"
     "  --gizmo MODE       the selection's gizmo: gimbal (rings on its Euler axes, default), local\n"
     "                     (rings on its frame's axes) or none\n"
+    "  --limits           with --select: draw the selection's swing cone and twist arc (a joint\n"
+    "                     with swing-twist limits), as the window's View > Joint limits does\n"
     "  --bones            draw bone lines and joint dots\n"
     "  --no-grid          leave out the ground grid\n"
     "  --light            the light theme\n"
@@ -92,6 +95,7 @@ struct RenderArgs {
   std::optional<scene::GizmoMode> gizmo = scene::GizmoMode::Gimbal;  // nullopt: none
   scene::SceneOptions options;
   bool ids = false;
+  bool limits = false;
   bool verbose = false;
   std::optional<std::pair<int, int>> frames;
 };
@@ -143,6 +147,8 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
       if (!r.frames) throw UsageError{"--frames " + std::string(text) + ": expected A:B, whole frames with A <= B", kRenderUsage};
     } else if (arg == "--ids") {
       r.ids = true;
+    } else if (arg == "--limits") {
+      r.limits = true;
     } else if (arg == "--light") {
       r.options.palette = scene::lightPalette();
     } else if (arg == "--verbose") {
@@ -212,6 +218,9 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
       // The grid sized to the figure (as the camera's clipping planes are) and centred under its root.
       options.gridLayout = scene::gridForFigure(camera.sceneSize, world.front()[3].x, world.front()[3].z);
       gizmo.clear();
+      if (r.options.selected && r.limits && !r.ids) {
+        scene::drawSwingTwistLimits(skeleton, world, *r.options.selected, camera, size, gizmo);
+      }
       if (r.options.selected && r.gizmo && !r.ids) {
         // The window's size, in proportion to the image's height (the window's is about 720 px).
         const float radius = scene::kGizmoRadiusPixels * size.y / 720.0f;

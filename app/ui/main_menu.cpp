@@ -156,6 +156,7 @@ void drawViewMenu(Context& context) {
   ImGui::MenuItem("Grid", nullptr, &view.scene.grid);
   if (ImGui::MenuItem("Bone lines", nullptr, &view.scene.bones)) view.scene.jointDots = view.scene.bones;
   ImGui::MenuItem("Local axes of the selection", nullptr, &view.localAxes);
+  ImGui::MenuItem("Joint limits of the selection (swing cone, twist arc)", nullptr, &view.jointLimits);
   bool localGizmo = view.gizmoMode == scene::GizmoMode::Local;
   if (ImGui::MenuItem("Gizmo rings on the joint frame (local)", "L", &localGizmo)) {
     view.gizmoMode = localGizmo ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;

@@ -7,6 +7,7 @@
 #include "panels.hpp"
 #include "posekit/geometry/ray_box.hpp"
 #include "posekit/math/conventions.hpp"
+#include "scene/limit_overlay.hpp"
 #include "scene/overlay.hpp"
 #include "theme.hpp"
 
@@ -109,6 +110,10 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
   const std::optional<std::size_t> lit = drag.active() ? std::optional(drag.handleIndex()) : ui.hoveredHandle;
   scene::Overlay& overlay = ui.gizmoOverlay;
   overlay.clear();
+  if (view.jointLimits) {
+    scene::drawSwingTwistLimits(session.skeleton(), session.fk().world, *editor.selected(), view.camera,
+                                glm::vec2(view.viewport.width, view.viewport.height), overlay);
+  }
   scene::drawGizmo(gizmo, view.camera, glm::vec2(view.viewport.width, view.viewport.height), lit, overlay);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   drawOverlay(draw, overlay, glm::vec2(view.viewport.x, view.viewport.y), pixelRatio);

@@ -80,6 +80,19 @@ TEST_CASE("render: posekit render --select hips draws rings, arrows and planes a
   checkCliAgainstGolden("human-hips-gizmo", {"--select", "hips", "--camera", "three-quarter"});
 }
 
+TEST_CASE("render: posekit render --select thigh_l --limits draws its swing cone and twist arc and matches its golden") {
+  checkCliAgainstGolden("human-thigh-l-limits", {"--select", "thigh_l", "--limits", "--gizmo", "none", "--camera", "right"});
+}
+
+TEST_CASE("render: --limits draws nothing more for a joint without swing-twist limits") {
+  const scene::Image plain = renderCli("elbow-plain", {"--select", "elbow_l", "--gizmo", "none"});
+  const scene::Image limits = renderCli("elbow-limits", {"--select", "elbow_l", "--gizmo", "none", "--limits"});
+  CHECK(differingPixels(plain, limits) == 0);
+  const scene::Image thigh = renderCli("thigh-plain", {"--select", "thigh_l", "--gizmo", "none"});
+  const scene::Image cone = renderCli("thigh-limits", {"--select", "thigh_l", "--gizmo", "none", "--limits"});
+  CHECK(differingPixels(thigh, cone) > 200);
+}
+
 TEST_CASE("render: the gizmo is drawn around its joint, over the boxes, and --gizmo none leaves it out") {
   const scene::Image none = renderCli("hips-none", {"--select", "hips", "--gizmo", "none"});
   const scene::Image gimbal = renderCli("hips-gimbal", {"--select", "hips"});

@@ -31,6 +31,7 @@ struct View {
   scene::OrbitCamera camera;
   scene::SceneOptions scene;  // grid, bones, palette; selection and hover are set by sync()
   bool localAxes = true;      // show the selected joint's axes
+  bool jointLimits = false;   // show the selected joint's swing cone and twist arc (scene/limit_overlay.hpp)
   bool lightTheme = false;
   bool showKeys = false;      // the dope sheet and curve view under the timeline
   scene::GizmoMode gizmoMode = scene::GizmoMode::Gimbal;  // the selection's rings: Euler axes or its frame's (L)
