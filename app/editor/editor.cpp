@@ -102,6 +102,19 @@ void Editor::limitEdited(std::span<const float> before, std::span<float> next) c
     if (rig.joint(rig.jointOfParam(p)).mimic) continue;
     if (!(next[static_cast<std::size_t>(p)] == before[static_cast<std::size_t>(p)])) limitParam(p);
   }
+  // A joint with a swing cone and twist range that the edit turned goes onto them, as
+  // clampToLimits would take it (per-angle limits first, then the cone, then the mimics).
+  if (!ignoreLimits_) {
+    for (const JointDesc& joint : rig.joints()) {
+      if (!joint.swingTwist) continue;
+      bool turned = false;
+      for (int a = 0; a < joint.paramCount(); ++a) {
+        const auto at = static_cast<std::size_t>(joint.firstParam + a);
+        turned = turned || !(next[at] == before[at]);
+      }
+      if (turned) clampSwingTwist(joint, next);
+    }
+  }
   // Leaders come before their followers (clampToLimits' order), so a follower's leader is final here.
   for (const JointIndex follower : rig.mimicOrder()) {
     const JointDesc& joint = rig.joint(follower);

@@ -19,7 +19,7 @@ using namespace posekit;
 
 namespace {
 
-constexpr float kPi = test::kPiF;
+constexpr float kHalfTurn = test::kPiF;
 
 Key makeKey(double frame, float value, Interpolation interp = Interpolation::Linear) {
   Key key;
@@ -104,7 +104,7 @@ Curve walk(std::mt19937& rng, const std::vector<double>& frames, float start, fl
 
 TEST_CASE("euler: the alternate solution and whole turns give the same rotation, for every order") {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<float> angle(-kPi, kPi);
+  std::uniform_real_distribution<float> angle(-kHalfTurn, kHalfTurn);
   for (EulerOrder order : kAllEulerOrders) {
     const std::string orderName(toString(order));
     CAPTURE(orderName);
@@ -114,8 +114,8 @@ TEST_CASE("euler: the alternate solution and whole turns give the same rotation,
       CHECK(test::maxDifference(rotationOf(order, a), rotationOf(order, alt)) < 1e-5f);
       // The alternate of the order's terms: first and last + pi, middle pi - middle.
       const int middle = test::orderAxes(order)[1];
-      CHECK(std::abs(wrapAngle(alt[middle] + a[middle] - kPi)) < 1e-5f);
-      const glm::vec3 reference = alt + glm::vec3(2 * kPi, -2 * kPi, 0.01f);
+      CHECK(std::abs(wrapAngle(alt[middle] + a[middle] - kHalfTurn)) < 1e-5f);
+      const glm::vec3 reference = alt + glm::vec3(2 * kHalfTurn, -2 * kHalfTurn, 0.01f);
       bool alternate = false;
       const glm::vec3 chosen = nearestEquivalentEuler(order, a, reference, glm::vec3(-INFINITY), glm::vec3(INFINITY), &alternate);
       CHECK(alternate);
@@ -156,7 +156,7 @@ TEST_CASE("reorder: jointSpecs rebuilds an equal skeleton") {
 
 TEST_CASE("reorder: a new order keeps every joint's world transform in the pose, for all 30 order pairs") {
   std::mt19937 rng(12);
-  std::uniform_real_distribution<float> angle(-kPi, kPi);
+  std::uniform_real_distribution<float> angle(-kHalfTurn, kHalfTurn);
   int pairs = 0;
   for (EulerOrder from : kAllEulerOrders) {
     for (EulerOrder to : kAllEulerOrders) {
@@ -188,7 +188,7 @@ TEST_CASE("reorder: a new order keeps every joint's world transform in the pose,
 
 TEST_CASE("reorder: every key keeps the joint's transform and the new keys are continuous, for all 30 order pairs") {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> angle(-kPi, kPi);
+  std::uniform_real_distribution<float> angle(-kHalfTurn, kHalfTurn);
   for (EulerOrder from : kAllEulerOrders) {
     for (EulerOrder to : kAllEulerOrders) {
       if (from == to) continue;
@@ -226,7 +226,7 @@ TEST_CASE("reorder: every key keeps the joint's transform and the new keys are c
           std::set<double> got;
           for (const Key& k : c->keys()) got.insert(k.frame);
           CHECK(got == frames);  // every angle keyed at the union of the old key frames
-          CHECK(largestStep(*c) < kPi);
+          CHECK(largestStep(*c) < kHalfTurn);
           for (const Key& k : c->keys()) CHECK((k.interp != Interpolation::Bezier));
         }
         FkBuffers a(before), b(after);
@@ -284,14 +284,14 @@ TEST_CASE("filter: a planted flipping curve gets back its continuous angles, ori
       glm::vec3 a = matrixToEuler(order, rotationOf(order, path[k]));
       if (k > 0) {
         if (coin(rng) == 1) a = alternateEuler(order, a);
-        for (int i = 0; i < 3; ++i) a[i] += 2 * kPi * static_cast<float>(turns(rng));
+        for (int i = 0; i < 3; ++i) a[i] += 2 * kHalfTurn * static_cast<float>(turns(rng));
       }
       stored.push_back(a);
       for (int i = 0; i < 3; ++i) keys[static_cast<std::size_t>(i)].push_back(makeKey(static_cast<double>(k), a[i]));
     }
     Animation animation(skeleton, 30.0, 0.0, 79.0);
     for (int i = 0; i < 3; ++i) animation.setCurve(i, Curve(keys[static_cast<std::size_t>(i)]));
-    REQUIRE(largestStep(*animation.curve(0)) > kPi);  // the plant flips
+    REQUIRE(largestStep(*animation.curve(0)) > kHalfTurn);  // the plant flips
 
     const EulerFilterResult result = filterEuler(skeleton, animation);
     CHECK(result.jointsChanged == 1);
@@ -300,7 +300,7 @@ TEST_CASE("filter: a planted flipping curve gets back its continuous angles, ori
     for (int i = 0; i < 3; ++i) {
       const auto filtered = animation.curve(i)->keys();
       REQUIRE(filtered.size() == path.size());
-      CHECK(largestStep(*animation.curve(i)) < kPi);
+      CHECK(largestStep(*animation.curve(i)) < kHalfTurn);
       for (std::size_t k = 0; k < path.size(); ++k) {
         CAPTURE(k);
         CHECK(std::abs(filtered[k].value - path[k][i]) < 1e-3f);
@@ -351,8 +351,8 @@ TEST_CASE("filter: a locked axis stays locked, revolute joints lose whole turns,
     animation.setCurve(2, Curve({makeKey(0, 0.1f), makeKey(1, 0.2f), makeKey(2, 0.3f)}));
     filterEuler(skeleton, animation);
     CHECK(animation.curve(1) == nullptr);
-    CHECK(animation.curve(0)->keys()[1].value == doctest::Approx(-3.1f + 2 * kPi));
-    CHECK(animation.curve(0)->keys()[2].value == doctest::Approx(-3.0f + 2 * kPi));
+    CHECK(animation.curve(0)->keys()[1].value == doctest::Approx(-3.1f + 2 * kHalfTurn));
+    CHECK(animation.curve(0)->keys()[2].value == doctest::Approx(-3.0f + 2 * kHalfTurn));
     CHECK(animation.curve(2)->keys()[1].value == 0.2f);
   }
   SUBCASE("revolute") {
@@ -361,8 +361,8 @@ TEST_CASE("filter: a locked axis stays locked, revolute joints lose whole turns,
     animation.setCurve(0, Curve({makeKey(0, 3.0f), makeKey(1, -3.1f), makeKey(2, 9.0f)}));
     const EulerFilterResult result = filterEuler(skeleton, animation);
     CHECK(result.keysChanged == 2);
-    CHECK(animation.curve(0)->keys()[1].value == doctest::Approx(-3.1f + 2 * kPi));
-    CHECK(animation.curve(0)->keys()[2].value == doctest::Approx(9.0f - 2 * kPi));
+    CHECK(animation.curve(0)->keys()[1].value == doctest::Approx(-3.1f + 2 * kHalfTurn));
+    CHECK(animation.curve(0)->keys()[2].value == doctest::Approx(9.0f - 2 * kHalfTurn));
   }
   SUBCASE("bezier") {
     const Skeleton skeleton = test::build({test::spec("ball", std::nullopt, JointType::Spherical)});

@@ -74,6 +74,11 @@ void randomizePose(const Skeleton& skeleton, std::uint32_t seed, std::span<const
     const float value = static_cast<float>(lo + u * (hi - lo));
     pose.params[static_cast<std::size_t>(p)] = std::clamp(value, range->first, range->second);
   }
+  // A joint with a swing cone and twist range whose angles were drawn goes onto them (its angles
+  // are drawn without per-angle limits, so most draws land outside).
+  for (const JointDesc& joint : skeleton.joints()) {
+    if (joint.swingTwist && touched[static_cast<std::size_t>(joint.firstParam)]) clampSwingTwist(joint, pose.params);
+  }
   // Only followers of a leader in scope (or of such a follower) move: nothing outside the scope does.
   for (const JointIndex follower : skeleton.mimicOrder()) {
     const JointDesc& joint = skeleton.joint(follower);
