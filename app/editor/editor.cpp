@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include "posekit/animation/euler_tools.hpp"
@@ -435,13 +436,21 @@ bool Editor::pasteKeys(double frame) {
 }
 
 std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint, std::optional<int> onlyParam) const {
-  std::vector<double> frames;
+  // Each curve's frames are sorted and distinct: merge them one curve at a time (linear in the
+  // keys per curve, where sorting every key of a long imported clip each frame was not).
+  std::vector<double> frames, merged, curveFrames;
   for (const Channel& channel : document_.animation->channels()) {
     if (!inScope(channel.param, joint, onlyParam)) continue;
-    for (const Key& key : channel.curve.keys()) frames.push_back(key.frame);
+    curveFrames.clear();
+    for (const Key& key : channel.curve.keys()) curveFrames.push_back(key.frame);
+    if (frames.empty() || frames == curveFrames) {
+      if (frames.empty()) frames.swap(curveFrames);
+      continue;
+    }
+    merged.clear();
+    std::set_union(frames.begin(), frames.end(), curveFrames.begin(), curveFrames.end(), std::back_inserter(merged));
+    frames.swap(merged);
   }
-  std::sort(frames.begin(), frames.end());
-  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   return frames;
 }
 

@@ -163,10 +163,11 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
                                         ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus |
                                         ImGuiWindowFlags_NoScrollWithMouse);
   const Animation& animation = editor.animation();
-  const auto keys = editor.keyFrames(editor.selected());
+  const auto keys = [&] { return editor.keyFrames(editor.selected()); };  // only on a click
 
   if (ImGui::Button("|<")) {
-    session.goToFrame(keys.empty() ? animation.start() : keys.front());
+    const auto frames = keys();
+    session.goToFrame(frames.empty() ? animation.start() : frames.front());
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("First key (shift+left)");
   ImGui::SameLine();
@@ -182,7 +183,8 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
   }
   ImGui::SameLine();
   if (ImGui::Button(">|")) {
-    session.goToFrame(keys.empty() ? animation.end() : keys.back());
+    const auto frames = keys();
+    session.goToFrame(frames.empty() ? animation.end() : frames.back());
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Last key (shift+right)");
   ImGui::SameLine();
@@ -260,12 +262,18 @@ void handleTimelineShortcuts(Context& context) {
   editor::Session& session = context.session;
   editor::Editor& editor = session.editor();
   const KeyPresses& presses = context.ui.keys;  // with the modifiers held as each key went down
-  const auto keys = editor.keyFrames(editor.selected());
+  const auto keys = [&] { return editor.keyFrames(editor.selected()); };  // only when a key asks for them
   for (int i = presses.count(GLFW_KEY_SPACE); i > 0; --i) session.togglePlay(editor::Clock::now());
   // The arrows step once per press and per auto-repeat; with shift, to the first / last key.
-  if (presses.count(GLFW_KEY_LEFT, kModShift, 0, true) > 0) session.goToFrame(keys.empty() ? editor.animation().start() : keys.front());
+  if (presses.count(GLFW_KEY_LEFT, kModShift, 0, true) > 0) {
+    const auto frames = keys();
+    session.goToFrame(frames.empty() ? editor.animation().start() : frames.front());
+  }
   if (const int steps = presses.count(GLFW_KEY_LEFT, 0, kModShift, true)) session.goToFrame(std::round(editor.frame()) - steps);
-  if (presses.count(GLFW_KEY_RIGHT, kModShift, 0, true) > 0) session.goToFrame(keys.empty() ? editor.animation().end() : keys.back());
+  if (presses.count(GLFW_KEY_RIGHT, kModShift, 0, true) > 0) {
+    const auto frames = keys();
+    session.goToFrame(frames.empty() ? editor.animation().end() : frames.back());
+  }
   if (const int steps = presses.count(GLFW_KEY_RIGHT, 0, kModShift, true)) session.goToFrame(std::round(editor.frame()) + steps);
   if (presses.pressed(GLFW_KEY_K, kModShift, kModCtrl) || presses.pressed(GLFW_KEY_I, kModShift, kModCtrl)) editor.keyAll();
   if ((presses.pressed(GLFW_KEY_K, 0, kModCtrl | kModShift) || presses.pressed(GLFW_KEY_I, 0, kModCtrl | kModShift)) &&

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -19,10 +20,19 @@ LoadResult<std::string> readTextFile(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return LoadError{path.string(), 0, 0, "", std::string("cannot open: ") + std::strerror(errno)};
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
+  // One read into a string of the file's size (a stringstream copies a large file twice); a file
+  // that is not a regular one, or grows meanwhile, is read on to its end in blocks.
+  std::string bytes;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) bytes.resize(static_cast<std::size_t>(size));
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (in) {
+    char block[65536];
+    while (in.read(block, sizeof block) || in.gcount() > 0) bytes.append(block, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) return LoadError{path.string(), 0, 0, "", std::string("cannot read: ") + std::strerror(errno)};
-  return bytes.str();
+  return bytes;
 }
 
 std::optional<std::string> writeTextFileAtomic(const std::filesystem::path& path, std::string_view text) {
