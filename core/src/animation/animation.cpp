@@ -108,7 +108,7 @@ class BlendQueue {
     float w;
     float* out;
   };
-  std::array<Blend, kCapacity> blends_{};
+  std::array<Blend, kCapacity> blends_;  // only the first count_ are ever read: no zeroing per sample
   int count_ = 0;
 };
 

@@ -16,9 +16,10 @@ namespace posekit::trig {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Calls f(d, in, out) on whole vectors, then once more on a zero-padded copy of the tail.
+// Calls f(d, in, out) on whole vectors, then once more on a zero-padded copy of the tail. `out` may
+// be `a` or `b` (BlendQueue writes results over its inputs): each vector is loaded before its store.
 template <class F>
-HWY_INLINE void ForEachVector(const float* HWY_RESTRICT a, const float* HWY_RESTRICT b, float* out, int count,
+HWY_INLINE void ForEachVector(const float* a, const float* b, float* out, int count,
                               F f) {
   const hn::ScalableTag<float> d;
   const std::size_t n = hn::Lanes(d);
@@ -37,13 +38,13 @@ HWY_INLINE void ForEachVector(const float* HWY_RESTRICT a, const float* HWY_REST
   std::copy(result, result + (total - i), out + i);
 }
 
-void SinBatch(const float* HWY_RESTRICT x, float* out, int count) {
+void SinBatch(const float* x, float* out, int count) {
   ForEachVector(x, nullptr, out, count, [](auto d, auto v, auto) { return hn::Sin(d, v); });
 }
 
 // atan2 from atan of the smaller magnitude over the larger (in [0, 1]), then the octant: past the
 // diagonal pi/2 - a, left of the y axis pi - a, and y's sign.
-void Atan2Batch(const float* HWY_RESTRICT y, const float* HWY_RESTRICT x, float* out, int count) {
+void Atan2Batch(const float* y, const float* x, float* out, int count) {
   ForEachVector(y, x, out, count, [](auto d, auto vy, auto vx) {
     const hn::RebindToSigned<decltype(d)> di;
     const auto signBit = hn::SignBit(d);
