@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/fk_output.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -29,19 +30,6 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-// Largest difference between the world matrices of two `posekit fk` outputs.
-double worstDifference(const std::string& a, const std::string& b) {
-  const json ja = json::parse(a), jb = json::parse(b);
-  REQUIRE(ja["joints"].size() == jb["joints"].size());
-  double worst = 0.0;
-  for (std::size_t j = 0; j < ja["joints"].size(); ++j) {
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        worst = std::max(worst, std::abs(ja["joints"][j]["world"][r][c].get<double>() - jb["joints"][j]["world"][r][c].get<double>()));
-  }
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("cli anim: fk at a key frame equals fk of the keyed values set by hand") {
@@ -53,7 +41,7 @@ TEST_CASE("cli anim: fk at a key frame equals fk of the keyed values set by hand
   const auto byHand = test::runCli({"fk", kHuman, "--set", "upper_arm_l.rz=75", "--set", "elbow_l.angle=40",
                                      "--set", "upper_arm_r.rz=70", "--set", "spine.rz=-2"});
   REQUIRE(byHand.code == kExitOk);
-  CHECK(worstDifference(animated.out, byHand.out) < 1e-6);
+  CHECK(test::worstWorldDifference(animated.out, byHand.out) < 1e-6);
 }
 
 TEST_CASE("cli anim: --time is seconds times the animation's fps") {
@@ -63,7 +51,7 @@ TEST_CASE("cli anim: --time is seconds times the animation's fps") {
   REQUIRE(byTime.code == kExitOk);
   CHECK(byFrame.out == byTime.out);
   const auto other = test::runCli({"fk", kHuman, "--anim", kWave, "--frame", "6"});
-  CHECK(worstDifference(byFrame.out, other.out) > 0.05);  // the arm really moves between them
+  CHECK(test::worstWorldDifference(byFrame.out, other.out) > 0.05);  // the arm really moves between them
 }
 
 TEST_CASE("cli anim: sample writes the pose that fk --pose turns into the same transforms") {
@@ -86,7 +74,7 @@ TEST_CASE("cli anim: --set overrides the sampled value") {
   const auto byHand = test::runCli({"fk", kHuman, "--set", "upper_arm_l.rz=75", "--set", "elbow_l.angle=0",
                                      "--set", "upper_arm_r.rz=70", "--set", "spine.rz=-2"});
   REQUIRE(r.code == kExitOk);
-  CHECK(worstDifference(r.out, byHand.out) < 1e-6);
+  CHECK(test::worstWorldDifference(r.out, byHand.out) < 1e-6);
 }
 
 TEST_CASE("cli anim: wrong combinations exit 2 with the message") {

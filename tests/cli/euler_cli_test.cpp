@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/fk_output.hpp"
 #include "support/spinning_bvh.hpp"
 #include "support/temp_dir.hpp"
 
@@ -26,18 +27,6 @@ const std::string kAssets = std::string(POSEKIT_SOURCE_DIR) + "/assets";
 const std::string kHuman = kAssets + "/rigs/human.json";
 const std::string kReaching = kAssets + "/poses/reaching.json";
 const std::string kWave = kAssets + "/anims/wave.json";
-
-double worstDifference(const std::string& a, const std::string& b) {
-  const json ja = json::parse(a), jb = json::parse(b);
-  REQUIRE(ja["joints"].size() == jb["joints"].size());
-  double worst = 0.0;
-  for (std::size_t j = 0; j < ja["joints"].size(); ++j) {
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        worst = std::max(worst, std::abs(ja["joints"][j]["world"][r][c].get<double>() - jb["joints"][j]["world"][r][c].get<double>()));
-  }
-  return worst;
-}
 
 std::string fk(const std::vector<std::string>& args) {
   std::vector<std::string> all{"fk"};
@@ -67,8 +56,8 @@ TEST_CASE("cli reorder: every joint of the human to ZXY keeps the reaching pose 
   for (const auto& joint : written["joints"]) {
     if (joint.contains("order")) CHECK(joint["order"] == "ZXY");
   }
-  CHECK(worstDifference(fk({kHuman, "--pose", kReaching}), fk({rig, "--pose", pose})) < 1e-4);
-  CHECK(worstDifference(fk({kHuman}), fk({rig})) < 1e-4);
+  CHECK(test::worstWorldDifference(fk({kHuman, "--pose", kReaching}), fk({rig, "--pose", pose})) < 1e-4);
+  CHECK(test::worstWorldDifference(fk({kHuman}), fk({rig})) < 1e-4);
 }
 
 TEST_CASE("cli reorder: one joint with an animation keeps the figure at the joint's keys") {
@@ -89,7 +78,7 @@ TEST_CASE("cli reorder: one joint with an animation keeps the figure at the join
   CHECK(curves == 3);
   for (const char* frame : {"0", "12", "36", "48"}) {
     CAPTURE(frame);
-    CHECK(worstDifference(fk({kHuman, "--anim", kWave, "--frame", frame}), fk({rig, "--anim", anim, "--frame", frame})) < 1e-4);
+    CHECK(test::worstWorldDifference(fk({kHuman, "--anim", kWave, "--frame", frame}), fk({rig, "--anim", anim, "--frame", frame})) < 1e-4);
   }
 }
 
@@ -168,6 +157,6 @@ TEST_CASE("cli filter-euler: a raw BVH import gets continuous curves and the sam
   CHECK(largestStep(filtered) < 180.0);
   for (const char* frame : {"0", "3", "60", "101", "199"}) {
     CAPTURE(frame);
-    CHECK(worstDifference(fk({rig, "--anim", raw, "--frame", frame}), fk({rig, "--anim", filtered, "--frame", frame})) < 1e-3);
+    CHECK(test::worstWorldDifference(fk({rig, "--anim", raw, "--frame", frame}), fk({rig, "--anim", filtered, "--frame", frame})) < 1e-3);
   }
 }
