@@ -42,6 +42,24 @@ TEST_CASE("euler: the first letter of the order acts on the vector first") {
   CHECK(glm::length(zyx - glm::vec3(-1, 0, 0)) < 1e-6f);
 }
 
+TEST_CASE("euler: eulerToQuat is the rotation eulerToMatrix builds, in all six orders") {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<float> angle(-3.1f, 3.1f);
+  for (const EulerOrder order : kAllEulerOrders) {
+    for (int k = 0; k < 200; ++k) {
+      const glm::vec3 angles(angle(rng), angle(rng), angle(rng));
+      const glm::quat q = eulerToQuat(order, angles);
+      CHECK(std::abs(glm::length(q) - 1.0f) < 1e-6f);
+      CHECK(maxDifference(glm::mat3_cast(q), eulerToMatrix(order, angles)) < 2e-6f);
+    }
+  }
+  // One by hand: 90 degrees about y alone is (cos 45, 0, sin 45, 0) in any order.
+  const glm::quat y = eulerToQuat(EulerOrder::ZXY, {0.0f, static_cast<float>(kPi / 2), 0.0f});
+  CHECK(y.w == doctest::Approx(std::sqrt(0.5)).epsilon(1e-6));
+  CHECK(y.y == doctest::Approx(std::sqrt(0.5)).epsilon(1e-6));
+  CHECK(std::abs(y.x) + std::abs(y.z) < 1e-7f);
+}
+
 TEST_CASE("euler: matrix to angles round-trips in all six orders, near gimbal lock too") {
   std::mt19937 rng(42);
   std::uniform_real_distribution<float> any(-3.1f, 3.1f);

@@ -1,7 +1,11 @@
 #include "posekit/math/euler.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <span>
+#include <utility>
 
 #include "posekit/math/conventions.hpp"
 
@@ -49,6 +53,17 @@ glm::mat3 axisRotation(int axis, float angle) {
 glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles) {
   const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
   return axisRotation(k, angles[k]) * axisRotation(j, angles[j]) * axisRotation(i, angles[i]);
+}
+
+glm::quat eulerToQuat(EulerOrder order, const glm::vec3& angles) {
+  const auto axisQuat = [&](int axis) {
+    const float half = 0.5f * angles[axis];
+    glm::quat q(std::cos(half), 0.0f, 0.0f, 0.0f);
+    q[axis] = std::sin(half);  // glm::quat's x, y, z are [0], [1], [2]
+    return q;
+  };
+  const int i = eulerAxis(order, 0), j = eulerAxis(order, 1), k = eulerAxis(order, 2);
+  return axisQuat(k) * axisQuat(j) * axisQuat(i);
 }
 
 // With R = Rk(c) Rj(b) Ri(a) for the cyclic (even) order i, j, k, entries in glm's [column][row]:
@@ -159,38 +174,17 @@ glm::vec3 nearestEulerOfSolution(EulerOrder order, const glm::vec3& first, const
   return glm::dot(d1, d1) < glm::dot(d0, d0) ? other : best;
 }
 
-glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
-                       const glm::vec3& hi) {
-  glm::vec3 best(0.0f);
-  int bestOutside = 4;
-  float bestDistance = std::numeric_limits<float>::infinity();
-  for (const glm::vec3& solution : matrixToEulerBoth(order, rotation)) {
-    glm::vec3 shifted;
-    int outside = 0;
-    for (int a = 0; a < 3; ++a) {
-      bool fits = true;
-      shifted[a] = nearestTurn(solution[a], reference[a], lo[a], hi[a], &fits);
-      outside += fits ? 0 : 1;
-    }
-    const glm::vec3 d = shifted - reference;
-    const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
-    if (outside < bestOutside || (outside == bestOutside && distance < bestDistance)) {
-      best = shifted;
-      bestOutside = outside;
-      bestDistance = distance;
-    }
-  }
-  return best;
-}
+namespace {
 
-glm::vec3 nearestEquivalentEuler(EulerOrder order, const glm::vec3& angles, const glm::vec3& reference,
-                                 const glm::vec3& lo, const glm::vec3& hi, bool* alternate) {
-  const std::array<glm::vec3, 2> candidates = {angles, alternateEuler(order, angles)};
-  glm::vec3 best = angles;
+// Of `candidates` (triples of the same rotation), each angle shifted by whole turns with
+// nearestTurn, the one with the fewest angles outside [lo, hi], then nearest `reference` by
+// squared distance; ties keep the earlier candidate. Returns the shifted triple and its index.
+std::pair<glm::vec3, int> nearestCandidate(std::span<const glm::vec3> candidates, const glm::vec3& reference,
+                                           const glm::vec3& lo, const glm::vec3& hi) {
+  std::pair<glm::vec3, int> best{candidates.front(), 0};
   int bestOutside = 4;
   float bestDistance = std::numeric_limits<float>::infinity();
-  bool bestIsAlternate = false;
-  for (int c = 0; c < 2; ++c) {
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
     glm::vec3 shifted;
     int outside = 0;
     for (int a = 0; a < 3; ++a) {
@@ -200,15 +194,30 @@ glm::vec3 nearestEquivalentEuler(EulerOrder order, const glm::vec3& angles, cons
     }
     const glm::vec3 d = shifted - reference;
     const float distance = d.x * d.x + d.y * d.y + d.z * d.z;
-    // Ties keep `angles` (the first candidate), so a triple already nearest is not touched.
     if (outside < bestOutside || (outside == bestOutside && distance < bestDistance)) {
-      best = shifted;
+      best = {shifted, static_cast<int>(c)};
       bestOutside = outside;
       bestDistance = distance;
-      bestIsAlternate = c == 1;
     }
   }
-  if (alternate != nullptr) *alternate = bestIsAlternate;
+  return best;
+}
+
+}  // namespace
+
+// matrixToEulerBoth rather than alternateEuler: at gimbal lock its two entries are equal.
+glm::vec3 nearestEuler(EulerOrder order, const glm::mat3& rotation, const glm::vec3& reference, const glm::vec3& lo,
+                       const glm::vec3& hi) {
+  const std::array<glm::vec3, 2> candidates = matrixToEulerBoth(order, rotation);
+  return nearestCandidate(candidates, reference, lo, hi).first;
+}
+
+// Ties keep `angles` (the first candidate), so a triple already nearest is not touched.
+glm::vec3 nearestEquivalentEuler(EulerOrder order, const glm::vec3& angles, const glm::vec3& reference,
+                                 const glm::vec3& lo, const glm::vec3& hi, bool* alternate) {
+  const std::array<glm::vec3, 2> candidates = {angles, alternateEuler(order, angles)};
+  const auto [best, index] = nearestCandidate(candidates, reference, lo, hi);
+  if (alternate != nullptr) *alternate = index == 1;
   return best;
 }
 

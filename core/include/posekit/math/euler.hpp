@@ -10,6 +10,7 @@
 #include <optional>
 #include <string_view>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -33,6 +34,10 @@ glm::mat3 axisRotation(int axis, float angle);
 
 // R(order, angles): the product of the three elementary rotations, first axis rightmost.
 glm::mat3 eulerToMatrix(EulerOrder order, const glm::vec3& angles);
+
+// The same rotation as a unit quaternion (the product of the three axis quaternions, first axis
+// rightmost), without building the matrix: three half-angle sines and cosines.
+glm::quat eulerToQuat(EulerOrder order, const glm::vec3& angles);
 
 // Decomposes a rotation into angles (x, y, z) for `order`, with the middle angle in [-pi/2, pi/2]
 // and the others in (-pi, pi]. At gimbal lock (middle angle at +-90 degrees) the first angle is
