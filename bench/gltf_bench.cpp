@@ -4,11 +4,13 @@
 // frames (cubic keys, random values within limits, as in anim_bench), so the export samples
 // 10,001 frames. One benchmark iteration is one whole export or one whole pass:
 //   SampleFk/10000_frames      baseline: sampleAnimation (with a cursor) + computeForwardKinematics
-//                              for every frame, which any export must do
+//                              for every frame
+//   SampleClampFk/10000_frames baseline: the same with clampToLimits on each sampled pose, which
+//                              every export does (the poses as the app plays them)
 //   GltfExport/glb_10000_frames   io::writeGlb, the bytes of a .glb in memory
 //   GltfExport/gltf_10000_frames  io::writeGltf, JSON text + .bin bytes in memory
 // ns_per_frame is CPU time per exported frame; MB is the output size. The ratio of an export to
-// SampleFk is the cost of turning poses into glTF (quaternions, buffers, JSON, GLB chunks).
+// SampleClampFk is the cost of turning poses into glTF (quaternions, buffers, JSON, GLB chunks).
 // Set POSEKIT_GLTF_BENCH_OUT=FILE.glb to also write the exported clip there (to validate it).
 //
 // Typical run (Release build):
@@ -30,6 +32,7 @@
 #include "posekit/io/gltf_export.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/rig_json.hpp"
+#include "posekit/pose/pose.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
 namespace {
@@ -85,6 +88,25 @@ void BM_SampleFk(benchmark::State& state) {
   report(state, 0);
 }
 
+// The same with clampToLimits between sampling and FK: what every export (and the app's playback)
+// does with each sampled pose, so the honest floor of an export.
+void BM_SampleClampFk(benchmark::State& state) {
+  const Input& in = input();
+  Pose pose = defaultPose(in.skeleton);
+  FkBuffers buffers(in.skeleton);
+  for (auto _ : state) {
+    AnimationCursor cursor(in.animation);
+    for (int k = 0; k <= kFrames; ++k) {
+      sampleAnimation(in.skeleton, in.animation, k, pose.params, cursor);
+      clampToLimits(in.skeleton, pose);
+      computeForwardKinematics(in.skeleton, pose, buffers);
+      benchmark::DoNotOptimize(buffers.local.data());
+    }
+    benchmark::ClobberMemory();
+  }
+  report(state, 0);
+}
+
 void BM_GltfExport_glb(benchmark::State& state) {
   const Input& in = input();
   const Pose pose = defaultPose(in.skeleton);
@@ -110,6 +132,7 @@ void BM_GltfExport_gltf(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SampleFk)->Name("SampleFk/10000_frames")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SampleClampFk)->Name("SampleClampFk/10000_frames")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GltfExport_glb)->Name("GltfExport/glb_10000_frames")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GltfExport_gltf)->Name("GltfExport/gltf_10000_frames")->Unit(benchmark::kMillisecond);
 

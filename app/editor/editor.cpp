@@ -90,41 +90,9 @@ void Editor::enforce(Pose& next) const {
 }
 
 void Editor::limitEdited(std::span<const float> before, std::span<float> next) const {
-  const Skeleton& rig = skeleton();
-  const auto limitParam = [&](int p) {
-    const ParamLimit& limit = rig.paramLimit(p);
-    float& value = next[static_cast<std::size_t>(p)];
-    if (std::isnan(value)) value = limit.defaultValue;
-    else if (!ignoreLimits_) value = std::clamp(value, limit.min, limit.max);
-  };
   // A DOF the edit leaves alone keeps its value, even one outside its limits (left there while
   // they were ignored): turning limits back on does not move joints nobody touched.
-  for (int p = 0; p < rig.paramCount(); ++p) {
-    if (rig.joint(rig.jointOfParam(p)).mimic) continue;
-    if (!(next[static_cast<std::size_t>(p)] == before[static_cast<std::size_t>(p)])) limitParam(p);
-  }
-  // A joint with a swing cone and twist range that the edit turned goes onto them, as
-  // clampToLimits would take it (per-angle limits first, then the cone, then the mimics).
-  if (!ignoreLimits_) {
-    for (const JointDesc& joint : rig.joints()) {
-      if (!joint.swingTwist) continue;
-      bool turned = false;
-      for (int a = 0; a < joint.paramCount(); ++a) {
-        const auto at = static_cast<std::size_t>(joint.firstParam + a);
-        turned = turned || !(next[at] == before[at]);
-      }
-      if (turned) clampSwingTwist(joint, next);
-    }
-  }
-  // Leaders come before their followers (clampToLimits' order), so a follower's leader is final here.
-  for (const JointIndex follower : rig.mimicOrder()) {
-    const JointDesc& joint = rig.joint(follower);
-    const auto at = static_cast<std::size_t>(joint.firstParam);
-    const auto leader = static_cast<std::size_t>(rig.joint(joint.mimic->leader).firstParam);
-    if (next[leader] == before[leader] && next[at] == before[at]) continue;
-    next[at] = joint.mimic->multiplier * next[leader] + joint.mimic->offset;
-    limitParam(joint.firstParam);
-  }
+  clampEdited(skeleton(), before, next, ignoreLimits_);
 }
 
 bool Editor::outOfLimits(int param) const {

@@ -148,3 +148,19 @@ TEST_CASE("mimic: a glTF export animates a follower whose leader is keyed") {
   }
   CHECK(std::count(targets.begin(), targets.end(), *s.findJoint("palm")) == 0);
 }
+
+TEST_CASE("mimic: clampEdited sets a follower when its leader changed, not otherwise") {
+  const Skeleton s = gripper();
+  const auto at = [&](const char* name) { return static_cast<std::size_t>(s.joint(*s.findJoint(name)).firstParam); };
+  const std::vector<float> before = defaultPose(s).params;
+  std::vector<float> untouched = before;
+  untouched[at("finger")] = before[at("finger")];  // nothing changed: nothing follows
+  untouched[at("knuckle")] = 0.5f;                 // but the knuckle's own change makes it follow the finger
+  clampEdited(s, before, untouched);
+  CHECK(untouched[at("knuckle")] == doctest::Approx(2 * before[at("finger")] + 0.1));
+  std::vector<float> moved = before;
+  moved[at("slide")] = 0.03f;
+  clampEdited(s, before, moved);
+  CHECK(moved[at("finger")] == doctest::Approx(-0.02));
+  CHECK(moved[at("knuckle")] == doctest::Approx(2 * -0.02 + 0.1));
+}

@@ -120,3 +120,33 @@ TEST_CASE("pose: a pose of the wrong size throws std::invalid_argument naming th
     CHECK_THROWS_WITH_AS((void)withinLimits(skeleton, pose), row.withinMessage, std::invalid_argument);
   }
 }
+
+TEST_CASE("pose: clampEdited clamps what the edit changed and leaves the rest where it was") {
+  const Skeleton skeleton = limitedRig();
+  std::vector<float> before = defaultPose(skeleton).params;
+  before[6] = 3.0f;  // knee outside [0, 2], left there while limits were ignored
+  std::vector<float> next = before;
+  next[7] = -0.5f;   // slide edited below its -0.1
+  next[8] = std::numeric_limits<float>::quiet_NaN();  // ball.rx edited to NaN
+  next[9] = 40.0f;   // ball.ry is unlimited
+  clampEdited(skeleton, before, next);
+  CHECK(next[6] == 3.0f);
+  CHECK(next[7] == -0.1f);
+  CHECK(next[8] == -0.25f);
+  CHECK(next[9] == 40.0f);
+  // Ignoring limits: the out-of-range edit stays, a NaN still becomes the default.
+  std::vector<float> ignored = before;
+  ignored[7] = -0.5f;
+  ignored[8] = std::numeric_limits<float>::quiet_NaN();
+  clampEdited(skeleton, before, ignored, true);
+  CHECK(ignored[7] == -0.5f);
+  CHECK(ignored[8] == -0.25f);
+  // When every value changed it is clampToLimits.
+  const std::vector<float> nan(before.size(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<float> all = {5.0f, -7.0f, 1.0f, 0.1f, 0.2f, 0.3f, -4.0f, -3.0f, 9.0f, 2.0f, 7.0f};
+  Pose expected{all};
+  clampToLimits(skeleton, expected);
+  clampEdited(skeleton, nan, all);
+  CHECK(all == expected.params);
+  CHECK_THROWS_AS(clampEdited(skeleton, before, std::span<float>(next).first(3)), std::invalid_argument);
+}

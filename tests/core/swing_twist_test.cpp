@@ -123,6 +123,27 @@ TEST_CASE("swing-twist: decompose splits R = swing * twist") {
   }
 }
 
+TEST_CASE("swing-twist: decomposing a quaternion (either sign) agrees with decomposing its matrix") {
+  const SwingTwistLimit limit = hipLike();
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> angle(-3.1f, 3.1f);
+  for (int k = 0; k < 500; ++k) {
+    const glm::vec3 euler(angle(rng), angle(rng), angle(rng));
+    const glm::mat3 r = eulerToMatrix(EulerOrder::YZX, euler);
+    const SwingTwistAngles fromMatrix = decomposeSwingTwist(limit, r);
+    for (const float sign : {1.0f, -1.0f}) {
+      const SwingTwistAngles fromQuat = decomposeSwingTwist(limit, sign * eulerToQuat(EulerOrder::YZX, euler));
+      // Twist near +-pi may come out as either end; compare as rotations there.
+      CHECK(std::abs(wrapAngle(fromQuat.twist - fromMatrix.twist)) < 1e-4f);
+      CHECK(maxDifference(composeSwingTwist(limit, fromQuat), r) < 1e-4f);
+      if (std::abs(std::abs(fromMatrix.twist) - static_cast<float>(kPi)) > 1e-2f) {
+        CHECK(std::abs(fromQuat.a - fromMatrix.a) < 1e-4f);
+        CHECK(std::abs(fromQuat.b - fromMatrix.b) < 1e-4f);
+      }
+    }
+  }
+}
+
 TEST_CASE("swing-twist: the clamp is the identity inside, bit for bit") {
   const Skeleton skeleton = hipRig(EulerOrder::YZX);
   const JointDesc& hip = skeleton.joint(*skeleton.findJoint("hip"));
@@ -222,4 +243,24 @@ TEST_CASE("swing-twist: hand-worked clamps of the hip-like cone") {
   c = clampSwingTwistAngles(flat, {-0.5f, 0.2f, 0.0f});
   CHECK(c.a == 0.0f);
   CHECK(c.b == doctest::Approx(0.2f));
+}
+
+TEST_CASE("swing-twist: clampEdited projects a joint the edit turned, not one it left alone") {
+  const Skeleton skeleton = hipRig(EulerOrder::YZX);
+  const JointDesc& hip = skeleton.joint(*skeleton.findJoint("hip"));
+  const int root = 0;
+  std::vector<float> before = defaultPose(skeleton).params;
+  // The hip far outside its cone (left there while limits were ignored).
+  before[static_cast<std::size_t>(hip.firstParam + 2)] = 2.5f;
+  std::vector<float> next = before;
+  next[static_cast<std::size_t>(root)] = 0.3f;  // only the root moves
+  clampEdited(skeleton, before, next);
+  CHECK(next[static_cast<std::size_t>(hip.firstParam + 2)] == 2.5f);
+  // Turning the hip a little brings it onto the cone, as clampSwingTwist would.
+  next[static_cast<std::size_t>(hip.firstParam)] = 0.01f;
+  std::vector<float> expected = next;
+  clampEdited(skeleton, before, next);
+  CHECK(clampSwingTwist(hip, expected));
+  CHECK(next == expected);
+  CHECK(withinLimits(skeleton, Pose{next}));
 }

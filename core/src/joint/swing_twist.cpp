@@ -94,18 +94,24 @@ std::array<glm::vec3, 2> swingAxes(const glm::vec3& twistAxis) {
 }
 
 SwingTwistAngles decomposeSwingTwist(const SwingTwistLimit& limit, const glm::mat3& rotation) {
-  glm::quat q = glm::quat_cast(rotation);
+  return decomposeSwingTwist(limit, glm::quat_cast(rotation));
+}
+
+SwingTwistAngles decomposeSwingTwist(const SwingTwistLimit& limit, glm::quat q) {
   if (q.w < 0.0f) q = -q;
   const glm::vec3 t = limit.twistAxis;
   const glm::vec3 v(q.x, q.y, q.z);
   const float along = glm::dot(v, t);
   SwingTwistAngles out;
-  glm::quat twist(1.0f, 0.0f, 0.0f, 0.0f);
-  if (along * along + q.w * q.w > 1e-12f) {
+  // The twist is q's part about t, (w, along t) normalised; the swing what is left, q * twist^-1.
+  glm::quat swing = q;
+  const float twistNorm2 = along * along + q.w * q.w;
+  if (twistNorm2 > 1e-12f) {
     out.twist = wrapAngle(2.0f * std::atan2(along, q.w));
-    twist = glm::angleAxis(out.twist, t);
+    const float inverseNorm = 1.0f / std::sqrt(twistNorm2);
+    const glm::quat twist(q.w * inverseNorm, along * inverseNorm * t);
+    swing = q * glm::conjugate(twist);
   }
-  glm::quat swing = q * glm::conjugate(twist);
   if (swing.w < 0.0f) swing = -swing;
   const glm::vec3 sv(swing.x, swing.y, swing.z);
   const float s = glm::length(sv);

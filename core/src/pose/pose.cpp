@@ -40,22 +40,60 @@ void applyMimic(const Skeleton& skeleton, std::span<float> params) {
   }
 }
 
-void clampToLimits(const Skeleton& skeleton, Pose& pose) {
-  checkSize("clampToLimits", skeleton, pose);
+namespace {
+
+// clampToLimits and clampEdited in one: `edited(p)` says whether DOF p is to be clamped (and a
+// swing-twist joint with such a DOF projected, a mimic joint with such a leader or value set).
+// Per-DOF limits first, then the cones, then the mimics, leaders before their followers, so each
+// follower is set from a leader already final (a follower of a follower from its final leader)
+// and clamped itself. With `ignoreLimits` a NaN still becomes the default and mimics still follow,
+// unclamped.
+template <typename Edited>
+void clampDofs(const Skeleton& skeleton, std::span<float> params, bool ignoreLimits, Edited edited) {
   const auto clampParam = [&](int p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
-    float& value = pose.params[static_cast<std::size_t>(p)];
-    value = std::isnan(value) ? limit.defaultValue : std::clamp(value, limit.min, limit.max);
+    float& value = params[static_cast<std::size_t>(p)];
+    if (std::isnan(value)) value = limit.defaultValue;
+    else if (!ignoreLimits) value = std::clamp(value, limit.min, limit.max);
   };
-  for (int p = 0; p < skeleton.paramCount(); ++p) clampParam(p);
-  for (const JointDesc& joint : skeleton.joints()) clampSwingTwist(joint, pose.params);
-  // Leaders come before their followers, so each follower is set from a leader already clamped
-  // (a follower of a follower from its clamped leader), then clamped itself.
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    if (!skeleton.joint(skeleton.jointOfParam(p)).mimic && edited(p)) clampParam(p);
+  }
+  if (!ignoreLimits) {
+    for (const JointDesc& joint : skeleton.joints()) {
+      if (!joint.swingTwist) continue;
+      bool turned = false;
+      for (int a = 0; a < joint.paramCount() && !turned; ++a) turned = edited(joint.firstParam + a);
+      if (turned) clampSwingTwist(joint, params);
+    }
+  }
   for (const JointIndex follower : skeleton.mimicOrder()) {
     const JointDesc& joint = skeleton.joint(follower);
-    pose.params[static_cast<std::size_t>(joint.firstParam)] = mimicValue(skeleton, joint, pose.params);
+    if (!edited(skeleton.joint(joint.mimic->leader).firstParam) && !edited(joint.firstParam)) continue;
+    params[static_cast<std::size_t>(joint.firstParam)] = mimicValue(skeleton, joint, params);
     clampParam(joint.firstParam);
   }
+}
+
+}  // namespace
+
+void clampToLimits(const Skeleton& skeleton, Pose& pose) {
+  checkSize("clampToLimits", skeleton, pose);
+  clampDofs(skeleton, pose.params, false, [](int) { return true; });
+}
+
+void clampEdited(const Skeleton& skeleton, std::span<const float> before, std::span<float> next, bool ignoreLimits) {
+  const auto size = static_cast<std::size_t>(skeleton.paramCount());
+  if (before.size() != size || next.size() != size) {
+    throw std::invalid_argument("clampEdited: " + std::to_string(before.size()) + " and " + std::to_string(next.size()) +
+                                " values, skeleton has " + std::to_string(size) + " parameters");
+  }
+  // `edited` reads `next` as it is being clamped: a DOF clamped back onto the value it had before
+  // the edit no longer counts as edited for the cones and mimics that follow, just as a DOF the
+  // edit set to its old value never did.
+  clampDofs(skeleton, next, ignoreLimits, [&](int p) {
+    return !(next[static_cast<std::size_t>(p)] == before[static_cast<std::size_t>(p)]);
+  });
 }
 
 bool clampSwingTwist(const JointDesc& joint, std::span<float> params, std::span<const float> reference) {
@@ -63,7 +101,7 @@ bool clampSwingTwist(const JointDesc& joint, std::span<float> params, std::span<
   const SwingTwistLimit& limit = *joint.swingTwist;
   const std::size_t first = static_cast<std::size_t>(joint.eulerParam());
   const glm::vec3 current(params[first], params[first + 1], params[first + 2]);
-  const SwingTwistAngles angles = decomposeSwingTwist(limit, eulerToMatrix(joint.order, current));
+  const SwingTwistAngles angles = decomposeSwingTwist(limit, eulerToQuat(joint.order, current));
   if (insideSwingTwist(limit, angles)) return false;
   const glm::mat3 clamped = composeSwingTwist(limit, clampSwingTwistAngles(limit, angles));
   const glm::vec3 near = reference.empty() ? current : glm::vec3(reference[first], reference[first + 1], reference[first + 2]);
@@ -82,7 +120,7 @@ bool withinLimits(const Skeleton& skeleton, const Pose& pose) {
     if (!joint.swingTwist) continue;
     const std::size_t first = static_cast<std::size_t>(joint.eulerParam());
     const glm::vec3 angles(pose.params[first], pose.params[first + 1], pose.params[first + 2]);
-    if (!insideSwingTwist(*joint.swingTwist, decomposeSwingTwist(*joint.swingTwist, eulerToMatrix(joint.order, angles)))) {
+    if (!insideSwingTwist(*joint.swingTwist, decomposeSwingTwist(*joint.swingTwist, eulerToQuat(joint.order, angles)))) {
       return false;
     }
   }

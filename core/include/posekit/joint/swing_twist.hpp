@@ -14,6 +14,7 @@
 
 #include <array>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -37,6 +38,8 @@ std::array<glm::vec3, 2> swingAxes(const glm::vec3& twistAxis);
 
 // R = swing * twist, split. At a swing of half a turn the twist is ambiguous; it is then 0.
 SwingTwistAngles decomposeSwingTwist(const SwingTwistLimit& limit, const glm::mat3& rotation);
+// The same from a unit quaternion (either sign).
+SwingTwistAngles decomposeSwingTwist(const SwingTwistLimit& limit, glm::quat rotation);
 glm::mat3 composeSwingTwist(const SwingTwistLimit& limit, const SwingTwistAngles& angles);
 
 // Whether `angles` lie in the allowed set, with `slack` radians to spare on every bound (so a

@@ -29,6 +29,16 @@ void applyMimic(const Skeleton& skeleton, std::span<float> params);
 // and IK result goes through. Throws std::invalid_argument on a size mismatch.
 void clampToLimits(const Skeleton& skeleton, Pose& pose);
 
+// clampToLimits for an edit from `before` to `next` (whole poses' values), in the same order, on
+// what the edit changed only: a DOF whose value differs from `before` is clamped (a NaN becomes
+// the default), a swing-twist joint with such a DOF is projected onto its limits, and a mimic
+// joint whose leader or own value changed is set from its leader and clamped. A DOF the edit left
+// alone keeps its value, even one outside its limits. With `ignoreLimits` nothing is clamped or
+// projected, but NaNs still become defaults and mimics still follow. Allocates nothing; throws
+// std::invalid_argument on a size mismatch.
+void clampEdited(const Skeleton& skeleton, std::span<const float> before, std::span<float> next,
+                 bool ignoreLimits = false);
+
 // The one swing-twist clamp, for a spherical joint with swing-twist limits (any other joint is
 // left alone): its rotation, from its three Euler angles in `params` (the whole pose's values), is
 // split into swing and twist, each clamped to the nearest allowed (clampSwingTwistAngles), and
