@@ -1,7 +1,7 @@
 // bvh_bench: BVH parse and export throughput on a large generated clip, each beside the floor any
 // BVH reader or writer pays, run in the same process:
-//   Parse           readBvh of the whole text: hierarchy, every frame row, the rig and one curve
-//                   per channel with a key per frame
+//   Parse           readBvh of the whole text: hierarchy, every frame row, the rig and one
+//                   sampled curve per channel (a float per frame), and the Euler filter
 //   ScanNumbers     the baseline for Parse: std::from_chars over every whitespace-separated number
 //                   of the same text, and nothing else
 //   Export          writeBvh of the clip: sampling every frame, FK, the decomposition of rotations

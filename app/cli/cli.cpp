@@ -209,14 +209,15 @@ int validateAnimation(const std::string& filePath, const std::string& text, cons
   for (const Channel& channel : animation.value().channels()) {
     const JointIndex joint = skeleton.jointOfParam(channel.param);
     animatedJoint[static_cast<std::size_t>(joint)] = true;
-    keyCount += channel.curve.keys().size();
+    keyCount += channel.curve.keyCount();
     // Animations are not clamped (the loader keeps every key); a key past a limit is worth a word.
     const JointDesc& desc = skeleton.joint(joint);
     const int dof = channel.param - desc.firstParam;
     const ParamKind kind = desc.paramKind(dof);
     const ParamLimit& limit = skeleton.paramLimit(channel.param);
     const std::string unit = kind == ParamKind::Angle ? " deg" : " m";
-    for (const Key& key : channel.curve.keys()) {
+    for (std::size_t k = 0; k < channel.curve.keyCount(); ++k) {
+      const Key key = channel.curve.key(k);
       if (key.value >= limit.min && key.value <= limit.max) continue;
       const bool below = key.value < limit.min;
       warnings.push_back(filePath + ": " + desc.name + "." + std::string(desc.paramName(dof)) + ": the key on frame " +

@@ -27,6 +27,16 @@ void insertSorted(std::vector<Key>& keys, const Key& key) {
   keys.insert(std::upper_bound(keys.begin(), keys.end(), key.frame, [](double f, const Key& k) { return f < k.frame; }), key);
 }
 
+// A curve's keys to edit: a sampled curve's samples become Linear keys here, so an edit of a
+// sampled curve converts it to keys in the same undo step.
+std::vector<Key> editableKeys(const Curve& curve) {
+  if (!curve.isSampled()) return {curve.keys().begin(), curve.keys().end()};
+  std::vector<Key> keys;
+  keys.reserve(curve.keyCount());
+  for (std::size_t i = 0; i < curve.keyCount(); ++i) keys.push_back(curve.key(i));
+  return keys;
+}
+
 }  // namespace
 
 std::string paramLabel(const Skeleton& skeleton, int param) {
@@ -152,11 +162,20 @@ bool Editor::randomize(std::uint32_t seed, std::optional<JointIndex> joint, bool
 
 namespace {
 
-// Roughly what an animation's curves hold in memory.
-std::size_t animationBytes(const Animation& animation) {
+// Roughly what an animation's curves hold in memory, leaving out the sample buffers it shares
+// with `previous` (the step's animation before; undo snapshots share unchanged sampled curves).
+std::size_t animationBytes(const Animation& animation, const Animation* previous) {
   std::size_t bytes = sizeof(Animation);
   for (const Channel& channel : animation.channels()) {
-    bytes += sizeof(Channel) + channel.curve.keys().size() * (sizeof(Key) + sizeof(double) + sizeof(float));
+    bytes += sizeof(Channel);
+    if (channel.curve.isSampled()) {
+      const Curve* before = previous != nullptr ? previous->curve(channel.param) : nullptr;
+      if (before == nullptr || before->sampleBuffer() != channel.curve.sampleBuffer()) {
+        bytes += channel.curve.keyCount() * sizeof(float);
+      }
+    } else {
+      bytes += channel.curve.keys().size() * (sizeof(Key) + sizeof(double) + sizeof(float));
+    }
   }
   return bytes;
 }
@@ -169,7 +188,7 @@ std::shared_ptr<const Animation> Editor::animationSnapshot() {
 }
 
 void Editor::pushStep(UndoStep step) {
-  if (step.animationAfter) step.bytes = animationBytes(*step.animationAfter);
+  if (step.animationAfter) step.bytes = animationBytes(*step.animationAfter, step.animationBefore.get());
   undoBytes_ += step.bytes;
   undo_.push_back(std::move(step));
   while (undo_.size() > kUndoLimit || (undoBytes_ > undoMemoryLimit_ && undo_.size() > 1)) {
@@ -218,7 +237,7 @@ Animation Editor::withKeys(const Animation& animation, const Pose& pose, const s
   Animation next = animation;
   for (int p : params) {
     std::vector<Key> keys;
-    if (const Curve* curve = animation.curve(p)) keys.assign(curve->keys().begin(), curve->keys().end());
+    if (const Curve* curve = animation.curve(p)) keys = editableKeys(*curve);
     const Key key{frame_, pose.params[p], Interpolation::Cubic, {}, {}};
     const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame_); });
     if (at != keys.end()) {
@@ -276,7 +295,7 @@ void Editor::keyAll() {
 bool Editor::deleteKey(int param, double frame) {
   const Curve* curve = document_.animation->curve(param);
   if (!curve) return false;
-  std::vector<Key> keys(curve->keys().begin(), curve->keys().end());
+  std::vector<Key> keys = editableKeys(*curve);
   const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame); });
   if (at == keys.end()) return false;
   keys.erase(at);
@@ -300,7 +319,7 @@ bool Editor::editKeysAt(std::optional<JointIndex> joint, std::optional<int> only
   bool any = false;
   for (const Channel& channel : document_.animation->channels()) {
     if (!inScope(channel.param, joint, onlyParam)) continue;
-    std::vector<Key> keys(channel.curve.keys().begin(), channel.curve.keys().end());
+    std::vector<Key> keys = editableKeys(channel.curve);
     const auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return sameFrame(k.frame, frame); });
     if (at == keys.end()) continue;
     if (!edit(keys, at - keys.begin())) return false;
@@ -345,8 +364,8 @@ bool Editor::setKeyInterpolation(std::optional<JointIndex> joint, double frame, 
 
 bool Editor::setKey(int param, std::size_t index, const Key& key) {
   const Curve* curve = document_.animation->curve(param);
-  if (!curve || index >= curve->keys().size() || !std::isfinite(key.frame) || !std::isfinite(key.value)) return false;
-  std::vector<Key> keys(curve->keys().begin(), curve->keys().end());
+  if (!curve || index >= curve->keyCount() || !std::isfinite(key.frame) || !std::isfinite(key.value)) return false;
+  std::vector<Key> keys = editableKeys(*curve);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (k != index && sameFrame(keys[k].frame, key.frame)) return false;
   }
@@ -375,7 +394,7 @@ bool Editor::moveCurveKeys(std::span<const KeyRef> keys, double dframe, std::spa
   for (int param : params) {
     const Curve* curve = next.curve(param);
     if (!curve) return false;
-    std::vector<Key> moved(curve->keys().begin(), curve->keys().end());
+    std::vector<Key> moved = editableKeys(*curve);
     std::vector<std::uint8_t> moves(moved.size(), 0);
     for (std::size_t i = 0; i < keys.size(); ++i) {
       if (keys[i].param != param) continue;
@@ -408,8 +427,8 @@ bool Editor::copyKeys(std::optional<JointIndex> joint, double frame, std::option
   std::vector<std::pair<int, Key>> copied;
   for (const Channel& channel : document_.animation->channels()) {
     if (!inScope(channel.param, joint, onlyParam)) continue;
-    for (const Key& key : channel.curve.keys()) {
-      if (sameFrame(key.frame, frame)) copied.emplace_back(channel.param, key);
+    for (std::size_t k = 0; k < channel.curve.keyCount(); ++k) {
+      if (sameFrame(channel.curve.keyFrame(k), frame)) copied.emplace_back(channel.param, channel.curve.key(k));
     }
   }
   if (copied.empty()) return false;
@@ -423,7 +442,7 @@ bool Editor::pasteKeys(double frame) {
   for (const auto& [param, copied] : clipboard_.keys) {
     if (param >= skeleton().paramCount()) return false;  // copied from another rig
     std::vector<Key> keys;
-    if (const Curve* curve = next.curve(param)) keys.assign(curve->keys().begin(), curve->keys().end());
+    if (const Curve* curve = next.curve(param)) keys = editableKeys(*curve);
     std::erase_if(keys, [&](const Key& k) { return sameFrame(k.frame, frame); });
     Key key = copied;
     key.frame = frame;
@@ -442,7 +461,12 @@ std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint, std::opti
   for (const Channel& channel : document_.animation->channels()) {
     if (!inScope(channel.param, joint, onlyParam)) continue;
     curveFrames.clear();
-    for (const Key& key : channel.curve.keys()) curveFrames.push_back(key.frame);
+    if (channel.curve.isSampled()) {
+      curveFrames.push_back(channel.curve.firstFrame());
+      if (channel.curve.lastFrame() > channel.curve.firstFrame()) curveFrames.push_back(channel.curve.lastFrame());
+    } else {
+      for (const Key& key : channel.curve.keys()) curveFrames.push_back(key.frame);
+    }
     if (frames.empty() || frames == curveFrames) {
       if (frames.empty()) frames.swap(curveFrames);
       continue;
@@ -452,6 +476,36 @@ std::vector<double> Editor::keyFrames(std::optional<JointIndex> joint, std::opti
     frames.swap(merged);
   }
   return frames;
+}
+
+std::optional<std::pair<double, double>> Editor::sampledRange(std::optional<JointIndex> joint,
+                                                              std::optional<int> onlyParam) const {
+  std::optional<std::pair<double, double>> range;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (!channel.curve.isSampled() || !inScope(channel.param, joint, onlyParam)) continue;
+    const double first = channel.curve.firstFrame(), last = channel.curve.lastFrame();
+    range = range ? std::pair(std::min(range->first, first), std::max(range->second, last)) : std::pair(first, last);
+  }
+  return range;
+}
+
+int Editor::convertSampledCurves(std::span<const JointIndex> joints, std::optional<KeyTolerance> tolerance) {
+  Animation next = *document_.animation;
+  int changed = 0;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (!channel.curve.isSampled()) continue;
+    const JointIndex joint = skeleton().jointOfParam(channel.param);
+    if (!joints.empty() && std::find(joints.begin(), joints.end(), joint) == joints.end()) continue;
+    const JointDesc& desc = skeleton().joint(joint);
+    const bool length = desc.paramKind(channel.param - desc.firstParam) == ParamKind::Length;
+    next.setCurve(channel.param, tolerance ? channel.curve.reduced(length ? tolerance->length : tolerance->angle)
+                                           : channel.curve.toKeyed());
+    ++changed;
+  }
+  if (changed == 0) return 0;
+  const std::string what = joints.size() == 1 ? skeleton().joint(joints[0]).name : joints.empty() ? "all joints" : "joints";
+  commitAnimation(std::move(next), (tolerance ? "Reduce keys " : "Convert to keys ") + what);
+  return changed;
 }
 
 void Editor::replaceAnimation(Animation animation, std::filesystem::path path, std::string label, bool saved) {
@@ -563,7 +617,8 @@ bool Editor::setEulerOrder(JointIndex joint, EulerOrder order, bool resolveKeys,
       const Curve* curve = animation.curve(e + a);
       if (!curve) continue;
       const ParamLimit& limit = next->paramLimit(e + a);
-      for (const Key& key : curve->keys()) {
+      for (std::size_t k = 0; k < curve->keyCount(); ++k) {
+        const Key key = curve->key(k);
         if (key.value < limit.min || key.value > limit.max) {
           return refuse("The key of " + desc.name + " at frame " + formatFrame(key.frame) + " in " +
                         std::string(toString(order)) + " would lie outside its limits (without re-solving keys they stay as they are)");

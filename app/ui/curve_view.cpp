@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -56,7 +58,12 @@ ImU32 axisColor(std::string_view dof) {
 // The curve's value range over its key span (samples, keys and handles), in shown units.
 void measure(Shown& shown) {
   const Curve& curve = *shown.curve;
-  float lo = curve.keys()[0].value, hi = lo;
+  float lo = curve.keyValue(0), hi = lo;
+  if (curve.isSampled()) {  // every value is a sample: their range, nothing between
+    const auto [min, max] = std::minmax_element(curve.samples().begin(), curve.samples().end());
+    lo = *min;
+    hi = *max;
+  }
   constexpr int kSamples = 256;
   const double f0 = curve.firstFrame(), f1 = curve.lastFrame();
   int hint = 0;
@@ -122,6 +129,13 @@ void drawCurveList(Context& context, const JointDesc& joint) {
     if (!animated && ImGui::IsItemHovered()) ImGui::SetTooltip("No keys yet: K keys the joint");
     if (p % 3 != 2 && p + 1 < joint.paramCount()) ImGui::SameLine();
   }
+  for (int p = 0; p < joint.paramCount(); ++p) {  // sampled curves: no keys to pick until converted
+    const Curve* curve = editor.animation().curve(joint.firstParam + p);
+    if (curve == nullptr || !curve->isSampled()) continue;
+    ImGui::TextDisabled("sampled: %d frames", static_cast<int>(curve->keyCount()));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A value every frame (imported motion); key edits, or the dope sheet's key menu, turn it into keys");
+    break;
+  }
   bool normalize = normalizes(editor, state, joint);
   if (ImGui::Checkbox("normalize", &normalize)) state.normalize = normalize;
   ImGui::PopStyleVar(2);
@@ -183,7 +197,40 @@ void drawValueGrid(const Canvas& canvas) {
 
 // Samples every `step` pixels across the visible frames, one polyline (no seams between
 // segments); translations dashed, a polyline per dash.
+// A sampled curve zoomed out past a sample per pixel: per pixel column the lowest and highest
+// sample in it, joined into one polyline (peaks between the pixels stay visible; no per-frame
+// vertices). False, drawing nothing, when it is zoomed in far enough for drawCurve's own line.
+bool drawDecimatedSamples(const Canvas& canvas, const Shown& shown) {
+  const editor::TimeAxis& axis = canvas.axis;
+  const Curve& curve = *shown.curve;
+  if (!curve.isSampled() || shown.dashed || axis.pixelsPerFrame() >= 1.0) return false;
+  const std::span<const float> samples = curve.samples();
+  const double first = curve.firstFrame();
+  const auto index = [&](double frame) {
+    return static_cast<std::ptrdiff_t>(std::clamp(std::floor(frame - first), 0.0, static_cast<double>(samples.size() - 1)));
+  };
+  std::vector<ImVec2> points;
+  const float xStart = std::max(axis.x0(), axis.frameToX(first)), xEnd = std::min(axis.x1(), axis.frameToX(curve.lastFrame()));
+  for (float x = std::floor(xStart); x <= xEnd; x += 1.0f) {
+    const std::ptrdiff_t a = index(axis.xToFrame(x)), b = std::max(a, index(axis.xToFrame(x + 1.0f)));
+    const auto [min, max] = std::minmax_element(samples.begin() + a, samples.begin() + b + 1);
+    const bool rising = min - samples.begin() < max - samples.begin();
+    points.emplace_back(x, canvas.y(shown.display(rising ? *min : *max)));
+    points.emplace_back(x, canvas.y(shown.display(rising ? *max : *min)));
+  }
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  if (points.size() > 1) draw->AddPolyline(points.data(), static_cast<int>(points.size()), shown.color, 0, 1.5f);
+  // Hold outside the samples (or the cycle, drawn by the sampling line below when it repeats).
+  if (curve.extrapolation() == Extrapolation::Hold) {
+    if (xStart > axis.x0()) draw->AddLine(ImVec2(axis.x0(), canvas.y(shown.display(samples.front()))), ImVec2(xStart, canvas.y(shown.display(samples.front()))), shown.color, 1.5f);
+    if (xEnd < axis.x1()) draw->AddLine(ImVec2(xEnd, canvas.y(shown.display(samples.back()))), ImVec2(axis.x1(), canvas.y(shown.display(samples.back()))), shown.color, 1.5f);
+    return true;
+  }
+  return xStart <= axis.x0() && xEnd >= axis.x1();
+}
+
 void drawCurve(const Canvas& canvas, const Shown& shown) {
+  if (drawDecimatedSamples(canvas, shown)) return;
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const editor::TimeAxis& axis = canvas.axis;
   constexpr float kStep = 2.0f, kDash = 6.0f, kThickness = 1.5f;

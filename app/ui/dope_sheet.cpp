@@ -7,12 +7,14 @@
 #include <imgui.h>
 
 #include "panels.hpp"
+#include "posekit/math/conventions.hpp"
 #include "theme.hpp"
 
 namespace posekit::ui {
 namespace {
 
 constexpr std::size_t kMaxProbedKeys = 2000;  // key marks the probe hears of, per part
+const ImU32 kSampledBand = IM_COL32(220, 220, 220, 70);  // a sampled curve's frames (a key per frame)
 
 // A row of the dope sheet: the summary (no joint), a joint, or one DOF of a joint.
 struct Row {
@@ -75,6 +77,13 @@ void drawRowKeys(Context& context, const Row& row, const Track& track, float y, 
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddLine(ImVec2(track.axis.x0(), y), ImVec2(track.axis.x1(), y), theme::kGuideLine);
+  // Sampled curves (a value every frame, BVH) show as a band over their frames, not a diamond
+  // per frame; the diamonds at its ends are keys like any other (editing one converts the curve).
+  if (const auto band = editor.sampledRange(row.joint, row.param)) {
+    const float h = (row.param ? 0.16f : 0.22f) * rowHeight;
+    const float x0 = std::max(track.x(band->first), track.axis.x0() - 8), x1 = std::min(track.x(band->second), track.axis.x1() + 8);
+    if (x1 >= x0) draw->AddRectFilled(ImVec2(x0, y - h), ImVec2(x1, y + h), kSampledBand, 2.0f);
+  }
   for (double frame : editor.keyFrames(row.joint, row.param)) {
     if (!track.visible(frame)) continue;
     const bool selected = dope.selection && dope.selection->joint == row.joint && dope.selection->param == row.param &&
@@ -127,6 +136,35 @@ void runEulerFilter(Context& context, std::optional<JointIndex> joint) {
                                          : "Filter Euler: " + std::to_string(changed) + " keys changed");
 }
 
+// The key menu's sampled-curve items: convert this row's joint's (or every) sampled curve to a
+// key per frame, or to as few keys as keep within a tolerance in degrees (metres for translations).
+void drawSampledMenu(Context& context, std::optional<JointIndex> joint) {
+  editor::Editor& editor = context.session.editor();
+  if (!editor.sampledRange()) return;
+  ImGui::Separator();
+  static float toleranceDegrees = 0.1f, toleranceMillimetres = 1.0f;
+  std::vector<JointIndex> joints;
+  if (joint && editor.sampledRange(joint)) joints.push_back(*joint);  // the UI's single selection
+  const std::string what = joints.empty() ? "all joints" : editor.skeleton().joint(joints[0]).name;
+  const auto report = [&](int curves, const char* verb) {
+    context.session.setStatus(std::string(verb) + " " + std::to_string(curves) + " sampled curves");
+  };
+  if (ImGui::MenuItem(("Convert to keys: " + what).c_str())) report(editor.convertSampledCurves(joints), "Converted");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("A Linear key per frame of each sampled curve (as editing a key does)");
+  ImGui::SetNextItemWidth(80.0f);
+  ImGui::InputFloat("deg##reduce", &toleranceDegrees, 0.0f, 0.0f, "%.3f");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80.0f);
+  ImGui::InputFloat("mm##reduce", &toleranceMillimetres, 0.0f, 0.0f, "%.2f");
+  toleranceDegrees = std::max(toleranceDegrees, 0.0f);
+  toleranceMillimetres = std::max(toleranceMillimetres, 0.0f);
+  if (ImGui::MenuItem(("Reduce keys: " + what).c_str())) {
+    const editor::Editor::KeyTolerance tolerance{degreesToRadians(toleranceDegrees), toleranceMillimetres * 0.001f};
+    report(editor.convertSampledCurves(joints, tolerance), "Reduced");
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("As few Linear keys as keep every frame within the tolerance");
+}
+
 // The right-click menu of a key column: interpolation, copy, go to, delete, the Euler filter.
 void drawKeyMenu(Context& context) {
   if (!ImGui::BeginPopup("key")) return;
@@ -152,6 +190,7 @@ void drawKeyMenu(Context& context) {
     if (joint && ImGui::MenuItem(("Filter Euler: " + skeleton.joint(*joint).name).c_str())) runEulerFilter(context, joint);
     if (ImGui::MenuItem("Filter Euler: all joints")) runEulerFilter(context, std::nullopt);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Takes whole-turn jumps and flips out of rotation curves; the pose at every key stays");
+    drawSampledMenu(context, joint);
   }
   ImGui::EndPopup();
 }

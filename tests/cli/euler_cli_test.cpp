@@ -157,10 +157,13 @@ TEST_CASE("cli filter-euler: a raw BVH import gets continuous curves and the sam
     for (const auto& channel : document["channels"]) {
       const std::string dof = channel["dof"];
       if (dof != "rx" && dof != "ry" && dof != "rz" && dof != "angle") continue;
-      const auto& keys = channel["keys"];
-      for (std::size_t k = 1; k < keys.size(); ++k) {
-        worst = std::max(worst, std::abs(keys[k]["value"].get<double>() - keys[k - 1]["value"].get<double>()));
+      std::vector<double> values;  // a BVH import's curves are sampled: "samples", no "keys"
+      if (channel.contains("samples")) {
+        for (const auto& v : channel["samples"]) values.push_back(v.get<double>());
+      } else {
+        for (const auto& key : channel["keys"]) values.push_back(key["value"].get<double>());
       }
+      for (std::size_t k = 1; k < values.size(); ++k) worst = std::max(worst, std::abs(values[k] - values[k - 1]));
     }
     return worst;
   };

@@ -243,7 +243,7 @@ TEST_CASE("io: anim malformed files give one error with file, line, column and f
        "joints have a rotation interpolation"},
       {"channel not an object", animationWithChannel("5"), "anim.json:3:3: channels[1]: expected an object, found a number"},
       {"channel unknown field", animationWithChannel(R"({"joint": "knee_r", "dof": "angle", "curve": [], "keys": []})"),
-       "anim.json:3:39: channels[1].curve: unknown field; expected one of: joint, dof, extrapolation, keys, comment"},
+       "anim.json:3:39: channels[1].curve: unknown field; expected one of: joint, dof, extrapolation, keys, samples, sample_start, comment"},
       {"channel unknown joint", animationWithChannel(R"({"joint": "shin_l", "dof": "angle", "keys": []})"),
        "anim.json:3:13: channels[1].joint: unknown joint \"shin_l\""},
       {"channel missing dof", animationWithChannel(R"({"joint": "knee_r", "keys": []})"),

@@ -21,8 +21,8 @@ float largestRotationStep(const Skeleton& skeleton, const Animation& animation) 
   for (const Channel& channel : animation.channels()) {
     const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(channel.param));
     if (joint.paramKind(channel.param - joint.firstParam) != ParamKind::Angle) continue;
-    const auto keys = channel.curve.keys();
-    for (std::size_t k = 1; k < keys.size(); ++k) worst = std::max(worst, std::abs(keys[k].value - keys[k - 1].value));
+    const Curve& c = channel.curve;
+    for (std::size_t k = 1; k < c.keyCount(); ++k) worst = std::max(worst, std::abs(c.keyValue(k) - c.keyValue(k - 1)));
   }
   return worst;
 }
@@ -52,8 +52,8 @@ TEST_CASE("bvh import: the Euler filter leaves the real clips as they are (they 
       const Channel& ca = a.channels()[c];
       const Channel& cb = b.channels()[c];
       REQUIRE(ca.param == cb.param);
-      REQUIRE(ca.curve.keys().size() == cb.curve.keys().size());  // BVH curves share frames: none added
-      for (std::size_t k = 0; k < ca.curve.keys().size(); ++k) keysDiffer += ca.curve.keys()[k].value != cb.curve.keys()[k].value;
+      REQUIRE(ca.curve.keyCount() == cb.curve.keyCount());  // BVH curves share frames: none added
+      for (std::size_t k = 0; k < ca.curve.keyCount(); ++k) keysDiffer += ca.curve.keyValue(k) != cb.curve.keyValue(k);
     }
     for (double f = a.start(); f <= a.end(); f += 1.0) {
       const Pose pa = samplePose(skeleton, a, f);
@@ -125,11 +125,11 @@ TEST_CASE("bvh import: a joint turning past 180 degrees reads as one continuous 
   REQUIRE(filtered.ok());
   const Curve* y = filtered.value().animation.curve(1);
   REQUIRE(y != nullptr);
-  CHECK(y->keys()[2].value == doctest::Approx(185.0 * test::kPiD / 180.0).epsilon(1e-5));
-  CHECK(y->keys()[3].value == doctest::Approx(200.0 * test::kPiD / 180.0).epsilon(1e-5));
+  CHECK(y->keyValue(2) == doctest::Approx(185.0 * test::kPiD / 180.0).epsilon(1e-5));
+  CHECK(y->keyValue(3) == doctest::Approx(200.0 * test::kPiD / 180.0).epsilon(1e-5));
   io::BvhReadOptions raw;
   raw.eulerFilter = false;
   const auto unfiltered = io::readBvh(text, "t.bvh", raw);
   REQUIRE(unfiltered.ok());
-  CHECK(unfiltered.value().animation.curve(1)->keys()[2].value == doctest::Approx(-175.0 * test::kPiD / 180.0).epsilon(1e-5));
+  CHECK(unfiltered.value().animation.curve(1)->keyValue(2) == doctest::Approx(-175.0 * test::kPiD / 180.0).epsilon(1e-5));
 }

@@ -163,9 +163,8 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
     const Curve* curve = track.curves[c];
     if (curve == nullptr) continue;
     const int k = curve->keyAtOrBefore(f, *track.hints[c]);
-    const std::span<const Key> keys = curve->keys();
-    if (k >= 0) a = std::max(a, keys[k].frame);
-    if (k + 1 < static_cast<int>(keys.size())) b = std::min(b, keys[k + 1].frame);
+    if (k >= 0) a = std::max(a, curve->keyFrame(static_cast<std::size_t>(k)));
+    if (k + 1 < static_cast<int>(curve->keyCount())) b = std::min(b, curve->keyFrame(static_cast<std::size_t>(k + 1)));
   }
   if (f == a) {
     write(trackAngles(track, f, defaults, true));
@@ -178,8 +177,8 @@ void sampleQuaternionJoint(const RotationTrack& track, EulerOrder order, double 
     if (curve == nullptr) continue;
     int hint = *track.hints[c];
     const int k = curve->keyAtOrBefore(a, hint);
-    if (k >= 0 && curve->keys()[k].frame == a) {
-      interp = curve->keys()[k].interp;
+    if (k >= 0 && curve->keyFrame(static_cast<std::size_t>(k)) == a) {
+      interp = curve->keyInterpolation(static_cast<std::size_t>(k));
       break;
     }
   }
@@ -347,7 +346,7 @@ void Animation::rebuildRotationCache(JointIndex joint) {
     track.curves[a] = curve(first + a);
     track.hints[a] = &hints[a];
     if (track.curves[a] == nullptr) continue;
-    for (const Key& key : track.curves[a]->keys()) frames.push_back(key.frame);
+    for (std::size_t k = 0; k < track.curves[a]->keyCount(); ++k) frames.push_back(track.curves[a]->keyFrame(k));
     cache.cycles = cache.cycles || track.curves[a]->extrapolation() == Extrapolation::Cycle;
   }
   std::sort(frames.begin(), frames.end());
@@ -363,8 +362,8 @@ void Animation::rebuildRotationCache(JointIndex joint) {
       if (track.curves[a] == nullptr) continue;
       int hint = hints[a];
       const int k = track.curves[a]->keyAtOrBefore(frame, hint);
-      if (k >= 0 && track.curves[a]->keys()[k].frame == frame) {
-        key.interp = track.curves[a]->keys()[k].interp;
+      if (k >= 0 && track.curves[a]->keyFrame(static_cast<std::size_t>(k)) == frame) {
+        key.interp = track.curves[a]->keyInterpolation(static_cast<std::size_t>(k));
         break;
       }
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -101,7 +102,94 @@ Curve::Curve(std::vector<Key> keys, Extrapolation extrapolation)
   slopes_ = autoSlopes(keys_);
 }
 
+Curve Curve::sampled(double firstFrame, std::vector<float> samples, Extrapolation extrapolation) {
+  return sampled(firstFrame, std::make_shared<const std::vector<float>>(std::move(samples)), extrapolation);
+}
+
+Curve Curve::sampled(double firstFrame, std::shared_ptr<const std::vector<float>> samples,
+                     Extrapolation extrapolation) {
+  if (!std::isfinite(firstFrame)) throw std::invalid_argument("Curve: the first sample's frame is not finite");
+  if (samples == nullptr || samples->empty()) {
+    throw std::invalid_argument("Curve: no samples; a sampled curve needs at least one");
+  }
+  const auto bad = std::find_if(samples->begin(), samples->end(), [](float v) { return !std::isfinite(v); });
+  if (bad != samples->end()) {
+    throw std::invalid_argument("Curve: samples[" + std::to_string(bad - samples->begin()) + "] is not finite");
+  }
+  Curve curve;
+  curve.extrapolation_ = extrapolation;
+  curve.samples_ = std::move(samples);
+  curve.sampleStart_ = firstFrame;
+  return curve;
+}
+
+Curve Curve::toKeyed() const {
+  if (!samples_) return *this;
+  std::vector<Key> keys;
+  keys.reserve(samples_->size());
+  for (std::size_t i = 0; i < samples_->size(); ++i) keys.push_back(key(i));
+  return Curve(std::move(keys), extrapolation_);
+}
+
+Curve Curve::reduced(float tolerance) const {
+  const std::size_t n = keyCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keyInterpolation(i) != Interpolation::Linear) return *this;
+  }
+  // Greedy, in one pass (the "swing door"): from the last kept key a, the lines through a that
+  // pass within tolerance of every key so far have slopes in [low, high]; the segment reaches on
+  // while the line to the next key has such a slope.
+  std::vector<Key> keys;
+  keys.push_back(key(0));
+  std::size_t a = 0;
+  while (a + 1 < n) {
+    const double fa = keyFrame(a), va = keyValue(a);
+    double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+    std::size_t b = a + 1;
+    while (b + 1 < n) {
+      const double df = keyFrame(b) - fa;
+      low = std::max(low, (static_cast<double>(keyValue(b)) - tolerance - va) / df);
+      high = std::min(high, (static_cast<double>(keyValue(b)) + tolerance - va) / df);
+      const double slope = (keyValue(b + 1) - va) / (keyFrame(b + 1) - fa);
+      if (!(slope >= low && slope <= high)) break;
+      ++b;
+    }
+    Key k = key(b);
+    k.in = k.out = Handle{};
+    keys.push_back(k);
+    a = b;
+  }
+  return Curve(std::move(keys), extrapolation_);
+}
+
+bool Curve::operator==(const Curve& other) const {
+  if (extrapolation_ != other.extrapolation_ || isSampled() != other.isSampled()) return false;
+  if (samples_) {
+    return sampleStart_ == other.sampleStart_ && (samples_ == other.samples_ || *samples_ == *other.samples_);
+  }
+  return keys_ == other.keys_;
+}
+
+// The index i of the sample at or before `frame` (within [first, last]): first + i <= frame, and
+// frame < first + i + 1 unless i is the last, with the frames rounded as a keyed curve's are.
+namespace {
+std::size_t sampleAtOrBefore(double first, std::size_t n, double frame) {
+  const double offset = std::floor(frame - first);
+  std::size_t i = offset > 0.0 ? std::min(static_cast<std::size_t>(offset), n - 1) : 0;
+  while (i > 0 && first + static_cast<double>(i) > frame) --i;
+  while (i + 1 < n && first + static_cast<double>(i + 1) <= frame) ++i;
+  return i;
+}
+}  // namespace
+
 int Curve::keyAtOrBefore(double frame, int& hint) const {
+  if (samples_) {
+    if (!(frame >= sampleStart_)) {  // also NaN
+      hint = 0;
+      return -1;
+    }
+    return hint = static_cast<int>(sampleAtOrBefore(sampleStart_, samples_->size(), frame));
+  }
   const int n = static_cast<int>(frames_.size());
   if (!(frame >= frames_[0])) {  // also NaN
     hint = 0;
@@ -131,6 +219,7 @@ float Curve::evaluate(double frame) const {
 }
 
 float Curve::evaluate(double frame, int& hint) const {
+  if (samples_) return evaluateSampled(frame);
   const double first = frames_.front();
   const double last = frames_.back();
   if (frame >= first && frame <= last) return evaluateInRange(frame, hint);
@@ -138,6 +227,30 @@ float Curve::evaluate(double frame, int& hint) const {
     return evaluateInRange(cycleFrame(frame, first, last), hint);
   }
   return frame >= last ? keys_.back().value : keys_.front().value;  // NaN reads the first key
+}
+
+// As the keyed Linear curve through the samples would, bit for bit: the same segment, the same u
+// and the same arithmetic.
+float Curve::evaluateSampled(double frame) const {
+  const std::vector<float>& v = *samples_;
+  const std::size_t n = v.size();
+  const double first = sampleStart_;
+  const double last = first + static_cast<double>(n - 1);
+  if (!(frame >= first && frame <= last)) {
+    if (extrapolation_ == Extrapolation::Cycle && n > 1 && std::isfinite(frame)) {
+      frame = cycleFrame(frame, first, last);
+    } else {
+      return frame >= last ? v.back() : v.front();  // NaN reads the first sample
+    }
+  }
+  const std::size_t i = sampleAtOrBefore(first, n, frame);
+  const double f0 = first + static_cast<double>(i);
+  if (i + 1 == n || frame == f0) return v[i];
+  const double length = (first + static_cast<double>(i + 1)) - f0;
+  const double u = (frame - f0) / length;
+  const double v0 = v[i];
+  const double v1 = v[i + 1];
+  return static_cast<float>(v0 + (v1 - v0) * u);
 }
 
 float Curve::evaluateInRange(double frame, int& hint) const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,7 +37,7 @@ int keyAt(const Curve& curve, double frame) {
   int hint = 0;
   const int i = curve.keyAtOrBefore(frame + kFrameTolerance, hint);
   if (i < 0) return -1;
-  return std::abs(curve.keys()[static_cast<std::size_t>(i)].frame - frame) <= kFrameTolerance ? i : -1;
+  return std::abs(curve.keyFrame(static_cast<std::size_t>(i)) - frame) <= kFrameTolerance ? i : -1;
 }
 
 // A joint's `count` consecutive DOFs starting at `param` (1 for revolute, 3 for Euler angles): their
@@ -65,7 +67,7 @@ struct Dofs {
     std::vector<double> frames;
     for (int a = 0; a < count; ++a) {
       if (const Curve* c = curves[static_cast<std::size_t>(a)]) {
-        for (const Key& key : c->keys()) frames.push_back(key.frame);
+        for (std::size_t k = 0; k < c->keyCount(); ++k) frames.push_back(c->keyFrame(k));
       }
     }
     std::sort(frames.begin(), frames.end());
@@ -84,7 +86,7 @@ struct Dofs {
       const Curve* c = curves[static_cast<std::size_t>(a)];
       if (c == nullptr) continue;
       const int k = keyAt(*c, frame);
-      v[a] = k >= 0 ? c->keys()[static_cast<std::size_t>(k)].value : c->evaluate(frame);
+      v[a] = k >= 0 ? c->keyValue(static_cast<std::size_t>(k)) : c->evaluate(frame);
     }
     return v;
   }
@@ -96,7 +98,7 @@ struct Dofs {
       if (c == nullptr) continue;
       const int k = keyAt(*c, frame);
       if (k >= 0) {
-        const Interpolation interp = c->keys()[static_cast<std::size_t>(k)].interp;
+        const Interpolation interp = c->keyInterpolation(static_cast<std::size_t>(k));
         return interp == Interpolation::Bezier ? Interpolation::Cubic : interp;
       }
     }
@@ -126,7 +128,7 @@ std::vector<Key> rebuiltKeys(const Dofs& dofs, int a, const std::vector<double>&
     const int existing = c != nullptr ? keyAt(*c, frames[k]) : -1;
     Key key;
     if (existing >= 0) {
-      key = c->keys()[static_cast<std::size_t>(existing)];
+      key = c->key(static_cast<std::size_t>(existing));
       key.in.value *= handleSign[k];
       key.out.value *= handleSign[k];
       if (dropBezier) {  // handles were slopes of the old angles
@@ -141,6 +143,82 @@ std::vector<Key> rebuiltKeys(const Dofs& dofs, int a, const std::vector<double>&
     keys.push_back(key);
   }
   return keys;
+}
+
+// filterEuler's pass over a joint whose curves are all sampled on the same frames: straight over
+// the float buffers, writing new buffers only for the curves that change (the result is the one
+// the keyed pass gives, sampled, as a sample is a Linear key without handles). False, doing
+// nothing, for other joints.
+bool filterSampled(const JointDesc& desc, const Dofs& dofs, Animation& animation, EulerFilterResult& result) {
+  const Curve* shape = nullptr;
+  for (int a = 0; a < dofs.count; ++a) {
+    const Curve* c = dofs.curves[static_cast<std::size_t>(a)];
+    if (c == nullptr) continue;
+    if (!c->isSampled()) return false;
+    if (shape == nullptr) shape = c;
+    if (c->firstFrame() != shape->firstFrame() || c->keyCount() != shape->keyCount()) return false;
+  }
+  const std::size_t n = shape->keyCount();
+  const bool euler = desc.eulerParam() >= 0;
+  std::array<std::span<const float>, 3> in{};
+  for (int a = 0; a < dofs.count; ++a) {
+    if (const Curve* c = dofs.curves[static_cast<std::size_t>(a)]) in[static_cast<std::size_t>(a)] = c->samples();
+  }
+  std::array<std::vector<float>, 3> out;  // empty until the curve's first change
+  std::array<int, 3> differ{};
+  glm::vec3 previous(0.0f);
+  for (std::size_t k = 0; k < n; ++k) {
+    glm::vec3 before = dofs.defaults;
+    for (int a = 0; a < dofs.count; ++a) {
+      if (!in[static_cast<std::size_t>(a)].empty()) before[a] = in[static_cast<std::size_t>(a)][k];
+    }
+    const glm::vec3 reference = k == 0 ? before : previous;
+    glm::vec3 after = before;
+    // Mocap's usual frame: every angle inside its limits and within half a radian of the previous
+    // frame's. Then nearestTurn takes no turn off any angle, and the alternate solution, at least
+    // pi - 0.5 away on two axes, is further than these angles (within 0.5 on all three): the
+    // filter would keep them, so it is not asked.
+    bool unchanged = true;
+    for (int a = 0; a < dofs.count; ++a) {
+      unchanged = unchanged && before[a] >= dofs.lo[a] && before[a] <= dofs.hi[a] && std::abs(before[a] - reference[a]) < 0.5f;
+    }
+    if (!unchanged && euler) {
+      after = nearestEquivalentEuler(desc.order, before, reference, dofs.lo, dofs.hi, nullptr);
+    } else if (!unchanged) {
+      after.x = nearestTurn(before.x, reference.x, dofs.lo.x, dofs.hi.x);
+    }
+    for (int a = 0; a < dofs.count; ++a) {
+      std::vector<float>& o = out[static_cast<std::size_t>(a)];
+      if (after[a] != before[a]) {
+        ++differ[static_cast<std::size_t>(a)];
+        if (o.empty()) {  // the samples so far are unchanged
+          o.reserve(n);
+          const auto& i = in[static_cast<std::size_t>(a)];
+          if (i.empty()) o.assign(k, dofs.defaults[a]); else o.assign(i.begin(), i.begin() + static_cast<std::ptrdiff_t>(k));
+        }
+      }
+      if (!o.empty() || after[a] != before[a]) o.push_back(after[a]);
+    }
+    previous = after;
+  }
+  // Read every curve of the joint before writing any: `dofs` and `shape` point into the animation.
+  const double first = shape->firstFrame();
+  std::array<Extrapolation, 3> extrapolations{};
+  for (int a = 0; a < dofs.count; ++a) extrapolations[static_cast<std::size_t>(a)] = dofs.extrapolation(a);
+  bool jointChanged = false;
+  for (int a = 0; a < dofs.count; ++a) {
+    if (differ[static_cast<std::size_t>(a)] == 0) continue;
+    jointChanged = true;
+    result.keysChanged += differ[static_cast<std::size_t>(a)];
+    if (dofs.curves[static_cast<std::size_t>(a)] == nullptr) result.keysAdded += static_cast<int>(n);
+  }
+  for (int a = 0; a < dofs.count; ++a) {
+    if (differ[static_cast<std::size_t>(a)] == 0) continue;
+    animation.setCurve(dofs.param + a, Curve::sampled(first, std::move(out[static_cast<std::size_t>(a)]),
+                                                      extrapolations[static_cast<std::size_t>(a)]));
+  }
+  if (jointChanged) ++result.jointsChanged;
+  return true;
 }
 
 }  // namespace
@@ -211,6 +289,7 @@ EulerFilterResult filterEuler(const Skeleton& skeleton, Animation& animation, st
     if (!euler && desc.type != JointType::Revolute) continue;
     const Dofs dofs(skeleton, animation, euler ? desc.eulerParam() : desc.firstParam, euler ? 3 : 1);
     if (!dofs.animated()) continue;
+    if (filterSampled(desc, dofs, animation, result)) continue;
     const std::vector<double> frames = dofs.unionFrames();
     const int middle = euler ? eulerAxis(desc.order, 1) : -1;
     std::vector<glm::vec3> before(frames.size()), after(frames.size());
@@ -236,7 +315,7 @@ EulerFilterResult filterEuler(const Skeleton& skeleton, Animation& animation, st
       jointChanged = true;
       result.keysChanged += differ;
       const Curve* old = dofs.curves[static_cast<std::size_t>(a)];
-      result.keysAdded += static_cast<int>(frames.size()) - (old != nullptr ? static_cast<int>(old->keys().size()) : 0);
+      result.keysAdded += static_cast<int>(frames.size()) - (old != nullptr ? static_cast<int>(old->keyCount()) : 0);
       const std::vector<float> ones(frames.size(), 1.0f);
       changed.emplace_back(dofs.param + a,
                            Curve(rebuiltKeys(dofs, a, frames, after, a == middle ? middleSign : ones, false),

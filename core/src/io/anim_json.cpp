@@ -1,7 +1,10 @@
 #include "posekit/io/anim_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include "json_support.hpp"
@@ -9,6 +12,7 @@
 #include "posekit/io/file.hpp"
 #include "posekit/text/number_text.hpp"
 #include "posekit/io/pose_json.hpp"
+#include "posekit/math/conventions.hpp"
 
 namespace posekit::io {
 namespace {
@@ -84,6 +88,33 @@ void readRotationInterpolation(const Cursor& field, const Skeleton& skeleton, An
   }
 }
 
+// A channel's curve from its "keys" or its "samples" (with "sample_start"): exactly one of the two.
+Curve readChannelCurve(const Cursor& channel, ParamKind kind, Extrapolation extrapolation) {
+  const bool keyed = channel.has("keys");
+  const bool sampled = channel.has("samples");
+  if (keyed && sampled) channel.field("samples").fail("a channel has \"keys\" or \"samples\", not both");
+  if (!sampled) {
+    if (channel.has("sample_start")) channel.field("sample_start").fail("only a channel with \"samples\" has a sample_start");
+    return Curve(readKeys(channel.field("keys"), kind), extrapolation);
+  }
+  const Cursor samplesField = channel.field("samples");
+  samplesField.expectArray();
+  if (samplesField.size() == 0) samplesField.fail("no samples; a channel needs at least one");
+  double start = 0.0;
+  if (const auto s = channel.optionalField("sample_start")) start = s->number();
+  std::vector<float> values;
+  values.reserve(samplesField.size());
+  const Json& array = samplesField.json();
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const Json& v = array[i];
+    if (!v.is_number() || !std::isfinite(v.get<double>())) samplesField.at(i).number();  // fails naming samples[i]
+    const float value = paramFromFileUnits(kind, v.get<double>());
+    if (!std::isfinite(value)) samplesField.at(i).fail("is out of range for a float");
+    values.push_back(value);
+  }
+  return Curve::sampled(start, std::move(values), extrapolation);
+}
+
 // True when every animated rotation angle of `joint` has keys on the same frames.
 bool rotationKeysShareFrames(const Animation& animation, JointIndex joint) {
   const Curve* reference = nullptr;
@@ -94,9 +125,9 @@ bool rotationKeysShareFrames(const Animation& animation, JointIndex joint) {
       reference = curve;
       continue;
     }
-    if (!std::equal(curve->keys().begin(), curve->keys().end(), reference->keys().begin(), reference->keys().end(),
-                    [](const Key& x, const Key& y) { return x.frame == y.frame; })) {
-      return false;
+    if (curve->keyCount() != reference->keyCount()) return false;
+    for (std::size_t k = 0; k < curve->keyCount(); ++k) {
+      if (curve->keyFrame(k) != reference->keyFrame(k)) return false;
     }
   }
   return true;
@@ -141,7 +172,7 @@ LoadResult<Animation> detail::readAnimationJson(const Json& json, std::string_vi
     std::vector<int> channelIndexOfParam(static_cast<std::size_t>(skeleton.paramCount()), -1);
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Cursor channel = channels.at(c);
-      channel.expectObject({"joint", "dof", "extrapolation", "keys", "comment"});
+      channel.expectObject({"joint", "dof", "extrapolation", "keys", "samples", "sample_start", "comment"});
       const Cursor jointField = channel.field("joint");
       const std::string jointName = jointField.string();
       const auto joint = skeleton.findJoint(jointName);
@@ -171,7 +202,7 @@ LoadResult<Animation> detail::readAnimationJson(const Json& json, std::string_vi
         extrapolation = *parsedExtrapolation;
       }
       const ParamKind kind = desc.paramKind(*param - desc.firstParam);
-      animation.setCurve(*param, Curve(readKeys(channel.field("keys"), kind), extrapolation));
+      animation.setCurve(*param, readChannelCurve(channel, kind, extrapolation));
     }
 
     for (const JointIndex joint : animation.quaternionJoints()) {
@@ -223,7 +254,7 @@ LoadResult<AnimationOutline> readAnimationOutline(std::string_view text, std::st
     std::vector<std::pair<std::string, std::size_t>> animated;  // joint.dof, channel index
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Cursor channel = channels.at(c);
-      channel.expectObject({"joint", "dof", "extrapolation", "keys", "comment"});
+      channel.expectObject({"joint", "dof", "extrapolation", "keys", "samples", "sample_start", "comment"});
       const std::string jointName = channel.field("joint").string();
       const std::string dofName = channel.field("dof").string();
       const std::string both = jointName + "." + dofName;
@@ -238,7 +269,7 @@ LoadResult<AnimationOutline> readAnimationOutline(std::string_view text, std::st
         }
       }
       // Without the rig the unit is unknown; the kind only scales values, which are not kept.
-      outline.keyCount += static_cast<int>(readKeys(channel.field("keys"), ParamKind::Length).size());
+      outline.keyCount += static_cast<int>(readChannelCurve(channel, ParamKind::Length, Extrapolation::Hold).keyCount());
       if (std::find(outline.joints.begin(), outline.joints.end(), jointName) == outline.joints.end()) {
         outline.joints.push_back(jointName);
       }
@@ -278,6 +309,7 @@ std::string writeAnimation(const Skeleton& skeleton, const Animation& animation)
     root["rotation_interpolation"] = modes;
   }
   OrderedJson channels = OrderedJson::array();
+  std::vector<std::pair<const Curve*, ParamKind>> sampled;  // the sampled curves, by placeholder
   for (const Channel& channel : animation.channels()) {
     const JointDesc& joint = skeleton.joint(skeleton.jointOfParam(channel.param));
     const int dof = channel.param - joint.firstParam;
@@ -287,6 +319,14 @@ std::string writeAnimation(const Skeleton& skeleton, const Animation& animation)
     c["dof"] = std::string(joint.paramName(dof));
     if (channel.curve.extrapolation() != Extrapolation::Hold) {
       c["extrapolation"] = std::string(toString(channel.curve.extrapolation()));
+    }
+    if (channel.curve.isSampled()) {
+      if (channel.curve.firstFrame() != 0.0) c["sample_start"] = channel.curve.firstFrame();
+      // A placeholder the samples replace after formatting (below), written straight from the floats.
+      c["samples"] = "\x01" + std::to_string(sampled.size());
+      sampled.push_back({&channel.curve, kind});
+      channels.push_back(std::move(c));
+      continue;
     }
     OrderedJson keys = OrderedJson::array();
     for (const Key& key : channel.curve.keys()) {
@@ -302,7 +342,34 @@ std::string writeAnimation(const Skeleton& skeleton, const Animation& animation)
     channels.push_back(std::move(c));
   }
   root["channels"] = std::move(channels);
-  return detail::formatJson(root);
+  std::string text = detail::formatJson(root);
+  if (sampled.empty()) return text;
+  // The placeholders as formatted ("\u0001" + index; no name can hold a control character, the
+  // readers refuse them) become the sample arrays, one line each.
+  std::string out;
+  std::size_t reserve = text.size();
+  for (const auto& [curve, kind] : sampled) reserve += curve->keyCount() * 12;
+  out.reserve(reserve);
+  std::size_t from = 0;
+  constexpr std::string_view kMark = "\"\\u0001";
+  for (std::size_t at = text.find(kMark); at != std::string::npos; at = text.find(kMark, from)) {
+    out.append(text, from, at - from);
+    const std::size_t close = text.find('"', at + kMark.size());
+    const std::size_t index = std::stoul(text.substr(at + kMark.size(), close - at - kMark.size()));
+    const auto& [curve, kind] = sampled.at(index);
+    const double scale = kind == ParamKind::Angle ? kRadiansPerDegree : 1.0;
+    out += '[';
+    bool first = true;
+    for (const float v : curve->samples()) {
+      if (!first) out += ", ";
+      first = false;
+      detail::appendShortestForFloat(out, v, scale);
+    }
+    out += ']';
+    from = close + 1;
+  }
+  out.append(text, from, std::string::npos);
+  return out;
 }
 
 std::optional<std::string> saveAnimationFile(const std::filesystem::path& path, const Skeleton& skeleton,

@@ -439,7 +439,7 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   return motion;
 }
 
-BvhFigure buildAnimation(std::vector<BvhJoint>& joints, const Motion& motion,
+BvhFigure buildAnimation(std::vector<BvhJoint>& joints, Motion& motion,
                   const BvhReadOptions& options, std::string_view displayName) {
   nameEndSites(joints);
   SkeletonBuilder builder(std::string(std::filesystem::path(displayName).stem().string()));
@@ -495,14 +495,11 @@ BvhFigure buildAnimation(std::vector<BvhJoint>& joints, const Motion& motion,
     for (std::size_t c = 0; c < joint.channels.size(); ++c, ++column) {
       const bool angle = joint.channels[c].rotation;
       const double unit = angle ? kRadiansPerDegree : options.scale;
-      const std::vector<float>& values = motion.columns[column];
-      std::vector<Key> keys;
-      keys.reserve(rows);
-      for (std::size_t f = 0; f < rows; ++f) {
-        keys.push_back(Key{static_cast<double>(f), static_cast<float>(static_cast<double>(values[f]) * unit),
-                           Interpolation::Linear, {}, {}});
-      }
-      animation.setCurve(firstParam + mappings[j].channelParam[c], Curve(std::move(keys)));
+      // The column becomes the curve's samples, converted in place: no copy, no keys.
+      std::vector<float>& values = motion.columns[column];
+      values.resize(rows);
+      for (float& v : values) v = static_cast<float>(static_cast<double>(v) * unit);
+      animation.setCurve(firstParam + mappings[j].channelParam[c], Curve::sampled(0.0, std::move(values)));
     }
   }
   if (options.eulerFilter) filterEuler(skeleton, animation);
@@ -526,7 +523,7 @@ LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayNam
     for (const BvhJoint& joint : hierarchy.joints) {
       for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
     }
-    const Motion motion = parseMotion(in, limits, warnings, displayName);
+    Motion motion = parseMotion(in, limits, warnings, displayName);
     BvhFigure animation = buildAnimation(hierarchy.joints, motion, options, displayName);
     return LoadResult<BvhFigure>(std::move(animation), std::move(warnings));
   } catch (const ParseError& e) {

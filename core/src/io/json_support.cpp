@@ -362,4 +362,22 @@ double shortestForFloat(float value, double scale) {
   return exact;
 }
 
+void appendShortestForFloat(std::string& out, float value, double scale) {
+  const double exact = static_cast<double>(value) / scale;
+  char buffer[40];
+  const auto readsBack = [&](const char* end) {
+    double parsed = 0.0;
+    std::from_chars(buffer, end, parsed);
+    return static_cast<float>(parsed * scale) == value;
+  };
+  // The float's own shortest text (at most 9 digits) mostly reads back; then 9 digits of the
+  // double; then the double's shortest text, which is exact (float(exact * scale) is value).
+  char* end = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(exact)).ptr;
+  if (!readsBack(end)) {
+    end = std::to_chars(buffer, buffer + sizeof buffer, exact, std::chars_format::general, 9).ptr;
+    if (!readsBack(end)) end = std::to_chars(buffer, buffer + sizeof buffer, exact).ptr;
+  }
+  out.append(buffer, end);
+}
+
 }  // namespace posekit::io::detail

@@ -92,5 +92,8 @@ std::string formatJson(const OrderedJson& value);
 // The number as it should be written: the shortest decimal that reads back as `value`, given that
 // the reader computes float(parsed * scale).
 double shortestForFloat(float value, double scale = 1.0);
+// The same number, appended as text to `out`: far faster, for long arrays (sampled curves). It
+// may be longer than shortestForFloat's text, never reads back as another float.
+void appendShortestForFloat(std::string& out, float value, double scale = 1.0);
 
 }  // namespace posekit::io::detail

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "posekit/animation/animation.hpp"
@@ -126,9 +127,23 @@ class Editor {
   bool pasteKeys(double frame);
 
   // The frames holding a key of any of `joint`'s DOFs (or only of `onlyParam`), or of any DOF,
-  // ascending and unique.
+  // ascending and unique. A sampled curve (curve.hpp) gives only its first and last frames, so a
+  // long imported clip does not list every frame; its span is sampledRange's.
   std::vector<double> keyFrames(std::optional<JointIndex> joint = std::nullopt,
                                 std::optional<int> onlyParam = std::nullopt) const;
+  // The first and last frames of the sampled curves in that scope, or nullopt when it has none:
+  // the dope sheet's band.
+  std::optional<std::pair<double, double>> sampledRange(std::optional<JointIndex> joint = std::nullopt,
+                                                        std::optional<int> onlyParam = std::nullopt) const;
+  // Turns the sampled curves of `joints` (every joint when empty) into keyed curves as one undo
+  // step: a Linear key per sample, or with `tolerance` only as many as keep every sample within
+  // it (Curve::reduced; angles within tolerance->angle radians, translations within ->length
+  // metres). Returns the number of curves changed (0, no step, when none was sampled).
+  struct KeyTolerance {
+    float angle = 0.0f;
+    float length = 0.0f;
+  };
+  int convertSampledCurves(std::span<const JointIndex> joints, std::optional<KeyTolerance> tolerance = std::nullopt);
   // Replaces the animation (File > Open animation, or a new one) as one undo step. `saved` says
   // the animation is what `path` holds (false for one restored from a recovery file).
   void replaceAnimation(Animation animation, std::filesystem::path path, std::string label, bool saved = true);

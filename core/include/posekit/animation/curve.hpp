@@ -15,9 +15,19 @@
 // The tangents come from the neighbouring keys whatever their segments' interpolation.
 //
 // Frames are doubles (fractional allowed); values are radians or metres, like a Pose.
+//
+// A curve is either keyed (the keys above) or sampled: one float per whole frame from a first
+// frame on (frame step 1), linear between samples, as BVH and other per-frame data come. A sampled
+// curve holds no Key structs: its samples sit in one shared, immutable buffer, so copies of the
+// curve (undo snapshots, the editor's working copy) share it. Read either kind through keyCount()
+// and key(i) (a sample reads as a Linear key with zero handles); keys() is the keyed curve's keys
+// and empty for a sampled one. A sampled curve evaluates bit for bit like the keyed Linear curve
+// of the same values on frames first, first + 1, ... (toKeyed()).
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -73,10 +83,47 @@ class Curve {
   // std::invalid_argument naming the first offending key otherwise.
   explicit Curve(std::vector<Key> keys, Extrapolation extrapolation = Extrapolation::Hold);
 
+  // A sampled curve: samples[i] at frame firstFrame + i. Needs at least one sample, finite
+  // numbers; throws std::invalid_argument naming the first offending sample otherwise.
+  static Curve sampled(double firstFrame, std::vector<float> samples,
+                       Extrapolation extrapolation = Extrapolation::Hold);
+  // The same, sharing a buffer (not copied; the caller must not change it afterwards).
+  static Curve sampled(double firstFrame, std::shared_ptr<const std::vector<float>> samples,
+                       Extrapolation extrapolation = Extrapolation::Hold);
+
+  bool isSampled() const { return samples_ != nullptr; }
+  // A sampled curve's values, one per frame from firstFrame(); empty for a keyed curve.
+  std::span<const float> samples() const {
+    return samples_ ? std::span<const float>(*samples_) : std::span<const float>();
+  }
+  // The shared buffer of a sampled curve (nullptr for a keyed one): equal pointers, equal samples.
+  const std::shared_ptr<const std::vector<float>>& sampleBuffer() const { return samples_; }
+
+  // The keys of a keyed curve; empty for a sampled curve (use keyCount and key).
   std::span<const Key> keys() const { return keys_; }
+  // Keys of either kind: a sample i reads as Key{firstFrame + i, value, Linear}.
+  std::size_t keyCount() const { return samples_ ? samples_->size() : keys_.size(); }
+  Key key(std::size_t i) const {
+    if (!samples_) return keys_[i];
+    return Key{sampleStart_ + static_cast<double>(i), (*samples_)[i], Interpolation::Linear, {}, {}};
+  }
+  double keyFrame(std::size_t i) const { return samples_ ? sampleStart_ + static_cast<double>(i) : frames_[i]; }
+  float keyValue(std::size_t i) const { return samples_ ? (*samples_)[i] : keys_[i].value; }
+  Interpolation keyInterpolation(std::size_t i) const { return samples_ ? Interpolation::Linear : keys_[i].interp; }
+
+  // The keyed curve of the same keys (for a sampled one: a Linear key per sample); a keyed curve
+  // is returned as it is.
+  Curve toKeyed() const;
+  // A keyed Linear curve through as few of the keys as keep every key within `tolerance` (value
+  // units) of it (greedy: each segment reaches as far as it can); the first and last keys stay.
+  // For a sampled curve or a keyed one whose keys are all Linear; others are returned as they are.
+  Curve reduced(float tolerance) const;
+
   Extrapolation extrapolation() const { return extrapolation_; }
-  double firstFrame() const { return frames_.front(); }
-  double lastFrame() const { return frames_.back(); }
+  double firstFrame() const { return samples_ ? sampleStart_ : frames_.front(); }
+  double lastFrame() const {
+    return samples_ ? sampleStart_ + static_cast<double>(samples_->size() - 1) : frames_.back();
+  }
 
   // The value at `frame`. A NaN frame gives the first key's value.
   float evaluate(double frame) const;
@@ -88,21 +135,26 @@ class Curve {
   // `hint` as above.
   int keyAtOrBefore(double frame, int& hint) const;
 
-  // The cubic tangent at key i, in value units per frame.
-  float autoSlope(int i) const { return slopes_[i]; }
+  // The cubic tangent at key i, in value units per frame (0 for a sampled curve).
+  float autoSlope(int i) const { return samples_ ? 0.0f : slopes_[i]; }
 
-  bool operator==(const Curve& other) const {
-    return keys_ == other.keys_ && extrapolation_ == other.extrapolation_;
-  }
+  // Same kind, keys or samples (and first frame) and extrapolation; a sampled curve never equals
+  // a keyed one, even with the same values (compare toKeyed() for that).
+  bool operator==(const Curve& other) const;
 
  private:
+  Curve() = default;
   float evaluateInRange(double frame, int& hint) const;  // frame within [first, last]
+  float evaluateSampled(double frame) const;
   float evaluateSegment(int i, double frame) const;      // frame within [keys[i], keys[i + 1]]
 
   std::vector<Key> keys_;
   std::vector<double> frames_;  // keys_[i].frame, packed for searching
   std::vector<float> slopes_;   // cubic auto tangents, per key
   Extrapolation extrapolation_ = Extrapolation::Hold;
+  // Sampled curves: the values from sampleStart_ on (keys_, frames_ and slopes_ stay empty).
+  std::shared_ptr<const std::vector<float>> samples_;
+  double sampleStart_ = 0.0;
 };
 
 }  // namespace posekit
