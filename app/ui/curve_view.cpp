@@ -132,7 +132,7 @@ void drawCurveList(Context& context, const JointDesc& joint) {
   for (int p = 0; p < joint.paramCount(); ++p) {  // sampled curves: no keys to pick until converted
     const Curve* curve = editor.animation().curve(joint.firstParam + p);
     if (curve == nullptr || !curve->isSampled()) continue;
-    ImGui::TextDisabled("sampled: %d frames", static_cast<int>(curve->keyCount()));
+    ImGui::TextDisabled("%d samples", static_cast<int>(curve->keyCount()));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A value every frame (imported motion); key edits, or the dope sheet's key menu, turn it into keys");
     break;
   }
