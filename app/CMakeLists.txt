@@ -31,7 +31,7 @@ add_custom_command(
 # posekit_scene: what a frame shows, on the CPU (box instances, the orbit camera, colours, PNG
 # images). Core only: the session layer and the no-GL tests use it.
 add_library(posekit_scene scene/box_instances.cpp scene/camera.cpp scene/ground_grid.cpp scene/gizmo.cpp scene/image.cpp scene/overlay.cpp
-  scene/limit_overlay.cpp)
+  scene/limit_overlay.cpp scene/onion_skin.cpp)
 target_include_directories(posekit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
 target_link_libraries(posekit_scene PUBLIC posekit_core PRIVATE posekit_io PkgConfig::STB posekit_warnings)
 
@@ -102,6 +102,7 @@ add_library(posekit_ui
   ui/joint_panel.cpp
   ui/lint_dialog.cpp
   ui/main_menu.cpp
+  ui/onion_skin_menu.cpp
   ui/modal_input.cpp
   ui/pose_panel.cpp
   ui/splitters.cpp

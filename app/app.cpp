@@ -75,6 +75,7 @@ struct App::State {
   std::unique_ptr<render::BoxRenderer> renderer;
   std::unique_ptr<render::OffscreenTarget> sceneTarget;  // the multisampled 3D view, when samples > 0
   scene::DrawList drawList;
+  scene::OnionSkin onionSkin;  // the ghosts' buffers, rebuilt every drawn frame
   int samples = 0;
   int busyFrames = 2;
   int exitCode = cli::kExitOk;
@@ -128,6 +129,7 @@ std::optional<int> App::init(const AppOptions& options) {
   s.view.scene.bones = s.view.scene.jointDots = s.settings.bones;
   s.view.localAxes = s.settings.localAxes;
   s.view.panels = s.settings.panels;
+  s.view.onionSkin = s.settings.onionSkin;
   if (options.posePath && !session.openPose(*options.posePath)) {
     std::cerr << session.status().message << '\n';
     return cli::kExitBadFile;
@@ -255,6 +257,11 @@ bool App::frame() {
 
   s.drawList.clear();
   scene::addFigureToDrawList(session.skeleton(), session.fk().world, s.view.scene, s.drawList);
+  if (s.view.onionSkin.enabled) {  // sampled and FK'd again each drawn frame: edits show at once
+    const editor::Editor& editor = session.editor();
+    s.onionSkin.build(session.skeleton(), editor.animation(), editor.frame(), editor.pose(), s.view.onionSkin,
+                      s.view.scene.palette, s.drawList.ghosts, !editor.ignoreLimits());
+  }
   render::FrameSettings frame;
   frame.width = s.view.viewport.width;
   frame.height = s.view.viewport.height;
@@ -307,6 +314,7 @@ int App::shutdown() {
   s.settings.bones = s.view.scene.bones;
   s.settings.localAxes = s.view.localAxes;
   s.settings.panels = s.view.panels;
+  s.settings.onionSkin = s.view.onionSkin;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();
   if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
   // A clean exit: the user saved or chose to discard, so the recovery file has done its job.

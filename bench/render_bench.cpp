@@ -7,8 +7,13 @@
 //   Frame/Human        FK + draw list + upload + draw (background, grid, shaded boxes,
 //                      selection axes) + glFinish, for the human rig
 //   Frame/Crowd1000    the same for 1,000 humans in different poses (27,000 boxes, one draw)
+//   Frame/HumanGhosts5 Frame/Human at frame 60 of a clip keyed every 10 frames (poses as the
+//                      crowd's), with the onion skin on: 5 ghosts each side, every frame, sampled
+//                      and FK'd (batched) each frame as the window does; Frame/HumanAnimated is the
+//                      same frame with no ghosts, the figure to compare against
 // Counters split a frame into its stages, in milliseconds: fk_ms, build_ms (instances on the
-// CPU), submit_ms (upload and draw calls), finish_ms (glFinish: llvmpipe rasterizes here).
+// CPU; the ghosts' sampling and FK too), submit_ms (upload and draw calls), finish_ms (glFinish:
+// llvmpipe rasterizes here).
 //
 //   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -17,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -25,11 +31,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "offscreen/gl_context.hpp"
+#include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "render/box_renderer.hpp"
 #include "render/offscreen_target.hpp"
+#include "scene/onion_skin.hpp"
 
 namespace {
 
@@ -124,11 +132,31 @@ void BareBoxes(benchmark::State& state, GlBackend backend) {
   state.counters["boxes"] = static_cast<double>(count);
 }
 
-// A whole frame for `figures` posed humans, with the stages timed separately.
-void Frame(benchmark::State& state, GlBackend backend, int figures) {
+// Frames 0..120, every DOF keyed every 10 frames with the crowd's poses (cubic).
+Animation ghostClip(const Skeleton& skeleton) {
+  constexpr int kKeys = 13;
+  const std::vector<float> poses = randomPoses(skeleton, kKeys);
+  Animation animation(skeleton, 30.0, 0.0, 10.0 * (kKeys - 1));
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    std::vector<Key> keys;
+    for (int k = 0; k < kKeys; ++k) {
+      keys.push_back({10.0 * k, poses[static_cast<std::size_t>(k) * skeleton.paramCount() + p], Interpolation::Cubic, {}, {}});
+    }
+    animation.setCurve(p, Curve(std::move(keys)));
+  }
+  return animation;
+}
+
+// A whole frame for `figures` posed humans, with the stages timed separately. With `clip`, one
+// figure at its frame 60, with `ghosts` onion-skin ghosts each side (0: none).
+void Frame(benchmark::State& state, GlBackend backend, int figures, bool clip = false, int ghosts = 0) {
   Fixture& f = fixture(backend);
   const Skeleton& skeleton = f.skeleton;
-  const std::vector<float> poses = randomPoses(skeleton, figures);
+  const std::optional<Animation> animation = clip ? std::optional(ghostClip(skeleton)) : std::nullopt;
+  const std::vector<float> poses = animation ? samplePose(skeleton, *animation, 60.0).params : randomPoses(skeleton, figures);
+  scene::OnionSkin onion;
+  const scene::OnionSkinSettings onionSettings{.enabled = ghosts > 0, .before = ghosts, .after = ghosts};
+  const Pose current{poses};
   std::vector<glm::mat4> world(static_cast<std::size_t>(figures) * skeleton.jointCount());
   FkBuffers scratch(skeleton);
   // Figures stand on a grid, a metre apart.
@@ -168,6 +196,7 @@ void Frame(benchmark::State& state, GlBackend backend, int figures) {
       if (k == 0) scene::addFigureToDrawList(skeleton, figureWorld, options, list);
       else list.boxes.addFigure(skeleton, figureWorld, options, placement[k]);
     }
+    if (animation && ghosts > 0) onion.build(skeleton, *animation, 60.0, current, onionSettings, options.palette, list.ghosts);
     buildMs += millisecondsSince(t);
 
     t = Clock::now();
@@ -184,11 +213,13 @@ void Frame(benchmark::State& state, GlBackend backend, int figures) {
   state.counters["build_ms"] = buildMs / n;
   state.counters["submit_ms"] = submitMs / n;
   state.counters["finish_ms"] = finishMs / n;
-  state.counters["boxes"] = static_cast<double>(list.boxes.boxes().size());
+  state.counters["boxes"] = static_cast<double>(list.boxes.boxes().size() + list.ghosts.boxes().size());
 }
 
 void FrameHuman(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1); }
 void FrameCrowd(benchmark::State& state, GlBackend backend) { Frame(state, backend, kCrowd); }
+void FrameHumanAnimated(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, true, 0); }
+void FrameHumanGhosts(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, true, 5); }
 
 }  // namespace
 
@@ -198,6 +229,10 @@ BENCHMARK_CAPTURE(BareBoxes, EGL, GlBackend::Egl)->Arg(20)->Arg(2000)->Arg(20000
 BENCHMARK_CAPTURE(BareBoxes, OSMesa, GlBackend::OsMesa)->Arg(20)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameHuman, EGL, GlBackend::Egl)->Name("Frame/Human/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameHuman, OSMesa, GlBackend::OsMesa)->Name("Frame/Human/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHumanAnimated, EGL, GlBackend::Egl)->Name("Frame/HumanAnimated/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHumanAnimated, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanAnimated/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHumanGhosts, EGL, GlBackend::Egl)->Name("Frame/HumanGhosts5/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameHumanGhosts, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanGhosts5/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameCrowd, EGL, GlBackend::Egl)->Name("Frame/Crowd1000/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameCrowd, OSMesa, GlBackend::OsMesa)->Name("Frame/Crowd1000/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 

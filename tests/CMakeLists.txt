@@ -155,6 +155,11 @@ if(POSEKIT_BUILD_APP)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_pose_aids_test.py ${POSEKIT_EXE}
                    ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
   set_tests_properties("e2e: pose aids (randomize, ignore limits, gimbal meters)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The onion skin: O in the window shows warm and cool ghosts around the moving arm, never picked.
+  add_test(NAME "e2e: onion skin (O shows ghosts around the moving arm, never picked)"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_ghosts_test.py ${POSEKIT_EXE}
+                   ${PROJECT_SOURCE_DIR}/assets/rigs/human.json ${PROJECT_SOURCE_DIR}/assets/anims/wave.json)
+  set_tests_properties("e2e: onion skin (O shows ghosts around the moving arm, never picked)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # Real mouse and keyboard input (xdotool) on the window, each case on its own Xvfb. The IK
   # and pin cases skip until the window has IK drags and pins (the script's `pin` line).
   foreach(case_and_name

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 #include <exception>
 #include <ostream>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "scene/ground_grid.hpp"
 #include "scene/image.hpp"
 #include "scene/limit_overlay.hpp"
+#include "scene/onion_skin.hpp"
 
 namespace posekit::cli {
 namespace {
@@ -30,7 +32,8 @@ constexpr std::string_view kRenderUsage =
     "usage: posekit render RIG [--pose POSE | --anim ANIM (--frame N | --time S | --frames A:B)] [--set JOINT.DOF=VALUE ...]\n"
     "                      --out OUT.png [--size 1280x720]\n"
     "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT]\n"
-    "                      [--gizmo gimbal|local|none] [--limits] [--no-grid] [--ids] [--verbose]\n";
+    "                      [--gizmo gimbal|local|none] [--limits] [--no-grid] [--ids] [--verbose]\n"
+    "                      [--ghosts N|BEFORE,AFTER [--ghost-mode frames|keys] [--ghost-step K]]\n";
 constexpr std::string_view kRenderHelp =
     "\n"
     "Draws the posed figure's proxy boxes headless (EGL, else OSMesa; no display or window system\n"
@@ -53,6 +56,13 @@ constexpr std::string_view kRenderHelp =
     "  --bones            draw bone lines and joint dots\n"
     "  --no-grid          leave out the ground grid\n"
     "  --light            the light theme\n"
+    "  --ghosts N         with --anim: the onion skin, N ghosts (1..10) each side of the frame\n"
+    "                     (BEFORE,AFTER: 0..10 each), before it warm, after it cool, fading with\n"
+    "                     distance, as the window's View > Onion skin draws them (the camera\n"
+    "                     stays framed on the figure)\n"
+    "  --ghost-mode MODE  frames (default: every --ghost-step frames) or keys (the nearest key\n"
+    "                     frames of any DOF)\n"
+    "  --ghost-step K     frames between ghosts in frames mode (default 1, up to 100)\n"
     "  --ids              write the ID pass instead: each joint's box in the colour of its index + 1\n"
     "                     (red + 256 green + 65536 blue), the background black\n"
     "  --verbose          print the GL backend, version, renderer and vendor used\n";
@@ -98,12 +108,33 @@ struct RenderArgs {
   bool limits = false;
   bool verbose = false;
   std::optional<std::pair<int, int>> frames;
+  scene::OnionSkinSettings onionSkin;  // --ghosts, --ghost-mode, --ghost-step
 };
+
+// "N" (both sides, 1..10) or "BEFORE,AFTER" (0..10 each, not both 0).
+std::optional<std::pair<int, int>> parseGhostCounts(std::string_view text) {
+  const auto count = [](std::string_view part, int lo) -> std::optional<int> {
+    const auto n = io::parseNumber(part);
+    if (!n || *n != std::floor(*n) || *n < lo || *n > scene::kMaxGhosts) return std::nullopt;
+    return static_cast<int>(*n);
+  };
+  const std::size_t comma = text.find(',');
+  if (comma == std::string_view::npos) {
+    const auto n = count(text, 1);
+    if (!n) return std::nullopt;
+    return std::pair(*n, *n);
+  }
+  const auto before = count(text.substr(0, comma), 0);
+  const auto after = count(text.substr(comma + 1), 0);
+  if (!before || !after || *before + *after == 0) return std::nullopt;
+  return std::pair(*before, *after);
+}
 
 // The command line, or nullopt after printing the help; throws UsageError.
 std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args, std::ostream& out) {
   RenderArgs r;
   std::optional<std::string> outPath;
+  bool ghostOption = false;  // --ghost-mode or --ghost-step, which need --ghosts
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view arg = args[i];
     if (isHelp(arg)) {
@@ -145,6 +176,26 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
       const std::string_view text = value();
       r.frames = parseFrameRange(text);
       if (!r.frames) throw UsageError{"--frames " + std::string(text) + ": expected A:B, whole frames with A <= B", kRenderUsage};
+    } else if (arg == "--ghosts") {
+      const std::string_view text = value();
+      const auto counts = parseGhostCounts(text);
+      if (!counts) throw UsageError{"--ghosts " + std::string(text) + ": expected N (1..10) or BEFORE,AFTER (0..10 each)", kRenderUsage};
+      r.onionSkin.enabled = true;
+      std::tie(r.onionSkin.before, r.onionSkin.after) = *counts;
+    } else if (arg == "--ghost-mode") {
+      const std::string_view text = value();
+      const auto spacing = scene::parseGhostSpacing(text);
+      if (!spacing) throw UsageError{"--ghost-mode " + std::string(text) + ": expected frames or keys", kRenderUsage};
+      r.onionSkin.spacing = *spacing;
+      ghostOption = true;
+    } else if (arg == "--ghost-step") {
+      const std::string_view text = value();
+      const auto step = io::parseNumber(text);
+      if (!step || *step != std::floor(*step) || *step < 1 || *step > scene::kMaxGhostStep) {
+        throw UsageError{"--ghost-step " + std::string(text) + ": expected a whole number of frames, 1..100", kRenderUsage};
+      }
+      r.onionSkin.step = static_cast<int>(*step);
+      ghostOption = true;
     } else if (arg == "--ids") {
       r.ids = true;
     } else if (arg == "--limits") {
@@ -164,6 +215,9 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
   if (!outPath) throw UsageError{"missing --out OUT.png", kRenderUsage};
   r.outPath = *outPath;
   if (r.frames && !r.figure.animationPath) throw UsageError{"--frames needs --anim", kRenderUsage};
+  if (r.onionSkin.enabled && !r.figure.animationPath) throw UsageError{"--ghosts needs --anim", kRenderUsage};
+  if (ghostOption && !r.onionSkin.enabled) throw UsageError{"--ghost-mode and --ghost-step need --ghosts", kRenderUsage};
+  if (r.onionSkin.enabled && r.ids) throw UsageError{"--ghosts cannot be combined with --ids (ghosts are never picked)", kRenderUsage};
   if (r.frames && (r.figure.frame || r.figure.time)) throw UsageError{"--frames cannot be combined with --frame or --time", kRenderUsage};
   if (r.frames && !isFramePattern(r.outPath)) {
     throw UsageError{"--out " + r.outPath + ": with --frames, give a pattern with one %d, e.g. 'frames/%04d.png'", kRenderUsage};
@@ -171,12 +225,15 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
   return r;
 }
 
-// The figure at each frame to draw: one (the pose), or A..B of the animation.
+// The figure at each frame to draw: one (the pose), or A..B of the animation; with the onion
+// skin on, its ghosts around the frame. `playhead` is the one frame's place in the animation
+// (--frame, --time), where its ghosts gather.
 class FrameWalk {
  public:
-  FrameWalk(Figure& figure, const std::optional<std::pair<int, int>>& frames)
+  FrameWalk(Figure& figure, const std::optional<std::pair<int, int>>& frames, double playhead,
+            const scene::OnionSkinSettings& onionSkin)
       : figure_(figure), animated_(frames.has_value()), first_(frames ? frames->first : 0),
-        last_(frames ? frames->second : 0), fk_(figure.skeleton) {}
+        last_(frames ? frames->second : 0), playhead_(playhead), onionSkin_(onionSkin), fk_(figure.skeleton) {}
   int first() const { return first_; }
   const Pose& pose() const { return figure_.pose; }
   int last() const { return last_; }
@@ -185,7 +242,13 @@ class FrameWalk {
     computeForwardKinematics(figure_.skeleton, figure_.pose, fk_);
     return fk_.world;
   }
-  // Every frame's boxes together: one camera framed on them does not jump.
+  // The ghosts of the frame `at` last gave (none when the onion skin is off), appended to `out`.
+  void addGhosts(int frame, const scene::Palette& palette, scene::BoxInstances& out) {
+    if (!onionSkin_.enabled || !figure_.animation) return;
+    onion_.build(figure_.skeleton, *figure_.animation, animated_ ? frame : playhead_, figure_.pose, onionSkin_, palette, out);
+  }
+  // Every frame's boxes together: one camera framed on them does not jump. (Not the ghosts': the
+  // camera is the one the same command without --ghosts uses, as the window's does not move.)
   Bounds bounds() {
     Bounds all;
     for (int frame = first_; frame <= last_; ++frame) {
@@ -199,6 +262,9 @@ class FrameWalk {
   Figure& figure_;
   bool animated_;
   int first_, last_;
+  double playhead_;
+  scene::OnionSkinSettings onionSkin_;
+  scene::OnionSkin onion_;
   FkBuffers fk_;
 };
 
@@ -210,6 +276,7 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
     if (r.verbose) out << "GL " << renderer.description() << '\n';
     scene::Image image;
     scene::Overlay gizmo;
+    scene::BoxInstances ghosts;
     const glm::vec2 size(static_cast<float>(r.size.first), static_cast<float>(r.size.second));
     std::vector<char> name(r.outPath.size() + 32);
     scene::SceneOptions options = r.options;
@@ -227,8 +294,10 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
         const scene::Gizmo g = scene::buildGizmo(skeleton, walk.pose(), world, *r.options.selected, *r.gizmo, camera, size, radius);
         scene::drawGizmo(g, camera, size, std::nullopt, gizmo);
       }
+      ghosts.clear();
+      if (!r.ids) walk.addGhosts(frame, options.palette, ghosts);
       if (r.ids) renderer.renderIds(skeleton, world, camera, image);
-      else renderer.render(skeleton, world, camera, options, image, gizmo.empty() ? nullptr : &gizmo);
+      else renderer.render(skeleton, world, camera, options, image, gizmo.empty() ? nullptr : &gizmo, &ghosts);
       std::string path = r.outPath;
       if (r.frames) {
         std::snprintf(name.data(), name.size(), r.outPath.c_str(), frame);
@@ -259,7 +328,9 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     if (!joint) throw UsageError{"--select: unknown joint \"" + *r->select + "\"", kRenderUsage};
     r->options.selected = r->options.axesJoint = *joint;
   }
-  FrameWalk walk(*figure, r->frames);
+  double playhead = 0.0;  // the one frame's, for its ghosts
+  if (figure->animation) playhead = r->figure.frame ? *r->figure.frame : r->figure.time ? figure->animation->frameAtTime(*r->figure.time) : 0.0;
+  FrameWalk walk(*figure, r->frames, playhead, r->onionSkin);
   scene::OrbitCamera camera;
   camera.sceneSize = static_cast<float>(io::restHeight(skeleton));
   camera.look(r->camera, walk.bounds(), static_cast<float>(r->size.first) / static_cast<float>(r->size.second));

@@ -40,6 +40,23 @@ void readPanelSize(const std::string& text, Splitter splitter, PanelLayout& pane
 
 constexpr std::string_view kPanelPrefix = "panel_";
 
+// The [onion_skin] section's keys; false when `key` is none of them.
+bool readOnionSkin(const std::string& key, const std::string& value, scene::OnionSkinSettings& onion) {
+  if (key == "onion_skin") readBool(value, onion.enabled);
+  else if (key == "onion_skin_before") readInt(value, 0, scene::kMaxGhosts, onion.before);
+  else if (key == "onion_skin_after") readInt(value, 0, scene::kMaxGhosts, onion.after);
+  else if (key == "onion_skin_step") readInt(value, 1, scene::kMaxGhostStep, onion.step);
+  else if (key == "onion_skin_spacing") onion.spacing = scene::parseGhostSpacing(value).value_or(onion.spacing);
+  else return false;
+  return true;
+}
+
+void writeOnionSkin(std::ostream& out, const scene::OnionSkinSettings& onion) {
+  out << "[onion_skin]\nonion_skin=" << onion.enabled << "\nonion_skin_before=" << onion.before
+      << "\nonion_skin_after=" << onion.after << "\nonion_skin_spacing=" << scene::toString(onion.spacing)
+      << "\nonion_skin_step=" << onion.step << "\n";
+}
+
 }  // namespace
 
 std::filesystem::path configDirectory() {
@@ -72,6 +89,7 @@ Settings loadSettings(const std::filesystem::path& file) {
     else if (key == "grid") readBool(value, settings.grid);
     else if (key == "bones") readBool(value, settings.bones);
     else if (key == "local_axes") readBool(value, settings.localAxes);
+    else if (readOnionSkin(key, value, settings.onionSkin)) continue;
     else if (key.starts_with(kPanelPrefix)) {
       for (Splitter splitter : kAllSplitters) {
         if (key.substr(kPanelPrefix.size()) == toString(splitter)) readPanelSize(value, splitter, settings.panels);
@@ -96,6 +114,7 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
       out << kPanelPrefix << toString(splitter) << '=' << formatDouble(std::round(*size * 10.0f) / 10.0) << "\n";
     }
   }
+  writeOnionSkin(out, settings.onionSkin);
   out << "[recent]\n";
   for (const std::string& path : settings.recentFiles) out << "recent=" << path << "\n";
   return io::writeTextFileAtomic(file, out.str());

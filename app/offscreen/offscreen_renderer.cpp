@@ -17,10 +17,13 @@ std::string OffscreenRenderer::description() {
 
 void OffscreenRenderer::render(const Skeleton& skeleton, std::span<const glm::mat4> world,
                                const scene::OrbitCamera& camera, const scene::SceneOptions& options,
-                               scene::Image& out, const scene::Overlay* screen) {
+                               scene::Image& out, const scene::Overlay* screen, const scene::BoxInstances* ghosts) {
   list_.clear();
   scene::addFigureToDrawList(skeleton, world, options, list_);
   if (screen) list_.screen = *screen;
+  if (ghosts) {
+    for (const scene::BoxInstance& box : ghosts->boxes()) list_.ghosts.add(box);
+  }
   render(list_, camera, {width_, height_, 0, 0, options.grid, options.palette, options.gridLayout}, out);
 }
 

@@ -70,10 +70,13 @@ struct BoxRenderer::Gl {
 
   GLuint cubeVertices = 0, cubeIndices = 0;
   GLsizei cubeIndexCount = 0;
-  // Two box streams (the figure and the overlay), each a VAO over the cube and its own instances.
-  GLuint boxVao[2] = {0, 0};
-  GLuint instanceBuffer[2] = {0, 0};
-  std::size_t instanceCapacity[2] = {0, 0};
+  // Three box streams (the figure, the overlay and the ghosts), each a VAO over the cube and its
+  // own instances.
+  static constexpr int kStreams = 3;
+  static constexpr int kFigureStream = 0, kOverlayStream = 1, kGhostStream = 2;
+  GLuint boxVao[kStreams] = {0, 0, 0};
+  GLuint instanceBuffer[kStreams] = {0, 0, 0};
+  std::size_t instanceCapacity[kStreams] = {0, 0, 0};
   GLuint lineVao = 0, lineBuffer = 0;
   std::size_t lineCapacity = 0;
   // The ground grid, rebuilt when its layout (the figure moved or changed size) or palette changes.
@@ -98,9 +101,9 @@ struct BoxRenderer::Gl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(CubeVertex)), vertices.data(), GL_STATIC_DRAW);
     glGenBuffers(1, &cubeIndices);
 
-    glGenVertexArrays(2, boxVao);
-    glGenBuffers(2, instanceBuffer);
-    for (int stream = 0; stream < 2; ++stream) {
+    glGenVertexArrays(kStreams, boxVao);
+    glGenBuffers(kStreams, instanceBuffer);
+    for (int stream = 0; stream < kStreams; ++stream) {
       glBindVertexArray(boxVao[stream]);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cubeIndices);
       if (stream == 0) {
@@ -156,8 +159,8 @@ struct BoxRenderer::Gl {
   }
 
   ~Gl() {
-    glDeleteVertexArrays(2, boxVao);
-    glDeleteBuffers(2, instanceBuffer);
+    glDeleteVertexArrays(kStreams, boxVao);
+    glDeleteBuffers(kStreams, instanceBuffer);
     glDeleteBuffers(1, &cubeVertices);
     glDeleteBuffers(1, &cubeIndices);
     glDeleteVertexArrays(1, &lineVao);
@@ -246,7 +249,22 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
   glUniform3fv(gl.boxProgram.uniform("uKeyDirection"), 1, glm::value_ptr(key));
   glUniform3fv(gl.boxProgram.uniform("uFillDirection"), 1, glm::value_ptr(fill));
   glUniform1f(gl.boxProgram.uniform("uAmbient"), 0.28f);
-  gl.drawBoxes(0, list.boxes.boxes());
+  gl.drawBoxes(Gl::kFigureStream, list.boxes.boxes());
+
+  // Ghosts (the onion skin) over the figure, farthest in time first as the list holds them:
+  // depth-tested so the live figure hides what lies behind it (and a ghost where the figure
+  // stands), but writing no depth, so every ghost blends over the ones before it. Back faces are
+  // culled so a box shows one layer of its tint, not two.
+  if (!list.ghosts.boxes().empty()) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    gl.drawBoxes(Gl::kGhostStream, list.ghosts.boxes());
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+  }
 
   // Bones and dots over the boxes, then the overlay boxes on a fresh depth buffer.
   glDisable(GL_DEPTH_TEST);
@@ -262,7 +280,7 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
     glClear(GL_DEPTH_BUFFER_BIT);
     glUseProgram(gl.boxProgram.id());
     glUniform1f(gl.boxProgram.uniform("uAmbient"), 0.55f);
-    gl.drawBoxes(1, list.overlay.boxes());
+    gl.drawBoxes(Gl::kOverlayStream, list.overlay.boxes());
   }
 
   // The 2D overlay last, over everything (no depth), blended.
@@ -293,7 +311,7 @@ void BoxRenderer::drawIds(const scene::DrawList& list, const scene::OrbitCamera&
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(gl.idProgram.id());
   glUniformMatrix4fv(gl.idProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(camera.clipFromWorld(aspect)));
-  gl.drawBoxes(0, list.boxes.boxes());
+  gl.drawBoxes(Gl::kFigureStream, list.boxes.boxes());  // the figure only: ghosts are never picked
   glBindVertexArray(0);
 }
 

@@ -22,6 +22,8 @@ Palette darkPalette() {
       .selected = {1.00f, 0.62f, 0.12f},
       .chain = {0.35f, 0.90f, 0.80f},
       .bones = {0.95f, 0.95f, 0.95f, 0.9f},
+      .ghostBefore = {1.00f, 0.50f, 0.20f},
+      .ghostAfter = {0.25f, 0.70f, 1.00f},
   };
 }
 
@@ -39,6 +41,8 @@ Palette lightPalette() {
       .selected = {1.00f, 0.55f, 0.05f},
       .chain = {0.05f, 0.65f, 0.55f},
       .bones = {0.10f, 0.10f, 0.12f, 0.9f},
+      .ghostBefore = {0.90f, 0.35f, 0.05f},
+      .ghostAfter = {0.05f, 0.40f, 0.90f},
   };
 }
 

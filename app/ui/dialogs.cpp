@@ -98,6 +98,7 @@ void drawShortcuts(UiState& ui) {
         {"Ctrl+left drag a box", "IK: drag its chain (T: the IK tool, no Ctrl needed)"},
         {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
         {"Esc or right-click in a drag", "cancel it"},
+        {"O", "onion skin: ghosts before / after the playhead (View > Onion skin settings)"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };

@@ -166,6 +166,8 @@ void drawViewMenu(Context& context) {
   ImGui::MenuItem("Orthographic", "Numpad 5", &view.camera.orthographic);
   ImGui::MenuItem("FK inspector", nullptr, &context.ui.showFkInspector);
   ImGui::Separator();
+  drawOnionSkinMenu(context);
+  ImGui::Separator();
   if (ImGui::MenuItem("Front", "Numpad 1")) applyPreset(view, session, CameraPreset::Front);
   if (ImGui::MenuItem("Back", "Ctrl+Numpad 1")) applyPreset(view, session, CameraPreset::Back);
   if (ImGui::MenuItem("Right", "Numpad 3")) applyPreset(view, session, CameraPreset::Right);
@@ -277,6 +279,7 @@ void handleShortcuts(Context& context) {
   if (pressed(GLFW_KEY_KP_7)) applyPreset(view, session, CameraPreset::Top);
   if (pressed(GLFW_KEY_KP_9)) applyPreset(view, session, CameraPreset::ThreeQuarter);
   if (keys.count(GLFW_KEY_KP_5) % 2 == 1) view.camera.orthographic = !view.camera.orthographic;
+  handleOnionSkinKeys(context);
   if (pressed(GLFW_KEY_ESCAPE) && !context.ui.escapeTaken) editor.select(std::nullopt);
 }
 

@@ -41,6 +41,9 @@ ImDrawList* drawCurveView(Context& context);
 void drawFkInspector(Context& context);  // View > FK inspector (fk_inspector.cpp)
 void runLint(Context& context);         // File > Lint (lint_dialog.cpp): lints and shows the list
 void drawLintDialog(Context& context);
+// View > Onion skin and its settings, and its key O (onion_skin_menu.cpp).
+void drawOnionSkinMenu(Context& context);
+void handleOnionSkinKeys(Context& context);
 void drawDialogs(Context& context);  // unsaved changes, recovery, help, about
 
 // Keyboard shortcuts (undo, redo, save, open, camera keys); skipped while typing in a field.

@@ -11,6 +11,7 @@
 #include "editor/editor.hpp"
 #include "editor/panel_layout.hpp"
 #include "posekit/io/bvh.hpp"
+#include "scene/onion_skin.hpp"
 
 namespace posekit::editor {
 
@@ -30,6 +31,7 @@ struct Settings {
   bool localAxes = true;
   PanelLayout panels;  // the sizes dragged to (panel_hierarchy=, panel_joint_panel=, ...); unset ones default
   std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
+  scene::OnionSkinSettings onionSkin;  // [onion_skin]: onion_skin=, onion_skin_before=, _after=, _spacing=, _step=
 
   static constexpr std::size_t kMaxRecent = 10;
   void addRecent(const std::filesystem::path& path) { addRecentFile(recentFiles, path); }

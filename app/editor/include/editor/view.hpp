@@ -14,6 +14,7 @@
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
 #include "scene/gizmo.hpp"
+#include "scene/onion_skin.hpp"
 #include "scene/scene_style.hpp"
 
 namespace posekit::editor {
@@ -48,6 +49,8 @@ struct View {
   double followedFrame = 0.0;             // and the playhead's
   TimeAxis timeAxis;       // the frames the timeline's ruler, the dope sheet and the curve view show
   TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
+  // View > Onion skin (O): ghosts of the figure before and after the playhead (scene/onion_skin.hpp).
+  scene::OnionSkinSettings onionSkin;
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 

@@ -26,9 +26,11 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // The shaded frame (4x multisampled) and the ID pass (exact, pick id per pixel). `screen`, when
-  // given, is drawn over the figure (the gizmo), in pixels of this renderer's size.
+  // given, is drawn over the figure (the gizmo), in pixels of this renderer's size; `ghosts`, when
+  // given, are the onion skin's translucent boxes (scene/onion_skin.hpp).
   void render(const Skeleton& skeleton, std::span<const glm::mat4> world, const scene::OrbitCamera& camera,
-              const scene::SceneOptions& options, scene::Image& out, const scene::Overlay* screen = nullptr);
+              const scene::SceneOptions& options, scene::Image& out, const scene::Overlay* screen = nullptr,
+              const scene::BoxInstances* ghosts = nullptr);
   void renderIds(const Skeleton& skeleton, std::span<const glm::mat4> world, const scene::OrbitCamera& camera,
                  scene::Image& out);
 

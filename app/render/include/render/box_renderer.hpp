@@ -1,6 +1,7 @@
 #pragma once
 // Draws a DrawList with OpenGL 3.3 core into the bound framebuffer: background gradient, ground
-// grid, every proxy box in one instanced draw, bone lines, joint dots, overlay boxes on top, and
+// grid, every proxy box in one instanced draw, the translucent ghost boxes (depth-tested, no depth
+// writes), bone lines, joint dots, overlay boxes on top, and
 // last the 2D overlay (the gizmo: triangles in viewport pixels, tessellated on the CPU).
 // Needs a current context whose functions initGl() has loaded. Steady drawing never allocates:
 // buffers grow when a frame needs more than any before it, and are rewritten in place.

@@ -51,11 +51,13 @@ struct LineVertex {
   glm::vec4 color;
 };
 
-// Everything one frame draws, built on the CPU: the figure's boxes, overlay boxes drawn on top
-// (a joint's local axes), bone lines and joint dots, and last of all 2D drawing in viewport
-// pixels over everything (the gizmo). Reused frame after frame.
+// Everything one frame draws, built on the CPU: the figure's boxes, translucent ghost boxes
+// (the onion skin, scene/onion_skin.hpp: drawn after the figure, never picked), overlay boxes
+// drawn on top (a joint's local axes), bone lines and joint dots, and last of all 2D drawing in
+// viewport pixels over everything (the gizmo). Reused frame after frame.
 struct DrawList {
   BoxInstances boxes;
+  BoxInstances ghosts;
   BoxInstances overlay;
   std::vector<LineVertex> lines;
   std::vector<LineVertex> dots;
@@ -63,6 +65,7 @@ struct DrawList {
 
   void clear() {
     boxes.clear();
+    ghosts.clear();
     overlay.clear();
     lines.clear();
     dots.clear();

@@ -25,6 +25,8 @@ struct Palette {
   glm::vec3 selected;
   glm::vec3 chain;        // the joints an IK drag moves
   glm::vec4 bones;
+  glm::vec3 ghostBefore;  // onion skin: ghosts before the playhead (warm)
+  glm::vec3 ghostAfter;   // and after it (cool)
 
   bool operator==(const Palette&) const = default;
 };
