@@ -30,7 +30,8 @@ target_compile_definitions(anim_bench PRIVATE
 if(POSEKIT_BUILD_APP)
   add_executable(render_bench render_bench.cpp)
   target_link_libraries(render_bench PRIVATE posekit_offscreen posekit_io benchmark::benchmark posekit_warnings)
-  target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+  target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json"
+                             POSEKIT_WAVE_ANIM_PATH="${PROJECT_SOURCE_DIR}/assets/anims/wave.json")
 endif()
 
 # bench/bvh_bench: BVH parse and export throughput on a generated 20,000-frame clip, beside plain

@@ -11,6 +11,8 @@
 //                      crowd's), with the onion skin on: 5 ghosts each side, every frame, sampled
 //                      and FK'd (batched) each frame as the window does; Frame/HumanAnimated is the
 //                      same frame with no ghosts, the figure to compare against
+//   Frame/HumanWaveGhosts5  the same at frame 8 of assets/anims/wave.json (one arm moving, as a
+//                      real clip), against Frame/HumanWave without ghosts
 // Counters split a frame into its stages, in milliseconds: fk_ms, build_ms (instances on the
 // CPU; the ghosts' sampling and FK too), submit_ms (upload and draw calls), finish_ms (glFinish:
 // llvmpipe rasterizes here).
@@ -34,6 +36,7 @@
 #include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/geometry/bounds.hpp"
+#include "posekit/io/anim_json.hpp"
 #include "posekit/io/rig_json.hpp"
 #include "render/box_renderer.hpp"
 #include "render/offscreen_target.hpp"
@@ -147,13 +150,29 @@ Animation ghostClip(const Skeleton& skeleton) {
   return animation;
 }
 
-// A whole frame for `figures` posed humans, with the stages timed separately. With `clip`, one
-// figure at its frame 60, with `ghosts` onion-skin ghosts each side (0: none).
-void Frame(benchmark::State& state, GlBackend backend, int figures, bool clip = false, int ghosts = 0) {
+// assets/anims/wave.json: the left arm rises, waves and comes down.
+Animation waveClip(const Skeleton& skeleton) {
+  auto anim = io::loadAnimationFile(POSEKIT_WAVE_ANIM_PATH, skeleton);
+  if (!anim) {
+    std::fprintf(stderr, "render_bench: %s\n", anim.error().toString().c_str());
+    std::exit(1);
+  }
+  return std::move(anim).value();
+}
+
+enum class Clip { None, Keyed, Wave };
+
+// A whole frame for `figures` posed humans, with the stages timed separately. With a clip, one
+// figure at its frame 60 (Keyed: ghostClip) or 8 (Wave: the arm rising), with `ghosts`
+// onion-skin ghosts each side (0: none).
+void Frame(benchmark::State& state, GlBackend backend, int figures, Clip clip = Clip::None, int ghosts = 0) {
   Fixture& f = fixture(backend);
   const Skeleton& skeleton = f.skeleton;
-  const std::optional<Animation> animation = clip ? std::optional(ghostClip(skeleton)) : std::nullopt;
-  const std::vector<float> poses = animation ? samplePose(skeleton, *animation, 60.0).params : randomPoses(skeleton, figures);
+  const std::optional<Animation> animation = clip == Clip::Keyed  ? std::optional(ghostClip(skeleton))
+                                             : clip == Clip::Wave ? std::optional(waveClip(skeleton))
+                                                                  : std::nullopt;
+  const double playhead = clip == Clip::Wave ? 8.0 : 60.0;
+  const std::vector<float> poses = animation ? samplePose(skeleton, *animation, playhead).params : randomPoses(skeleton, figures);
   scene::OnionSkin onion;
   const scene::OnionSkinSettings onionSettings{.enabled = ghosts > 0, .before = ghosts, .after = ghosts};
   const Pose current{poses};
@@ -196,7 +215,7 @@ void Frame(benchmark::State& state, GlBackend backend, int figures, bool clip = 
       if (k == 0) scene::addFigureToDrawList(skeleton, figureWorld, options, list);
       else list.boxes.addFigure(skeleton, figureWorld, options, placement[k]);
     }
-    if (animation && ghosts > 0) onion.build(skeleton, *animation, 60.0, current, onionSettings, options.palette, list.ghosts);
+    if (animation && ghosts > 0) onion.build(skeleton, *animation, playhead, current, onionSettings, options.palette, list.ghosts);
     buildMs += millisecondsSince(t);
 
     t = Clock::now();
@@ -218,8 +237,10 @@ void Frame(benchmark::State& state, GlBackend backend, int figures, bool clip = 
 
 void FrameHuman(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1); }
 void FrameCrowd(benchmark::State& state, GlBackend backend) { Frame(state, backend, kCrowd); }
-void FrameHumanAnimated(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, true, 0); }
-void FrameHumanGhosts(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, true, 5); }
+void FrameHumanAnimated(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, Clip::Keyed, 0); }
+void FrameHumanGhosts(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, Clip::Keyed, 5); }
+void FrameWave(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, Clip::Wave, 0); }
+void FrameWaveGhosts(benchmark::State& state, GlBackend backend) { Frame(state, backend, 1, Clip::Wave, 5); }
 
 }  // namespace
 
@@ -233,6 +254,10 @@ BENCHMARK_CAPTURE(FrameHumanAnimated, EGL, GlBackend::Egl)->Name("Frame/HumanAni
 BENCHMARK_CAPTURE(FrameHumanAnimated, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanAnimated/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameHumanGhosts, EGL, GlBackend::Egl)->Name("Frame/HumanGhosts5/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameHumanGhosts, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanGhosts5/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameWave, EGL, GlBackend::Egl)->Name("Frame/HumanWave/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameWave, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanWave/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameWaveGhosts, EGL, GlBackend::Egl)->Name("Frame/HumanWaveGhosts5/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FrameWaveGhosts, OSMesa, GlBackend::OsMesa)->Name("Frame/HumanWaveGhosts5/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameCrowd, EGL, GlBackend::Egl)->Name("Frame/Crowd1000/EGL")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FrameCrowd, OSMesa, GlBackend::OsMesa)->Name("Frame/Crowd1000/OSMesa")->Unit(benchmark::kMillisecond)->UseRealTime();
 
