@@ -16,6 +16,7 @@ add_library(posekit_core
   src/pose/pose.cpp
   src/pose/mirror.cpp
   src/pose/randomize.cpp
+  src/pose/slerp_joint.cpp
   src/fk/forward_kinematics.cpp
   src/fk/fk_explain.cpp
   src/ik/ik_solver.cpp
@@ -23,6 +24,7 @@ add_library(posekit_core
   src/animation/curve.cpp
   src/animation/animation.cpp
   src/animation/euler_tools.cpp
+  src/animation/breakdown.cpp
   src/geometry/ray_box.cpp
   src/geometry/bounds.cpp
   src/geometry/box_overlap.cpp

@@ -5,9 +5,11 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "posekit/animation/breakdown.hpp"
 #include "posekit/animation/euler_tools.hpp"
 #include "posekit/math/euler.hpp"
 #include "posekit/pose/randomize.hpp"
+#include "posekit/pose/slerp_joint.hpp"
 #include "posekit/skeleton/skeleton_builder.hpp"
 #include "posekit/text/number_text.hpp"
 
@@ -637,24 +639,103 @@ void Editor::endDrag() {
   if (!dragBefore_) return;
   Pose before = std::move(*dragBefore_);
   dragBefore_.reset();
-  if (before == document_.pose) return;
+  std::vector<int> alsoKey;
+  alsoKey.swap(dragKeyParams_);
+  if (before == document_.pose && !(autoKey_ && !alsoKey.empty())) return;
   UndoStep step{std::move(dragLabel_), before, document_.pose, nullptr, nullptr, 0, nullptr, nullptr};
   if (autoKey_) {  // the drag's end value is keyed, in the same step
+    std::vector<int> params = changedParams(before, document_.pose);
+    params.insert(params.end(), alsoKey.begin(), alsoKey.end());
+    std::sort(params.begin(), params.end());
+    params.erase(std::unique(params.begin(), params.end()), params.end());
+    Animation keyed = withKeys(*document_.animation, document_.pose, params);
+    if (before == document_.pose && keyed == *document_.animation) return;  // keys already there: nothing to do
     step.animationBefore = animationSnapshot();
-    document_.animation = withKeys(*document_.animation, document_.pose, changedParams(before, document_.pose));
+    document_.animation = std::move(keyed);
     snapshot_.reset();
     step.animationAfter = animationSnapshot();
   }
   pushStep(std::move(step));
+  changed_ = true;
 }
 
 void Editor::cancelDrag() {
+  dragKeyParams_.clear();
   if (!dragBefore_) return;
   if (document_.pose != *dragBefore_) {
     document_.pose = std::move(*dragBefore_);
     changed_ = true;
   }
   dragBefore_.reset();
+}
+
+std::string Editor::jointsLabel(std::span<const JointIndex> joints) const {
+  if (joints.empty()) return "all";
+  if (joints.size() == 1) return skeleton().joint(joints.front()).name;
+  return std::to_string(joints.size()) + " joints";
+}
+
+bool Editor::canBreakdown(std::span<const JointIndex> joints, std::string* why) const {
+  const auto between = [&](JointIndex j) { return breakdownKeys(skeleton(), animation(), j, frame_).has_value(); };
+  if (joints.empty()) {
+    for (JointIndex j = 0; j < skeleton().jointCount(); ++j) {
+      if (between(j)) return true;
+    }
+  } else if (std::any_of(joints.begin(), joints.end(), between)) {
+    return true;
+  }
+  if (why) {
+    *why = "No key of " + (joints.empty() ? std::string("any joint") : jointsLabel(joints)) + " before and after frame " +
+           formatFrame(frame_) + ": a breakdown blends the keys either side of the playhead";
+  }
+  return false;
+}
+
+void Editor::dragBreakdown(float t, std::span<const JointIndex> joints) {
+  if (!std::isfinite(t)) return;
+  if (!dragBefore_) beginDrag("Breakdown");
+  dragLabel_ = "Breakdown " + formatForMessage(std::round(t * 1000.0f) / 10.0f) + " % " + jointsLabel(joints);
+  const Pose blended = breakdownPose(skeleton(), animation(), *dragBefore_, frame_, t, joints, false);
+  // With auto-key every DOF of each blended joint gets its key, even one the blend left alone.
+  dragKeyParams_.clear();
+  const auto keysOf = [&](JointIndex j) {
+    if (!breakdownKeys(skeleton(), animation(), j, frame_)) return;
+    const JointDesc& desc = skeleton().joint(j);
+    for (int p = 0; p < desc.paramCount(); ++p) dragKeyParams_.push_back(desc.firstParam + p);
+  };
+  if (joints.empty()) {
+    for (JointIndex j = 0; j < skeleton().jointCount(); ++j) keysOf(j);
+  } else {
+    for (const JointIndex j : joints) keysOf(j);
+  }
+  dragPose(blended);
+}
+
+bool Editor::breakdown(float t, std::span<const JointIndex> joints) {
+  if (!std::isfinite(t) || !canBreakdown(joints)) return false;
+  if (dragBefore_) endDrag();
+  const Pose before = document_.pose;
+  const std::shared_ptr<const Animation> keysBefore = animationSnapshot();
+  dragBreakdown(t, joints);
+  endDrag();
+  return document_.pose != before || animationSnapshot() != keysBefore;  // a new snapshot: keyed
+}
+
+void Editor::dragPushRelax(float factor, std::span<const JointIndex> joints) {
+  if (!std::isfinite(factor)) return;
+  if (!dragBefore_) beginDrag("Push/relax");
+  const std::string what = factor > 1.0f ? "Push " : "Relax ";
+  dragLabel_ = what + formatForMessage(std::round(factor * 1000.0f) / 10.0f) + " % " + jointsLabel(joints);
+  dragPose(pushRelaxPose(skeleton(), *dragBefore_, factor, joints, false));
+}
+
+bool Editor::pushRelax(float factor, std::span<const JointIndex> joints) {
+  if (!std::isfinite(factor)) return false;
+  if (dragBefore_) endDrag();
+  const Pose before = document_.pose;
+  dragPushRelax(factor, joints);
+  endDrag();
+  return document_.pose != before;
 }
 
 void Editor::copyJoint(JointIndex joint) {

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "posekit/io/parse_number.hpp"
 #include "probe.hpp"
@@ -120,6 +122,25 @@ Result randomize(Env& env) {
   return std::nullopt;
 }
 
+// breakdown PERCENT / push-relax PERCENT: on the selected joint, or every joint when none is
+// selected, as the joint panel's Breakdown sliders (100 is the next key, or the pose unchanged).
+std::vector<JointIndex> scriptScope(Env& env) {
+  std::vector<JointIndex> joints;
+  if (const auto joint = env.editor().selected()) joints.push_back(*joint);
+  return joints;
+}
+Result breakdown(Env& env) {
+  const std::vector<JointIndex> joints = scriptScope(env);
+  std::string why;
+  if (!env.editor().canBreakdown(joints, &why)) return "breakdown: " + why;
+  env.editor().breakdown(static_cast<float>(env.number(0) / 100.0), joints);
+  return std::nullopt;
+}
+Result pushRelax(Env& env) {
+  env.editor().pushRelax(static_cast<float>(env.number(0) / 100.0), scriptScope(env));
+  return std::nullopt;
+}
+
 Result mirror(Env& env) {
   const std::string& mode = env.arg(0);
   if (mode == "left-to-right") env.editor().mirror(MirrorMode::LeftToRight);
@@ -211,6 +232,8 @@ constexpr Command kCommands[] = {
     {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
     {"ignore-limits", 1, onOrOff, [](Env& e) -> Result { e.editor().setIgnoreLimits(e.arg(0) == "on"); return std::nullopt; }},
     {"randomize", 2, randomizeArgs, randomize},
+    {"breakdown", 1, firstIsNumber, breakdown},
+    {"push-relax", 1, firstIsNumber, pushRelax},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

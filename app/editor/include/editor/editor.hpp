@@ -156,6 +156,26 @@ class Editor {
   // their draws, so a seed gives the same values with or without locks. False when nothing changed.
   bool randomize(std::uint32_t seed, std::optional<JointIndex> joint, bool subtree);
 
+  // --- breakdowns and push / relax to rest. `joints` empty: every joint (the UI passes the
+  // selection). A breakdown blends each joint between its own previous and next key around the
+  // playhead (posekit/animation/breakdown.hpp: per joint, a key at the playhead counts as
+  // neither) by t (0: the previous key, 1: the next, beyond extrapolates; the slider gives
+  // -0.5 .. 1.5); push / relax moves each joint from the rest pose toward its values by a factor
+  // (1: unchanged, 0: rest). Locks and limits (unless ignored) apply as for every edit; each is
+  // one undo step. With auto-key a breakdown keys every DOF of each joint it blends at the
+  // playhead (even one the blend left where it was), push / relax the DOFs it changed. ---
+  // True when a breakdown at the playhead has something to blend: one of `joints` has a key
+  // before and after it. Else false, with the reason in `*why` for the UI.
+  bool canBreakdown(std::span<const JointIndex> joints, std::string* why = nullptr) const;
+  // The breakdown as one step ("Breakdown 50 % elbow_l"); false when no joint is between keys or nothing changed.
+  bool breakdown(float t, std::span<const JointIndex> joints);
+  // Inside a drag (the breakdown slider; starts one when none is under way): the pose becomes the
+  // breakdown by t of the values the drag started from, so moving the slider back and forth is
+  // live; endDrag() commits one step (keying as breakdown() does), cancelDrag() puts the values back.
+  void dragBreakdown(float t, std::span<const JointIndex> joints);
+  bool pushRelax(float factor, std::span<const JointIndex> joints);
+  void dragPushRelax(float factor, std::span<const JointIndex> joints);
+
   // Ignore limits: while on, edits (sliders, gizmo and IK drags, typed values) keep values outside
   // the DOFs' limits (a NaN still becomes the default; mimic joints still follow, unclamped).
   // Editor state like locks, not an undo step; off after a new document opens. Saving keeps the
@@ -250,6 +270,8 @@ class Editor {
   // True when `param` is in the column scope of `joint` / `onlyParam` (see moveKeys).
   bool inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const;
   std::vector<int> changedParams(const Pose& before, const Pose& after) const;
+  // "elbow_l", "all" or "3 joints" for labels.
+  std::string jointsLabel(std::span<const JointIndex> joints) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
   // Clamps the values of `next` that differ from `before` (all of them but NaNs kept when limits
   // are ignored) and sets the mimic joints whose leader or own value changed. Allocates nothing.
@@ -274,6 +296,7 @@ class Editor {
   bool ignoreLimits_ = false;
   std::vector<float> dragScratch_;  // dragPose's copy of the pose before each call
   std::string dragLabel_;
+  std::vector<int> dragKeyParams_;  // a breakdown drag's DOFs, keyed with auto-key even when unchanged
   struct Clipboard {
     JointType type = JointType::Fixed;
     std::vector<float> jointValues;  // one joint's parameters
