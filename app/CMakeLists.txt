@@ -93,6 +93,7 @@ target_link_libraries(posekit_platform PUBLIC posekit_scene PRIVATE posekit_rend
 # the top layer hands it what it draws into. GLFW's header only for key codes (ImGui 1.86 indexes
 # keys by the backend's codes).
 add_library(posekit_ui
+  ui/breakdown_panel.cpp
   ui/dialogs.cpp
   ui/dof_slider.cpp
   ui/file_dialog.cpp

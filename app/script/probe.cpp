@@ -174,6 +174,14 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
   vec(out, &eye.x, 3);
   out << ", \"worldFromClip\": ";
   matrix(out, glm::inverse(view.camera.clipFromWorld(vp.aspect())));
+  out << "},\n";
+  // The joint panel's breakdown and push / relax sliders, null when not drawn.
+  out << "\"breakdown\": {\"slider\": ";
+  if (view.breakdownSlider.width > 0) rect(out, view.breakdownSlider);
+  else out << "null";
+  out << ", \"pushRelax\": ";
+  if (view.pushRelaxSlider.width > 0) rect(out, view.pushRelaxSlider);
+  else out << "null";
   out << "},\n\"selected\": ";
   const auto selected = session.editor().selected();
   if (selected) string(out, skeleton.joint(*selected).name);

@@ -99,6 +99,7 @@ void drawShortcuts(UiState& ui) {
         {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
         {"Esc or right-click in a drag", "cancel it"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
+        {"Shift+E", "breakdown: 50 % between the keys around the playhead (Joint panel)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

@@ -112,6 +112,8 @@ void drawJointPanel(Context& context, const Layout& layout) {
     ImGui::TextDisabled("Click a box in the viewport or a joint in the hierarchy.");
   }
   ImGui::Separator();
+  drawBreakdownPanel(context);
+  ImGui::Separator();
   drawPosePanel(context);
   ImGui::End();
 }

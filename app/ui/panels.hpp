@@ -28,6 +28,9 @@ void drawMainMenu(Context& context);
 void drawHierarchyPanel(Context& context, const Layout& layout);
 void drawJointPanel(Context& context, const Layout& layout);  // also holds the pose panel below it
 void drawPosePanel(Context& context);
+// The joint panel's Breakdown section: the breakdown slider (-50 % .. 150 %) with favour previous
+// / 50 % / favour next buttons, and push / relax to rest, on the selection (or every joint).
+void drawBreakdownPanel(Context& context);
 void drawStatusBar(Context& context, const Layout& layout);
 void drawTimelinePanel(Context& context, const Layout& layout);
 // The ruler, the dope sheet and the curve view share the view's time axis: each leaves this much

@@ -1,6 +1,8 @@
 #include "posekit/animation/breakdown.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,14 +25,14 @@ std::optional<BreakdownKeys> breakdownKeys(const Skeleton& skeleton, const Anima
   for (int p = desc.firstParam; p < desc.firstParam + desc.paramCount(); ++p) {
     const Curve* curve = animation.curve(p);
     if (!curve) continue;
-    for (const Key& key : curve->keys()) {
-      if (key.frame < frame - kFrameTolerance) {
-        if (!previous || key.frame > *previous) previous = key.frame;
-      } else if (key.frame > frame + kFrameTolerance) {
-        if (!next || key.frame < *next) next = key.frame;
-        break;  // keys are sorted: the rest come later
-      }
-    }
+    // Binary searches in the sorted keys: the UI asks every frame, of long imported clips too.
+    const std::span<const Key> keys = curve->keys();
+    const auto before = std::lower_bound(keys.begin(), keys.end(), frame - kFrameTolerance,
+                                         [](const Key& k, double f) { return k.frame < f; });
+    if (before != keys.begin() && (!previous || std::prev(before)->frame > *previous)) previous = std::prev(before)->frame;
+    const auto after = std::upper_bound(keys.begin(), keys.end(), frame + kFrameTolerance,
+                                        [](double f, const Key& k) { return f < k.frame; });
+    if (after != keys.end() && (!next || after->frame < *next)) next = after->frame;
   }
   if (!previous || !next) return std::nullopt;
   return BreakdownKeys{*previous, *next};

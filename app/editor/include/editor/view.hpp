@@ -48,6 +48,10 @@ struct View {
   double followedFrame = 0.0;             // and the playhead's
   TimeAxis timeAxis;       // the frames the timeline's ruler, the dope sheet and the curve view show
   TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
+  // Where the joint panel's breakdown and push / relax sliders drew in the last frame (window
+  // coordinates; width 0 when not shown), for the probe.
+  PanelRect breakdownSlider;
+  PanelRect pushRelaxSlider;
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 

@@ -118,6 +118,16 @@ struct UiState {
   bool showLint = false;  // File > Lint
   std::vector<io::LintProblem> lintProblems;  // what it found
   TimelineState timeline;
+  // The joint panel's Breakdown section (breakdown_panel.cpp): the sliders' values in percent,
+  // the scope (every joint, or the selection), and an Esc that cancelled the slider's drag
+  // while the mouse is still down.
+  struct BreakdownState {
+    float percent = 50.0f;
+    float pushRelaxPercent = 100.0f;
+    bool allJoints = false;
+    bool cancelled = false;
+    float startPercent = 0.0f;  // the held slider's value when the drag began
+  } breakdown;
   bool showShortcuts = false;
   bool showAbout = false;
 };
