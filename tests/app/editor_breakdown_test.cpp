@@ -184,3 +184,16 @@ TEST_CASE("editor push/relax: 1 changes nothing, 0 is the rest pose, one undo st
   editor.cancelDrag();
   CHECK(editor.pose() == pushed);
 }
+
+TEST_CASE("editor breakdown: with Ignore limits an overshoot keeps what it reaches") {
+  Editor editor = keyedEditor();
+  editor.setIgnoreLimits(true);
+  CHECK(editor.breakdown(-0.5f, kElbowOnly));  // 0.2 - 0.5 * 1.0, below the limit 0
+  CHECK(editor.pose().params[kElbow] == doctest::Approx(-0.3f));
+  CHECK(editor.outOfLimits(kElbow));
+  editor.setIgnoreLimits(false);
+  // Limits on again: -0.2 is clamped to 0. (The same -0.3 would be no change, and the editor
+  // clamps only what an edit changes.)
+  CHECK(editor.breakdown(-0.4f, kElbowOnly));
+  CHECK(editor.pose().params[kElbow] == 0.0f);
+}

@@ -264,3 +264,17 @@ TEST_CASE("push/relax: factor 1 is the pose, 0 the rest pose, between and beyond
   CHECK(std::equal(values.begin(), values.end() - 1, kneeOnly.params.begin()));
   CHECK_THROWS_AS(pushRelaxPose(rig, pose, 0.5f, std::vector<JointIndex>{9}), std::invalid_argument);
 }
+
+TEST_CASE("breakdown: a joint in quaternion mode blends the orientations its keys play") {
+  const Skeleton rig = makeRig();
+  Animation animation = twoKeys(rig, 0, kPoseA, 10, kPoseB);
+  animation.setRotationInterpolation(kBall, RotationInterpolation::Quaternion);
+  const Pose pose = breakdownPose(rig, animation, defaultPose(rig), 5, 0.25f, std::vector<JointIndex>{kBall});
+  const glm::quat expected = referenceSlerp(quatOf(EulerOrder::XYZ, {kPoseA[6], kPoseA[7], kPoseA[8]}),
+                                            quatOf(EulerOrder::XYZ, {kPoseB[6], kPoseB[7], kPoseB[8]}), 0.25f);
+  CHECK(test::maxDifference(glm::mat3(test::referenceEuler(EulerOrder::XYZ, ballAngles(pose))), glm::mat3_cast(expected)) <
+        2e-5f);
+  // At 0 % it is the key, exactly as sampling gives it there.
+  const Pose at0 = breakdownPose(rig, animation, defaultPose(rig), 5, 0.0f, std::vector<JointIndex>{kBall});
+  CHECK(ballAngles(at0) == ballAngles(samplePose(rig, animation, 0)));
+}
