@@ -135,7 +135,7 @@ TEST_CASE("editor breakdown: with auto-key the result keys at the playhead, ever
   CHECK(editor.animation().curve(kElbow)->keys()[1].value == doctest::Approx(0.2f + 0.6f * 1.0f));
 }
 
-TEST_CASE("editor breakdown: refused with the reason when the playhead is not between two keys; locks hold") {
+TEST_CASE("editor breakdown: refused with the reason when the playhead is not between two keys, and locks hold") {
   Editor editor = keyedEditor();
   std::string why;
   editor.setFrame(25);
