@@ -100,6 +100,7 @@ void drawShortcuts(UiState& ui) {
         {"Esc or right-click in a drag", "cancel it"},
         {"O", "onion skin: ghosts before / after the playhead (View > Onion skin settings)"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
+        {"Shift+E", "breakdown: 50 % between the keys around the playhead (Joint panel)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

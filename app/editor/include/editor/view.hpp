@@ -51,6 +51,10 @@ struct View {
   TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
   // View > Onion skin (O): ghosts of the figure before and after the playhead (scene/onion_skin.hpp).
   scene::OnionSkinSettings onionSkin;
+  // Where the joint panel's breakdown and push / relax sliders drew in the last frame (window
+  // coordinates; width 0 when not shown), for the probe.
+  PanelRect breakdownSlider;
+  PanelRect pushRelaxSlider;
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
