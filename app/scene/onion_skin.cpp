@@ -19,24 +19,31 @@ std::vector<double> nearestKeyFrames(const Animation& animation, double playhead
   const double lo = animation.start() - kFrameTolerance;
   const double hi = animation.end() + kFrameTolerance;
   for (const Channel& channel : animation.channels()) {
-    const std::span<const Key> keys = channel.curve.keys();
+    // Key frames by index, so a sampled curve (a key every frame) reads like a keyed one.
+    const Curve& curve = channel.curve;
+    const std::size_t keyCount = curve.keyCount();
+    std::size_t first = 0, last = keyCount;  // first key at or after (after: past) the playhead
+    while (first < last) {
+      const std::size_t mid = first + (last - first) / 2;
+      const double f = curve.keyFrame(mid);
+      if (after ? !(playhead + kFrameTolerance < f) : f < playhead - kFrameTolerance) first = mid + 1;
+      else last = mid;
+    }
     // Each curve gives at most `count` candidates: its own nearest keys on that side.
     if (after) {
-      auto it = std::upper_bound(keys.begin(), keys.end(), playhead + kFrameTolerance,
-                                 [](double f, const Key& key) { return f < key.frame; });
-      for (int taken = 0; it != keys.end() && taken < count && it->frame <= hi; ++it) {
-        if (it->frame < lo) continue;
-        frames.push_back(it->frame);
+      for (std::size_t i = first, taken = 0; i < keyCount && taken < static_cast<std::size_t>(count); ++i) {
+        const double f = curve.keyFrame(i);
+        if (f > hi) break;
+        if (f < lo) continue;
+        frames.push_back(f);
         ++taken;
       }
     } else {
-      auto it = std::lower_bound(keys.begin(), keys.end(), playhead - kFrameTolerance,
-                                 [](const Key& key, double f) { return key.frame < f; });
-      for (int taken = 0; it != keys.begin() && taken < count;) {
-        --it;
-        if (it->frame < lo) break;
-        if (it->frame > hi) continue;
-        frames.push_back(it->frame);
+      for (std::size_t i = first, taken = 0; i > 0 && taken < static_cast<std::size_t>(count);) {
+        const double f = curve.keyFrame(--i);
+        if (f < lo) break;
+        if (f > hi) continue;
+        frames.push_back(f);
         ++taken;
       }
     }

@@ -98,6 +98,15 @@ TEST_CASE("onion skin: frames mode, farthest first, sides alternating") {
               {{17, B, 3}, {18, B, 2}, {22, A, 2}, {19, B, 1}, {21, A, 1}});
 }
 
+TEST_CASE("onion skin: keys mode counts every frame of a sampled curve as a key") {
+  const Skeleton skeleton = human();
+  Animation animation(skeleton, 30.0, 0.0, 40.0);
+  animation.setCurve(param(skeleton, "knee_l", 0), Curve::sampled(10.0, std::vector<float>(11, 0.5f)));  // 10..20
+  animation.setCurve(param(skeleton, "spine", 0), linear({{2, 0.3f}, {30, 0.1f}}));
+  checkFrames(scene::ghostFrames(animation, 11.0, settings(3, 2, GhostSpacing::Keys)),
+              {{2, B, 2}, {13, A, 2}, {10, B, 1}, {12, A, 1}});
+}
+
 TEST_CASE("onion skin: frames mode with a step, cut at the clip's ends") {
   const Skeleton skeleton = human();
   const Animation animation = testAnimation(skeleton);

@@ -108,6 +108,16 @@ TEST_CASE("breakdown: each joint blends between its own previous and next key") 
   CHECK_THROWS_AS(breakdownKeys(rig, animation, 7, 5), std::invalid_argument);
 }
 
+TEST_CASE("breakdown: a sampled curve (a BVH import's) has a key every frame") {
+  const Skeleton rig = makeRig();
+  Animation animation(rig, 24, 0, 40);
+  animation.setCurve(0, Curve::sampled(3.0, {0.0f, 0.1f, 0.2f, 0.3f, 0.4f}));  // frames 3..7
+  CHECK(breakdownKeys(rig, animation, kRoot, 5) == BreakdownKeys{4, 6});
+  CHECK(breakdownKeys(rig, animation, kRoot, 4.5) == BreakdownKeys{4, 5});
+  CHECK_FALSE(breakdownKeys(rig, animation, kRoot, 3).has_value());  // on the first sample
+  CHECK_FALSE(breakdownKeys(rig, animation, kRoot, 7).has_value());  // on the last
+}
+
 TEST_CASE("breakdown: 0 %, 50 % and 100 % give the previous key, the slerp midpoint and the next key") {
   for (const EulerOrder order : {EulerOrder::XYZ, EulerOrder::ZXY}) {
     CAPTURE(toString(order));
