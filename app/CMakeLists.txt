@@ -31,7 +31,7 @@ add_custom_command(
 # posekit_scene: what a frame shows, on the CPU (box instances, the orbit camera, colours, PNG
 # images). Core only: the session layer and the no-GL tests use it.
 add_library(posekit_scene scene/box_instances.cpp scene/camera.cpp scene/ground_grid.cpp scene/gizmo.cpp scene/image.cpp scene/overlay.cpp
-  scene/limit_overlay.cpp)
+  scene/limit_overlay.cpp scene/thumbnail.cpp)
 target_include_directories(posekit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
 target_link_libraries(posekit_scene PUBLIC posekit_core PRIVATE posekit_io PkgConfig::STB posekit_warnings)
 
@@ -42,6 +42,7 @@ add_library(posekit_render
   render/shader_program.cpp
   render/box_renderer.cpp
   render/offscreen_target.cpp
+  render/texture.cpp
   ${SHADER_SOURCE})
 add_library(posekit::render ALIAS posekit_render)
 target_include_directories(posekit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
@@ -60,7 +61,7 @@ target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.
 add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp editor/panel_layout.cpp editor/hierarchy_rows.cpp
-  editor/lint_document.cpp editor/time_axis.cpp)
+  editor/lint_document.cpp editor/time_axis.cpp editor/pose_library.cpp)
 target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 
@@ -71,7 +72,7 @@ target_link_libraries(posekit_script PUBLIC posekit_editor PRIVATE posekit_warni
 
 # posekit_cli: the headless commands (testable in-process).
 add_library(posekit_cli cli/cli.cpp cli/cli_support.cpp cli/render_command.cpp cli/interchange_commands.cpp
-  cli/ik_command.cpp cli/euler_commands.cpp)
+  cli/ik_command.cpp cli/euler_commands.cpp cli/thumbnails_command.cpp)
 target_include_directories(posekit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(posekit_cli PUBLIC posekit_io PRIVATE posekit_scene posekit_offscreen posekit_warnings)
 target_compile_definitions(posekit_cli PRIVATE
@@ -104,6 +105,7 @@ add_library(posekit_ui
   ui/main_menu.cpp
   ui/modal_input.cpp
   ui/pose_panel.cpp
+  ui/pose_library_panel.cpp
   ui/splitters.cpp
   ui/status_bar.cpp
   ui/curve_view.cpp
@@ -115,6 +117,6 @@ target_include_directories(posekit_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui/incl
 target_link_libraries(posekit_ui PUBLIC posekit_editor PRIVATE PkgConfig::IMGUI posekit_warnings)
 
 # The top layer: main.cpp (the command line or the window) and the App that runs the frame loop.
-add_executable(posekit main.cpp app.cpp)
+add_executable(posekit main.cpp app.cpp window_thumbnails.cpp)
 target_link_libraries(posekit PRIVATE posekit_ui posekit_script posekit_platform posekit_render posekit_cli
   posekit_editor posekit_warnings)

@@ -19,6 +19,7 @@
 #include "render/offscreen_target.hpp"
 #include "script/script.hpp"
 #include "ui/ui.hpp"
+#include "window_thumbnails.hpp"
 
 namespace posekit::app {
 namespace {
@@ -74,6 +75,7 @@ struct App::State {
   std::unique_ptr<platform::GlfwWindow> window;
   std::unique_ptr<render::BoxRenderer> renderer;
   std::unique_ptr<render::OffscreenTarget> sceneTarget;  // the multisampled 3D view, when samples > 0
+  std::unique_ptr<WindowThumbnails> thumbnails;          // the Poses panel's (needs the window's context)
   scene::DrawList drawList;
   int samples = 0;
   int busyFrames = 2;
@@ -137,12 +139,17 @@ std::optional<int> App::init(const AppOptions& options) {
   s.ui.posesFolder = options.assetFolder / "poses";
   s.ui.animsFolder = options.assetFolder / "anims";
   s.ui.presets = findPresets(s.ui.posesFolder);
+  s.ui.poses.library = editor::PoseLibrary(editor::defaultLibraryFolders(s.ui.posesFolder, s.configFolder));
+  s.ui.poses.show = s.settings.poseLibrary;
+  s.ui.poses.blend = s.settings.poseBlend;
 
   std::error_code ec;
   std::filesystem::create_directories(s.configFolder, ec);
   s.window = std::make_unique<platform::GlfwWindow>(windowTitle(session), s.settings.windowWidth, s.settings.windowHeight);
   s.window->setUiSettingsFile((s.configFolder / "imgui.ini").string());
   s.renderer = std::make_unique<render::BoxRenderer>();
+  s.thumbnails = std::make_unique<WindowThumbnails>();
+  s.ui.poses.thumbnails = s.thumbnails.get();
   s.ui.glDescription = render::glDescription();
   s.samples = sceneSamples(s.ui.glDescription);
   s.reportFrames = std::getenv("POSEKIT_REPORT_FRAMES") != nullptr;
@@ -253,6 +260,10 @@ bool App::frame() {
   s.view.sync(session.editor());
   session.maybeWriteRecovery(editor::Clock::now(), kRecoveryInterval);
 
+  // A few of the Poses panel's thumbnails (at most ~8 ms a frame), drawn in the window's context;
+  // frames keep coming while more wait.
+  if (s.thumbnails->process(session.skeleton(), *s.renderer, 8.0)) s.busyFrames = std::max(s.busyFrames, 2);
+
   s.drawList.clear();
   scene::addFigureToDrawList(session.skeleton(), session.fk().world, s.view.scene, s.drawList);
   render::FrameSettings frame;
@@ -307,6 +318,8 @@ int App::shutdown() {
   s.settings.bones = s.view.scene.bones;
   s.settings.localAxes = s.view.localAxes;
   s.settings.panels = s.view.panels;
+  s.settings.poseLibrary = s.ui.poses.show;
+  s.settings.poseBlend = s.ui.poses.blend;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();
   if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
   // A clean exit: the user saved or chose to discard, so the recovery file has done its job.

@@ -16,6 +16,7 @@ add_library(posekit_core
   src/pose/pose.cpp
   src/pose/mirror.cpp
   src/pose/randomize.cpp
+  src/pose/blend.cpp
   src/fk/forward_kinematics.cpp
   src/fk/fk_explain.cpp
   src/ik/ik_solver.cpp

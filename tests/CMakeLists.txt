@@ -177,4 +177,9 @@ if(POSEKIT_BUILD_APP)
                      ${PROJECT_SOURCE_DIR}/assets/rigs/human.json ${case})
     set_tests_properties("e2e-mouse: ${name}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
+  # The Poses panel: thumbnails made in the window, a real click on one applies its pose.
+  add_test(NAME "e2e: pose library (a click on a thumbnail applies the pose)"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_pose_library_test.py ${POSEKIT_EXE}
+                   ${PROJECT_SOURCE_DIR}/assets/rigs/human.json ${PROJECT_SOURCE_DIR}/assets/poses)
+  set_tests_properties("e2e: pose library (a click on a thumbnail applies the pose)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

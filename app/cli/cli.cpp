@@ -57,6 +57,8 @@ constexpr std::string_view kMainUsage =
     "                                                    take flips and whole turns out of rotation curves\n"
     "  randomize RIG --seed N [--joint JOINT [--subtree]] [--pose POSE] --pose-out POSE.json\n"
     "                                                    write a random pose within the limits, the same for a seed\n"
+    "  thumbnails DIR --rig RIG [--size 256x256] [--out CACHE]\n"
+    "                                                    draw every pose file's thumbnail (the Poses panel's cache)\n"
     "\n"
     "Run 'posekit <command> --help' for a command's options.\n";
 
@@ -491,6 +493,7 @@ constexpr Command kCommands[] = {
     {"sample", runSample}, {"export", runExport},     {"import", runImport},
     {"ik", runIk},         {"lint", runLint},         {"reorder", runReorder},
     {"filter-euler", runFilterEuler}, {"randomize", runRandomize},
+    {"thumbnails", runThumbnails},
 };
 
 }  // namespace

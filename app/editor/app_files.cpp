@@ -31,6 +31,12 @@ void readInt(const std::string& text, int lo, int hi, int& out) {
   if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) out = std::clamp(value, lo, hi);
 }
 
+void readFloat(const std::string& text, float lo, float hi, float& out) {
+  float value = 0.0f;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc() && end == text.data() + text.size() && !text.empty() && std::isfinite(value)) out = std::clamp(value, lo, hi);
+}
+
 // A panel size: a plain decimal number of unscaled window units; anything else keeps the default.
 void readPanelSize(const std::string& text, Splitter splitter, PanelLayout& panels) {
   float value = 0.0f;
@@ -72,6 +78,8 @@ Settings loadSettings(const std::filesystem::path& file) {
     else if (key == "grid") readBool(value, settings.grid);
     else if (key == "bones") readBool(value, settings.bones);
     else if (key == "local_axes") readBool(value, settings.localAxes);
+    else if (key == "pose_library_show") readBool(value, settings.poseLibrary);
+    else if (key == "pose_library_blend") readFloat(value, 0.0f, 1.0f, settings.poseBlend);
     else if (key.starts_with(kPanelPrefix)) {
       for (Splitter splitter : kAllSplitters) {
         if (key.substr(kPanelPrefix.size()) == toString(splitter)) readPanelSize(value, splitter, settings.panels);
@@ -96,6 +104,8 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
       out << kPanelPrefix << toString(splitter) << '=' << formatDouble(std::round(*size * 10.0f) / 10.0) << "\n";
     }
   }
+  out << "[pose_library]\npose_library_show=" << settings.poseLibrary
+      << "\npose_library_blend=" << formatDouble(std::round(settings.poseBlend * 1000.0f) / 1000.0) << "\n";
   out << "[recent]\n";
   for (const std::string& path : settings.recentFiles) out << "recent=" << path << "\n";
   return io::writeTextFileAtomic(file, out.str());

@@ -7,6 +7,7 @@
 
 #include "posekit/animation/euler_tools.hpp"
 #include "posekit/math/euler.hpp"
+#include "posekit/pose/blend.hpp"
 #include "posekit/pose/randomize.hpp"
 #include "posekit/skeleton/skeleton_builder.hpp"
 #include "posekit/text/number_text.hpp"
@@ -513,6 +514,28 @@ void Editor::mirror(MirrorMode mode) {
 void Editor::applyPose(const Pose& pose, std::string label) {
   if (pose.params.size() != document_.pose.params.size()) throw std::invalid_argument("Editor::applyPose: wrong size");
   commit(pose, std::move(label));
+}
+
+bool Editor::applyPoseBlend(const Pose& pose, std::span<const JointIndex> listed, std::span<const JointIndex> only,
+                            float amount, bool mirrored, std::string label) {
+  if (pose.params.size() != document_.pose.params.size()) throw std::invalid_argument("Editor::applyPoseBlend: wrong size");
+  const Skeleton& rig = skeleton();
+  std::vector<JointIndex> joints;
+  if (listed.empty()) {
+    for (JointIndex j = 0; j < rig.jointCount(); ++j) joints.push_back(j);
+  } else {
+    joints.assign(listed.begin(), listed.end());
+  }
+  const Pose target = mirrored ? mirrorPose(rig, pose, MirrorMode::Flip) : pose;
+  if (mirrored) {
+    for (JointIndex& j : joints) j = rig.mirror(j);
+  }
+  if (!only.empty()) std::erase_if(joints, [&](JointIndex j) { return std::find(only.begin(), only.end(), j) == only.end(); });
+  if (joints.empty()) return false;
+  Pose next = blendPose(rig, document_.pose, target, amount, joints);
+  const Pose before = document_.pose;
+  commit(std::move(next), std::move(label));
+  return document_.pose != before;
 }
 
 bool Editor::useAlternateEuler(JointIndex joint) {

@@ -169,6 +169,13 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
     rect(out, panels.splitter(splitter));
   }
   out << '}';
+  out << "},\n\"pose_tiles\": {";
+  for (std::size_t i = 0; i < view.poseTiles.size(); ++i) {
+    out << (i ? ", " : "");
+    string(out, view.poseTiles[i].first);
+    out << ": ";
+    rect(out, view.poseTiles[i].second);
+  }  // closed below
   const glm::vec3 eye = view.camera.eye();
   out << "},\n\"camera\": {\"eye\": ";
   vec(out, &eye.x, 3);

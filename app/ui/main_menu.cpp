@@ -165,6 +165,7 @@ void drawViewMenu(Context& context) {
   }
   ImGui::MenuItem("Orthographic", "Numpad 5", &view.camera.orthographic);
   ImGui::MenuItem("FK inspector", nullptr, &context.ui.showFkInspector);
+  ImGui::MenuItem("Pose library", nullptr, &context.ui.poses.show);  // the Poses panel
   ImGui::Separator();
   if (ImGui::MenuItem("Front", "Numpad 1")) applyPreset(view, session, CameraPreset::Front);
   if (ImGui::MenuItem("Back", "Ctrl+Numpad 1")) applyPreset(view, session, CameraPreset::Back);

@@ -27,19 +27,27 @@ float paramFromFileUnits(ParamKind kind, double value) {
   return static_cast<float>(kind == ParamKind::Angle ? value * kRadiansPerDegree : value);
 }
 
-LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, const Skeleton& skeleton) {
+LoadResult<Pose> readPose(std::string_view text, std::string_view displayName, const Skeleton& skeleton,
+                          std::vector<JointIndex>* listed) {
   auto parsed = detail::parseJson(text, displayName);
   if (!parsed) return parsed.error();
-  return detail::readPoseJson(parsed.value(), text, displayName, skeleton, true);
+  return detail::readPoseJson(parsed.value(), text, displayName, skeleton, true, listed);
 }
 
 LoadResult<Pose> detail::readPoseJson(const Json& json, std::string_view text, std::string_view displayName,
-                                      const Skeleton& skeleton, bool clamp) {
+                                      const Skeleton& skeleton, bool clamp, std::vector<JointIndex>* listed) {
   std::vector<std::string> warnings;
+  if (listed) listed->clear();
   try {
     const Cursor root(json);
     detail::expectHeader(root, "posekit-pose");
-    root.expectObject({"format", "version", "rig", "values", "comment"});
+    root.expectObject({"format", "version", "rig", "partial", "values", "comment"});
+    bool partial = false;
+    if (root.json().contains("partial")) {
+      const Cursor field = root.field("partial");
+      if (!field.json().is_boolean()) field.fail("expected true or false, found " + detail::describeType(field.json()));
+      partial = field.json().get<bool>();
+    }
     if (auto warning = detail::otherRigWarning(root, skeleton.name(), "pose", text, displayName)) {
       warnings.push_back(std::move(*warning));
     }
@@ -51,6 +59,7 @@ LoadResult<Pose> detail::readPoseJson(const Json& json, std::string_view text, s
       const auto joint = skeleton.findJoint(it.key());
       if (!joint) throw FieldError{jointValues.path(), "unknown joint \"" + it.key() + "\"", true};
       const JointDesc& desc = skeleton.joint(*joint);
+      if (listed && partial) listed->push_back(*joint);
       if (!jointValues.json().is_object()) {
         jointValues.fail("expected an object of DOF values, found " + detail::describeType(jointValues.json()));
       }
@@ -98,26 +107,31 @@ LoadResult<Pose> detail::readPoseJson(const Json& json, std::string_view text, s
       clampToLimits(skeleton, pose);  // mimic joints follow their leaders (the rest is in range already)
     }
     else applyMimic(skeleton, pose.params);
+    if (listed) std::sort(listed->begin(), listed->end());
     return LoadResult<Pose>(std::move(pose), std::move(warnings));
   } catch (const FieldError& e) {
+    if (listed) listed->clear();
     return detail::toLoadError(e, text, displayName);
   }
 }
 
-LoadResult<Pose> loadPoseFile(const std::filesystem::path& path, const Skeleton& skeleton) {
+LoadResult<Pose> loadPoseFile(const std::filesystem::path& path, const Skeleton& skeleton, std::vector<JointIndex>* listed) {
   auto text = readTextFile(path);
   if (!text) return text.error();
-  return readPose(text.value(), path.string(), skeleton);
+  return readPose(text.value(), path.string(), skeleton, listed);
 }
 
-std::string writePose(const Skeleton& skeleton, const Pose& pose) {
+std::string writePose(const Skeleton& skeleton, const Pose& pose, std::span<const JointIndex> joints) {
   OrderedJson root;
   root["format"] = "posekit-pose";
   root["version"] = 1;
   root["rig"] = skeleton.name();
+  if (!joints.empty()) root["partial"] = true;
   OrderedJson values = OrderedJson::object();
-  for (const JointDesc& joint : skeleton.joints()) {
+  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+    const JointDesc& joint = skeleton.joint(j);
     if (joint.paramCount() == 0) continue;
+    if (!joints.empty() && std::find(joints.begin(), joints.end(), j) == joints.end()) continue;
     OrderedJson dofs = OrderedJson::object();
     for (int p = 0; p < joint.paramCount(); ++p) {
       dofs[std::string(joint.paramName(p))] = paramToFileUnits(joint.paramKind(p), pose.params[joint.firstParam + p]);
@@ -129,8 +143,8 @@ std::string writePose(const Skeleton& skeleton, const Pose& pose) {
 }
 
 std::optional<std::string> savePoseFile(const std::filesystem::path& path, const Skeleton& skeleton,
-                                        const Pose& pose) {
-  return writeTextFileAtomic(path, writePose(skeleton, pose));
+                                        const Pose& pose, std::span<const JointIndex> joints) {
+  return writeTextFileAtomic(path, writePose(skeleton, pose, joints));
 }
 
 }  // namespace posekit::io

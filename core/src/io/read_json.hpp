@@ -14,7 +14,7 @@ namespace posekit::io::detail {
 // stay as the file holds them, outside the limits too, with no clamping warnings (mimic joints
 // still follow their leaders).
 LoadResult<Pose> readPoseJson(const Json& json, std::string_view text, std::string_view displayName,
-                              const Skeleton& skeleton, bool clamp);
+                              const Skeleton& skeleton, bool clamp, std::vector<JointIndex>* listed = nullptr);
 // readAnimation on `json`, parsed from `text`.
 LoadResult<Animation> readAnimationJson(const Json& json, std::string_view text, std::string_view displayName,
                                         const Skeleton& skeleton);

@@ -76,4 +76,7 @@ int runIk(std::span<const std::string_view> args, std::ostream& out, std::ostrea
 int runReorder(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int runFilterEuler(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
+// `posekit thumbnails ...` (thumbnails_command.cpp).
+int runThumbnails(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
 }  // namespace posekit::cli

@@ -30,6 +30,9 @@ struct Settings {
   bool localAxes = true;
   PanelLayout panels;  // the sizes dragged to (panel_hierarchy=, panel_joint_panel=, ...); unset ones default
   std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
+  // [pose_library]
+  bool poseLibrary = false;    // pose_library_show: the Poses panel is open
+  float poseBlend = 1.0f;      // pose_library_blend: its blend slider, 0..1
 
   static constexpr std::size_t kMaxRecent = 10;
   void addRecent(const std::filesystem::path& path) { addRecentFile(recentFiles, path); }

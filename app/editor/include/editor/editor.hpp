@@ -150,6 +150,15 @@ class Editor {
   void resetAll();
   void mirror(MirrorMode mode);
   void applyPose(const Pose& pose, std::string label);  // presets, opened pose files, paste
+  // A pose library entry as one undo step: `pose`, whose file lists the joints `listed` (a partial
+  // pose lists some; empty: all), applied to those of them in `only` (empty: every listed joint;
+  // the selection for shift-click), each a fraction `amount` of the way from its current values
+  // (blendPose: rotations by slerp, re-solved nearest the current angles; 1 is the pose itself).
+  // With `mirrored` the pose is first seen in a mirror (mirrorPose Flip: the left side's values
+  // go to the right and back), so `listed` maps to the counterparts. Limits and locks apply as
+  // for every edit. False when nothing changed (no step).
+  bool applyPoseBlend(const Pose& pose, std::span<const JointIndex> listed, std::span<const JointIndex> only, float amount,
+                      bool mirrored, std::string label);
   // Random values within limits from `seed` (posekit/pose/randomize.hpp) for `joint`'s DOFs
   // (with `subtree`, also every joint below it), or the whole figure when `joint` is nullopt:
   // one undo step ("Randomize knee_l (seed 42)"). Locked DOFs keep their values and still take

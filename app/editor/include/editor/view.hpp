@@ -5,6 +5,9 @@
 
 #include <optional>
 #include <span>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
@@ -39,6 +42,9 @@ struct View {
   ViewportRect viewport;
   PanelLayout panels;      // the panels' sizes, dragged by their splitters
   PanelRects panelRects;   // where they are this frame (window coordinates), set by the UI
+  // The Poses panel's thumbnails as last drawn (window coordinates; empty while it is closed),
+  // by pose name, for probe.
+  std::vector<std::pair<std::string, PanelRect>> poseTiles;
   std::optional<JointIndex> hovered;
   // Follow (View menu): the camera's target moves with the figure's root as the playhead moves
   // (playback, scrubbing), so a walking clip stays in view; orbit, pan and zoom still work around

@@ -14,6 +14,7 @@
 #include "editor/app_files.hpp"
 #include "editor/gizmo.hpp"
 #include "editor/modal_transform.hpp"
+#include "editor/pose_library.hpp"
 #include "editor/session.hpp"
 #include "editor/view.hpp"
 #include "posekit/io/lint.hpp"
@@ -80,6 +81,37 @@ struct TimelineState {
   bool curvesHovered = false;
 };
 
+// A pose's thumbnail as the Poses panel shows it.
+struct Thumbnail {
+  unsigned texture = 0;  // a GL texture name for ImGui::Image; 0 while there is none
+  bool pending = false;  // being made (again, when the pose file or the rig changed)
+  std::string error;     // the pose file did not load: its FILE:LINE:COL message
+};
+
+// Thumbnails made by the top layer with the window's own GL context, a few per frame so the UI
+// never stalls; the panel asks for the ones it shows, which queues those not made yet.
+class ThumbnailSource {
+ public:
+  virtual ~ThumbnailSource() = default;
+  // `pose`'s thumbnail, cached in the folder `cache`.
+  virtual const Thumbnail& thumbnail(const std::filesystem::path& pose, const std::filesystem::path& cache) = 0;
+};
+
+// The Poses panel (pose_library_panel.cpp): the library, its thumbnails, and its fields.
+struct PoseLibraryState {
+  editor::PoseLibrary library;         // set up by the top layer
+  ThumbnailSource* thumbnails = nullptr;  // the top layer's; null: names only
+  bool show = false;                   // View > Pose library (kept in settings.ini)
+  std::array<char, 128> filter{};
+  float blend = 1.0f;                  // the blend slider: how far a click takes the pose in
+  bool mirrored = false;               // apply mirrored (left <-> right)
+  std::array<char, 128> name{};        // the Save and Rename name field
+  bool saveSelection = false;          // save the selected joints' part only
+  bool askOverwrite = false;           // Save found the name taken and asks
+  std::optional<std::size_t> renaming; // the entry whose Rename popup is open
+  std::optional<std::size_t> deleting; // the entry whose Delete asks first
+};
+
 struct UiState {
   // Given by the top layer.
   std::filesystem::path posesFolder;  // where Open pose starts, and the presets
@@ -120,6 +152,7 @@ struct UiState {
   TimelineState timeline;
   bool showShortcuts = false;
   bool showAbout = false;
+  PoseLibraryState poses;  // the Poses panel
 };
 
 // What every panel draws from and acts on.
