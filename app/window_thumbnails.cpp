@@ -85,7 +85,7 @@ void WindowThumbnails::make(const std::filesystem::path& pose, Entry& entry, con
     image.emplace();
     target_->readPixels(*image);
     std::filesystem::create_directories(entry.cache, ec);
-    if (!scene::writePng(png, *image)) scene::removeStaleThumbnails(entry.cache, pose, key);
+    if (!scene::writeThumbnail(png, *image)) scene::removeStaleThumbnails(entry.cache, pose, key);
   }
   entry.texture = std::make_unique<render::Texture>(*image);
   entry.shown.texture = entry.texture->id();

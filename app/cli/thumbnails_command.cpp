@@ -139,7 +139,7 @@ int runThumbnails(std::span<const std::string_view> args, std::ostream& out, std
       renderer.render(skeleton, fk.world, camera, scene::thumbnailOptions(), image);
       const std::uint64_t key = scene::thumbnailKey(text.value(), rigText, width, height);
       const auto png = scene::thumbnailPath(t->cache, path, key);
-      if (const auto error = scene::writePng(png, image)) {
+      if (const auto error = scene::writeThumbnail(png, image)) {
         err << *error << '\n';
         exitCode = kExitBadFile;
         continue;

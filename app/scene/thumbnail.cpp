@@ -4,6 +4,8 @@
 #include <string>
 #include <system_error>
 
+#include <stb_image_write.h>
+
 #include "posekit/geometry/bounds.hpp"
 #include "posekit/io/import_scale.hpp"
 
@@ -48,6 +50,14 @@ std::filesystem::path thumbnailPath(const std::filesystem::path& cache, const st
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
   return cache / (pose.stem().string() + "." + hex + ".png");
+}
+
+std::optional<std::string> writeThumbnail(const std::filesystem::path& png, const Image& image) {
+  const int previous = stbi_write_png_compression_level;
+  stbi_write_png_compression_level = 2;
+  auto error = writePng(png, image);
+  stbi_write_png_compression_level = previous;
+  return error;
 }
 
 void removeStaleThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key) {

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <span>
 #include <string_view>
 
@@ -16,6 +18,7 @@
 
 #include "posekit/skeleton/skeleton.hpp"
 #include "scene/camera.hpp"
+#include "scene/image.hpp"
 #include "scene/scene_style.hpp"
 
 namespace posekit::scene {
@@ -27,6 +30,10 @@ std::uint64_t thumbnailKey(std::string_view poseFileText, std::string_view rigTe
 
 // CACHE/STEM.KEY.png for the pose file `pose`.
 std::filesystem::path thumbnailPath(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key);
+
+// scene::writePng at zlib level 2 instead of stb's 8: a thumbnail writes in about a third of the
+// time, the file a few percent larger.
+std::optional<std::string> writeThumbnail(const std::filesystem::path& png, const Image& image);
 
 // Removes every CACHE/STEM.*.png of `pose` but the one for `key` (errors are ignored).
 void removeStaleThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key);
