@@ -126,7 +126,7 @@ TEST_CASE("pose library: the blend slider applies a pose partway, by slerp") {
   CHECK_FALSE(editor.applyPoseBlend(reaching, {}, {}, 0.0f, false, "nothing"));  // 0: no change, no step
 }
 
-TEST_CASE("pose library: save a selection as a partial pose; it applies to those joints only") {
+TEST_CASE("pose library: save a selection as a partial pose, which applies to those joints only") {
   auto session = test::humanSession();
   editor::Editor& editor = session.editor();
   const Skeleton& skeleton = editor.skeleton();

@@ -52,7 +52,7 @@ int figurePixels(const scene::Image& image) {
 
 }  // namespace
 
-TEST_CASE("posekit thumbnails: one PNG per pose; a broken file is reported and the others still written, exit 1") {
+TEST_CASE("posekit thumbnails: one PNG per pose, a broken file reported and the others still written, exit 1") {
   test::TempDir dir;
   const std::filesystem::path poses = dir.path() / "poses";
   std::filesystem::create_directories(poses);
