@@ -262,7 +262,7 @@ bool App::frame() {
 
   // A few of the Poses panel's thumbnails (at most ~8 ms a frame), drawn in the window's context;
   // frames keep coming while more wait.
-  if (s.thumbnails->process(session.skeleton(), *s.renderer, 8.0)) s.busyFrames = std::max(s.busyFrames, 2);
+  if (s.thumbnails->process(session.document().skeleton, *s.renderer, 8.0)) s.busyFrames = std::max(s.busyFrames, 2);
 
   s.drawList.clear();
   scene::addFigureToDrawList(session.skeleton(), session.fk().world, s.view.scene, s.drawList);

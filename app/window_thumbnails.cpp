@@ -27,10 +27,10 @@ const ui::Thumbnail& WindowThumbnails::thumbnail(const std::filesystem::path& po
   return entry.shown;
 }
 
-bool WindowThumbnails::process(const Skeleton& skeleton, render::BoxRenderer& renderer, double budgetMs) {
-  if (&skeleton != skeleton_) {  // another rig (or the same one with a joint's Euler order changed)
-    skeleton_ = &skeleton;
-    const std::string text = io::writeRig(skeleton);
+bool WindowThumbnails::process(std::shared_ptr<const Skeleton> rig, render::BoxRenderer& renderer, double budgetMs) {
+  if (rig != skeleton_) {  // another rig (or the same one with a joint's Euler order changed)
+    skeleton_ = std::move(rig);
+    const std::string text = io::writeRig(*skeleton_);
     if (text != rigText_) {
       rigText_ = text;
       ++rigVersion_;
@@ -42,7 +42,7 @@ bool WindowThumbnails::process(const Skeleton& skeleton, render::BoxRenderer& re
     queue_.pop_front();
     Entry& entry = entries_[pose];
     entry.queued = false;
-    make(pose, entry, skeleton, renderer);
+    make(pose, entry, *skeleton_, renderer);
     if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >= budgetMs) break;
   }
   return !queue_.empty();

@@ -25,8 +25,9 @@ class WindowThumbnails final : public ui::ThumbnailSource {
 
   // Makes queued thumbnails for `skeleton` until `budgetMs` milliseconds have gone (at least
   // one), drawing with `renderer` into its own target; leaves the window's framebuffer unbound.
-  // True while more wait.
-  bool process(const Skeleton& skeleton, render::BoxRenderer& renderer, double budgetMs);
+  // True while more wait. Holding the skeleton keeps another from taking its address, so a new
+  // rig is always seen as one.
+  bool process(std::shared_ptr<const Skeleton> skeleton, render::BoxRenderer& renderer, double budgetMs);
 
  private:
   struct Entry {
@@ -42,7 +43,7 @@ class WindowThumbnails final : public ui::ThumbnailSource {
 
   std::map<std::filesystem::path, Entry> entries_;
   std::deque<std::filesystem::path> queue_;
-  const Skeleton* skeleton_ = nullptr;
+  std::shared_ptr<const Skeleton> skeleton_;
   std::string rigText_;
   int rigVersion_ = 0;
   std::unique_ptr<render::OffscreenTarget> target_;
