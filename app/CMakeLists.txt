@@ -31,7 +31,7 @@ add_custom_command(
 # posekit_scene: what a frame shows, on the CPU (box instances, the orbit camera, colours, PNG
 # images). Core only: the session layer and the no-GL tests use it.
 add_library(posekit_scene scene/box_instances.cpp scene/camera.cpp scene/ground_grid.cpp scene/gizmo.cpp scene/image.cpp scene/overlay.cpp
-  scene/limit_overlay.cpp)
+  scene/limit_overlay.cpp scene/motion_trail.cpp)
 target_include_directories(posekit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
 target_link_libraries(posekit_scene PUBLIC posekit_core PRIVATE posekit_io PkgConfig::STB posekit_warnings)
 
@@ -60,7 +60,7 @@ target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.
 add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp editor/panel_layout.cpp editor/hierarchy_rows.cpp
-  editor/lint_document.cpp editor/time_axis.cpp)
+  editor/lint_document.cpp editor/time_axis.cpp editor/motion_trails.cpp)
 target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 
@@ -95,6 +95,7 @@ target_link_libraries(posekit_platform PUBLIC posekit_scene PRIVATE posekit_rend
 add_library(posekit_ui
   ui/dialogs.cpp
   ui/dof_slider.cpp
+  ui/motion_trails_ui.cpp
   ui/file_dialog.cpp
   ui/fk_inspector.cpp
   ui/hierarchy_panel.cpp

@@ -17,6 +17,7 @@
 #include "render/box_renderer.hpp"
 #include "render/gl_loader.hpp"
 #include "render/offscreen_target.hpp"
+#include "scene/motion_trail.hpp"
 #include "script/script.hpp"
 #include "ui/ui.hpp"
 
@@ -255,6 +256,16 @@ bool App::frame() {
 
   s.drawList.clear();
   scene::addFigureToDrawList(session.skeleton(), session.fk().world, s.view.scene, s.drawList);
+  {
+    // Motion trails from this frame's document (edits and the playhead included), in the 3D view
+    // under the panels and the gizmo.
+    const auto selected = session.editor().selected();
+    std::span<const JointIndex> selection;
+    if (selected) selection = std::span<const JointIndex>(&*selected, 1);
+    editor::updateMotionTrails(s.view.motionTrails, session.editor(), selection);
+    scene::drawMotionTrails(s.view.motionTrails.trails, s.view.camera,
+                            glm::vec2(s.view.viewport.width, s.view.viewport.height), s.drawList.screen);
+  }
   render::FrameSettings frame;
   frame.width = s.view.viewport.width;
   frame.height = s.view.viewport.height;

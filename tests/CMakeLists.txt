@@ -155,6 +155,11 @@ if(POSEKIT_BUILD_APP)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_pose_aids_test.py ${POSEKIT_EXE}
                    ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
   set_tests_properties("e2e: pose aids (randomize, ignore limits, gimbal meters)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Motion trails: M turns them on, a click on a key dot moves the playhead (xdotool under Xvfb).
+  add_test(NAME "e2e: motion trails (M, a click on a key dot jumps the playhead)"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_trails_test.py ${POSEKIT_EXE}
+                   ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
+  set_tests_properties("e2e: motion trails (M, a click on a key dot jumps the playhead)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # Real mouse and keyboard input (xdotool) on the window, each case on its own Xvfb. The IK
   # and pin cases skip until the window has IK drags and pins (the script's `pin` line).
   foreach(case_and_name

@@ -1,5 +1,6 @@
 // posekit render: the posed figure drawn headless through OSMesa into a PNG.
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "scene/ground_grid.hpp"
 #include "scene/image.hpp"
 #include "scene/limit_overlay.hpp"
+#include "scene/motion_trail.hpp"
 
 namespace posekit::cli {
 namespace {
@@ -30,7 +32,8 @@ constexpr std::string_view kRenderUsage =
     "usage: posekit render RIG [--pose POSE | --anim ANIM (--frame N | --time S | --frames A:B)] [--set JOINT.DOF=VALUE ...]\n"
     "                      --out OUT.png [--size 1280x720]\n"
     "                      [--camera front|side|top|three-quarter|YAW,PITCH,DIST] [--select JOINT]\n"
-    "                      [--gizmo gimbal|local|none] [--limits] [--no-grid] [--ids] [--verbose]\n";
+    "                      [--gizmo gimbal|local|none] [--limits] [--no-grid] [--ids] [--verbose]\n"
+    "                      [--trails JOINT,...|all [--trail-frames N|all]]\n";
 constexpr std::string_view kRenderHelp =
     "\n"
     "Draws the posed figure's proxy boxes headless (EGL, else OSMesa; no display or window system\n"
@@ -50,6 +53,11 @@ constexpr std::string_view kRenderHelp =
     "                     (rings on its frame's axes) or none\n"
     "  --limits           with --select: draw the selection's swing cone and twist arc (a joint\n"
     "                     with swing-twist limits), as the window's View > Joint limits does\n"
+    "  --trails JOINTS    with --anim: motion trails of those joints' origins (comma-separated, or\n"
+    "                     all), as the window's View > Motion trails draws them: a dot per frame,\n"
+    "                     larger dots at keys, coloured by speed (blue slow, red fast)\n"
+    "  --trail-frames N   frames either side of the drawn frame (default the fps: 1 s), or all:\n"
+    "                     the whole playback range\n"
     "  --bones            draw bone lines and joint dots\n"
     "  --no-grid          leave out the ground grid\n"
     "  --light            the light theme\n"
@@ -97,6 +105,10 @@ struct RenderArgs {
   bool ids = false;
   bool limits = false;
   bool verbose = false;
+  std::optional<std::string> trails;     // --trails: joint names, comma-separated, or "all"
+  std::optional<int> trailFrames;        // --trail-frames N; nullopt: the fps
+  bool trailWhole = false;               // --trail-frames all
+  std::vector<JointIndex> trailed;       // the joints --trails names, once the rig is loaded
   std::optional<std::pair<int, int>> frames;
 };
 
@@ -147,6 +159,19 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
       if (!r.frames) throw UsageError{"--frames " + std::string(text) + ": expected A:B, whole frames with A <= B", kRenderUsage};
     } else if (arg == "--ids") {
       r.ids = true;
+    } else if (arg == "--trails") {
+      r.trails = std::string(value());
+    } else if (arg == "--trail-frames") {
+      const std::string_view text = value();
+      if (text == "all") {
+        r.trailWhole = true;
+      } else {
+        const auto n = io::parseNumber(text);
+        if (!n || *n != std::floor(*n) || *n < 0 || *n > 1e6) {
+          throw UsageError{"--trail-frames " + std::string(text) + ": expected a whole number of frames or all", kRenderUsage};
+        }
+        r.trailFrames = static_cast<int>(*n);
+      }
     } else if (arg == "--limits") {
       r.limits = true;
     } else if (arg == "--light") {
@@ -168,7 +193,28 @@ std::optional<RenderArgs> parseRenderArgs(std::span<const std::string_view> args
   if (r.frames && !isFramePattern(r.outPath)) {
     throw UsageError{"--out " + r.outPath + ": with --frames, give a pattern with one %d, e.g. 'frames/%04d.png'", kRenderUsage};
   }
+  if (r.trails && !r.figure.animationPath) throw UsageError{"--trails needs --anim", kRenderUsage};
+  if ((r.trailFrames || r.trailWhole) && !r.trails) throw UsageError{"--trail-frames needs --trails", kRenderUsage};
   return r;
+}
+
+// The joints `--trails` names: "all", or names separated by commas. Throws UsageError.
+std::vector<JointIndex> trailJoints(const Skeleton& skeleton, std::string_view text) {
+  std::vector<JointIndex> joints;
+  if (text == "all") {
+    for (JointIndex j = 0; j < skeleton.jointCount(); ++j) joints.push_back(j);
+    return joints;
+  }
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string_view name = text.substr(begin, comma - begin);
+    const auto joint = skeleton.findJoint(name);
+    if (!joint) throw UsageError{"--trails: unknown joint \"" + std::string(name) + "\"", kRenderUsage};
+    joints.push_back(*joint);
+    begin = comma + 1;
+  }
+  return joints;
 }
 
 // The figure at each frame to draw: one (the pose), or A..B of the animation.
@@ -179,6 +225,7 @@ class FrameWalk {
         last_(frames ? frames->second : 0), fk_(figure.skeleton) {}
   int first() const { return first_; }
   const Pose& pose() const { return figure_.pose; }
+  const Figure& figure() const { return figure_; }
   int last() const { return last_; }
   std::span<const glm::mat4> at(int frame) {
     if (animated_) figure_.sampleAt(frame);
@@ -213,11 +260,32 @@ int renderFrames(const RenderArgs& r, FrameWalk& walk, const Skeleton& skeleton,
     const glm::vec2 size(static_cast<float>(r.size.first), static_cast<float>(r.size.second));
     std::vector<char> name(r.outPath.size() + 32);
     scene::SceneOptions options = r.options;
+    // Motion trails: every frame sampled as the drawn one is (the animation, then --set, clamped).
+    const Figure& figure = walk.figure();
+    scene::MotionTrailBuilder trailBuilder;
+    scene::MotionTrails trails;
+    Pose trailPose = figure.pose;
+    const scene::TrailSampler sampleTrail = [&](int at, std::span<float> params) {
+      sampleAnimation(skeleton, *figure.animation, at, trailPose.params);
+      clampToLimits(skeleton, trailPose);
+      for (const auto& [param, value] : figure.overrides) trailPose.params[param] = value;
+      clampToLimits(skeleton, trailPose);
+      std::copy(trailPose.params.begin(), trailPose.params.end(), params.begin());
+    };
     for (int frame = walk.first(); frame <= walk.last(); ++frame) {
       const auto world = walk.at(frame);
       // The grid sized to the figure (as the camera's clipping planes are) and centred under its root.
       options.gridLayout = scene::gridForFigure(camera.sceneSize, world.front()[3].x, world.front()[3].z);
       gizmo.clear();
+      if (r.trails && !r.ids) {
+        const Animation& animation = *figure.animation;
+        const double at = r.frames ? frame : r.figure.frame ? *r.figure.frame : animation.frameAtTime(r.figure.time.value_or(0.0));
+        const int either = r.trailFrames.value_or(std::max(1, static_cast<int>(std::lround(animation.fps()))));
+        if (const auto range = scene::trailRange(at, either, r.trailWhole, animation.start(), animation.end())) {
+          trailBuilder.build(skeleton, animation, *range, r.trailed, sampleTrail, trails);
+          scene::drawMotionTrails(trails, camera, size, gizmo);
+        }
+      }
       if (r.options.selected && r.limits && !r.ids) {
         scene::drawSwingTwistLimits(skeleton, world, *r.options.selected, camera, size, gizmo);
       }
@@ -259,6 +327,7 @@ int runRender(std::span<const std::string_view> args, std::ostream& out, std::os
     if (!joint) throw UsageError{"--select: unknown joint \"" + *r->select + "\"", kRenderUsage};
     r->options.selected = r->options.axesJoint = *joint;
   }
+  if (r->trails) r->trailed = trailJoints(skeleton, *r->trails);
   FrameWalk walk(*figure, r->frames);
   scene::OrbitCamera camera;
   camera.sceneSize = static_cast<float>(io::restHeight(skeleton));

@@ -233,19 +233,28 @@ Animation Editor::withKeys(const Animation& animation, const Pose& pose, const s
 }
 
 Pose Editor::poseAt(double frame) const {
-  const Animation& animation = *document_.animation;
   Pose sampled = document_.pose;
-  if (animation.channels().empty() || !std::isfinite(frame)) return sampled;
-  sampleAnimation(skeleton(), animation, frame, sampled.params);
+  poseAt(frame, sampled.params);
+  return sampled;
+}
+
+void Editor::poseAt(double frame, std::span<float> params) const {
+  if (static_cast<int>(params.size()) != skeleton().paramCount()) {
+    throw std::invalid_argument("Editor::poseAt: params has " + std::to_string(params.size()) + " values, the skeleton " +
+                                std::to_string(skeleton().paramCount()));
+  }
+  const Animation& animation = *document_.animation;
+  std::copy(document_.pose.params.begin(), document_.pose.params.end(), params.begin());
+  if (animation.channels().empty() || !std::isfinite(frame)) return;
+  sampleAnimation(skeleton(), animation, frame, params);
   // Unanimated DOFs keep their values: sampling gave them defaults. (The angles of a slerped
   // joint all come from the slerp.)
   for (int p = 0; p < skeleton().paramCount(); ++p) {
-    if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) sampled.params[p] = document_.pose.params[p];
+    if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) params[p] = document_.pose.params[p];
   }
   // As an edit: the sampled values are clamped (unless limits are ignored), and a DOF the curves
   // leave alone keeps its value even when Ignore limits left it outside its limits.
-  limitEdited(document_.pose.params, sampled.params);
-  return sampled;
+  limitEdited(document_.pose.params, params);
 }
 
 void Editor::setFrame(double frame) {

@@ -10,6 +10,7 @@
 
 #include "editor/gizmo.hpp"
 #include "posekit/math/transform.hpp"
+#include "scene/motion_trail.hpp"
 
 namespace posekit::script {
 namespace {
@@ -223,7 +224,24 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
       out << "]}";
     }
   }
-  out << "],\n\"timeAxis\": ";
+  // View > Motion trails: the frames shown and each key dot's place, as the last frame built them.
+  out << "],\n\"trails\": {\"on\": " << (view.motionTrails.on ? "true" : "false");
+  out << ", \"first\": " << view.motionTrails.trails.range.first << ", \"last\": " << view.motionTrails.trails.range.last;
+  out << ", \"count\": " << view.motionTrails.trails.trails.size() << ", \"keys\": [";
+  {
+    const auto marks = scene::trailKeyMarks(view.motionTrails.trails, view.camera,
+                                            glm::vec2(static_cast<float>(vp.width), static_cast<float>(vp.height)));
+    for (std::size_t k = 0; k < marks.size(); ++k) {
+      out << (k ? ",\n " : "\n ") << "{\"joint\": ";
+      string(out, skeleton.joint(marks[k].joint).name);
+      out << ", \"frame\": " << marks[k].frame << ", \"window\": ";
+      const glm::vec2 w = toWindow(marks[k].screen);
+      vec(out, &w.x, 2);
+      out << '}';
+    }
+  }
+  out << "]}";
+  out << ",\n\"timeAxis\": ";
   timeAxis(out, view, session.editor().frame());
   out << "\n}\n";
 

@@ -211,6 +211,7 @@ constexpr Command kCommands[] = {
     {"unpin", 1, nullptr, [](Env& e) { return e.check(e.session.setPinned(e.arg(0), false)); }},
     {"ignore-limits", 1, onOrOff, [](Env& e) -> Result { e.editor().setIgnoreLimits(e.arg(0) == "on"); return std::nullopt; }},
     {"randomize", 2, randomizeArgs, randomize},
+    {"trails", 1, onOrOff, [](Env& e) -> Result { e.view.motionTrails.on = e.arg(0) == "on"; return std::nullopt; }},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

@@ -159,6 +159,7 @@ void drawViewMenu(Context& context) {
   if (ImGui::MenuItem("Bone lines", nullptr, &view.scene.bones)) view.scene.jointDots = view.scene.bones;
   ImGui::MenuItem("Local axes of the selection", nullptr, &view.localAxes);
   ImGui::MenuItem("Joint limits of the selection (swing cone, twist arc)", nullptr, &view.jointLimits);
+  drawMotionTrailsMenu(context);
   bool localGizmo = view.gizmoMode == scene::GizmoMode::Local;
   if (ImGui::MenuItem("Gizmo rings on the joint frame (local)", "L", &localGizmo)) {
     view.gizmoMode = localGizmo ? scene::GizmoMode::Local : scene::GizmoMode::Gimbal;
@@ -265,6 +266,7 @@ void handleShortcuts(Context& context) {
   if (keys.pressed(GLFW_KEY_O, kModCtrl)) openPoseDialog(context);
   if (keys.pressed(GLFW_KEY_Q, kModCtrl)) session.requestQuit();
   if (io.WantCaptureKeyboard) return;  // the rest are viewport keys
+  handleMotionTrailKeys(context);
   const auto pressed = [&keys](int key) { return keys.pressed(key); };
   if (keys.pressed(GLFW_KEY_HOME, 0, kModShift) && !context.ui.timeline.hovered) frameAll(view, session);  // over the timeline: its own
   if (keys.pressed(GLFW_KEY_HOME, kModShift)) frameAnimation(view, session);

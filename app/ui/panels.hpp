@@ -52,6 +52,11 @@ void handleTimelineShortcuts(Context& context);
 // through the core's ray test against the proxy boxes. `pixelRatio` converts ImGui's window
 // coordinates to framebuffer pixels.
 void handleViewportInput(Context& context, float pixelRatio);
+// View > Motion trails (motion_trails_ui.cpp): its menu items, M, and a click on a key dot, which
+// moves the playhead to its frame (true when the click was taken).
+void drawMotionTrailsMenu(Context& context);
+void handleMotionTrailKeys(Context& context);
+bool handleMotionTrailClick(Context& context, glm::vec2 cursor, bool overViewport);
 // R and G over the viewport (Blender's modal rotate and move of the selected joint), drawn next
 // to the cursor; true while one runs and on the frame it starts or ends, so nothing else takes the mouse.
 bool handleModalTransform(Context& context, float pixelRatio);

@@ -139,6 +139,7 @@ void handleViewportInput(Context& context, float pixelRatio) {
   const glm::vec2 cursor(mx - vp.x, my - vp.y);
   const bool ikDragging = context.session.ikDrag().active(context.session.editor());
   if (handleGizmo(context, pixelRatio, cursor, overViewport && !drag.active && !ikDragging)) return;
+  if (handleMotionTrailClick(context, cursor, overViewport && !drag.active && !ikDragging)) return;  // before picking a box
   if (handleIkInput(context, cursor, overViewport && !drag.active)) return;
 
   // Hover: the box under the cursor, unless the camera is being dragged.

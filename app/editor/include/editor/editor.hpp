@@ -94,6 +94,9 @@ class Editor {
   void setFrame(double frame);
   // The pose setFrame(frame) would make, without moving the playhead.
   Pose poseAt(double frame) const;
+  // The same into `params` (size skeleton().paramCount(); throws std::invalid_argument otherwise),
+  // allocating nothing: motion trails sample every frame of their range through it.
+  void poseAt(double frame, std::span<float> params) const;
   // With auto-key on, every edit of a DOF also keys it at the current frame, in the same step.
   bool autoKey() const { return autoKey_; }
   void setAutoKey(bool on) { autoKey_ = on; }

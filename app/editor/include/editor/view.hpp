@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "editor/motion_trails.hpp"
 #include "editor/panel_layout.hpp"
 #include "editor/time_axis.hpp"
 #include "posekit/geometry/bounds.hpp"
@@ -48,6 +49,7 @@ struct View {
   double followedFrame = 0.0;             // and the playhead's
   TimeAxis timeAxis;       // the frames the timeline's ruler, the dope sheet and the curve view show
   TimelineDrawn timeline;  // where they drew them in the last frame (the probe reads it)
+  MotionTrailView motionTrails;  // View > Motion trails (editor/motion_trails.hpp)
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
