@@ -33,6 +33,14 @@ if(POSEKIT_BUILD_APP)
   target_compile_definitions(render_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
 endif()
 
+# bench/trail_bench: motion trails of 10 joints over 241 frames (sampling + batched FK), as the
+# window computes them each frame with View > Motion trails on.
+if(POSEKIT_BUILD_APP)
+  add_executable(trail_bench trail_bench.cpp)
+  target_link_libraries(trail_bench PRIVATE posekit_editor posekit_scene posekit_io benchmark::benchmark posekit_warnings)
+  target_compile_definitions(trail_bench PRIVATE POSEKIT_HUMAN_RIG_PATH="${PROJECT_SOURCE_DIR}/assets/rigs/human.json")
+endif()
+
 # bench/bvh_bench: BVH parse and export throughput on a generated 20,000-frame clip, beside plain
 # number scanning and formatting.
 add_executable(bvh_bench bvh_bench.cpp)

@@ -10,7 +10,6 @@
 #include <glm/geometric.hpp>
 
 #include "posekit/joint/joint_type.hpp"
-#include "scene/gizmo.hpp"
 
 namespace posekit::scene {
 
@@ -151,18 +150,37 @@ glm::vec4 trailSpeedColor(float fraction) {
 
 namespace {
 
-bool inFront(const OrbitCamera& camera, glm::vec2 size, const glm::vec3& p) {
-  const glm::vec4 clip = camera.clipFromWorld(size.x / std::max(size.y, 1.0f)) * glm::vec4(p, 1.0f);
-  return clip.w > 1e-6f && clip.z >= -clip.w;
+// The camera's projection, made once per drawing rather than once per point: projectToScreen's
+// formula, and whether the point lies in front of the camera.
+struct Projector {
+  glm::mat4 clipFromWorld;
+  glm::vec2 size;
+  Projector(const OrbitCamera& camera, glm::vec2 viewport)
+      : clipFromWorld(camera.clipFromWorld(viewport.x / std::max(viewport.y, 1.0f))), size(viewport) {}
+  // The point in viewport pixels, or nullopt behind the camera.
+  std::optional<glm::vec2> operator()(const glm::vec3& p) const {
+    const glm::vec4 clip = clipFromWorld * glm::vec4(p, 1.0f);
+    if (!(clip.w > 1e-6f && clip.z >= -clip.w)) return std::nullopt;
+    return glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * size.x, (0.5f - clip.y / clip.w * 0.5f) * size.y);
+  }
+};
+
+constexpr int kDotSides = 10;
+const std::array<glm::vec2, kDotSides>& unitDot() {
+  static const std::array<glm::vec2, kDotSides> ring = [] {
+    std::array<glm::vec2, kDotSides> r;
+    for (int k = 0; k < kDotSides; ++k) {
+      const float a = 6.2831853f * static_cast<float>(k) / kDotSides;
+      r[static_cast<std::size_t>(k)] = glm::vec2(std::cos(a), std::sin(a));
+    }
+    return r;
+  }();
+  return ring;
 }
 
 void addDot(Overlay& out, glm::vec2 centre, float radius, const glm::vec4& color) {
-  constexpr int kSides = 10;
-  std::array<glm::vec2, kSides> ring;
-  for (int k = 0; k < kSides; ++k) {
-    const float a = 6.2831853f * static_cast<float>(k) / kSides;
-    ring[static_cast<std::size_t>(k)] = centre + radius * glm::vec2(std::cos(a), std::sin(a));
-  }
+  std::array<glm::vec2, kDotSides> ring;
+  for (std::size_t k = 0; k < ring.size(); ++k) ring[k] = centre + radius * unitDot()[k];
   out.addPolygon(ring, color);
 }
 
@@ -170,6 +188,7 @@ void addDot(Overlay& out, glm::vec2 centre, float radius, const glm::vec4& color
 
 void drawMotionTrails(const MotionTrails& trails, const OrbitCamera& camera, glm::vec2 size, Overlay& out) {
   const int frames = trails.range.frameCount();
+  const Projector project(camera, size);
   std::vector<glm::vec2> screen(static_cast<std::size_t>(std::max(frames, 0)));
   std::vector<std::uint8_t> visible(screen.size());
   for (const JointTrail& t : trails.trails) {
@@ -177,8 +196,9 @@ void drawMotionTrails(const MotionTrails& trails, const OrbitCamera& camera, glm
     const auto speeds = trails.speedsOf(t);
     const auto keys = trails.keysOf(t);
     for (int f = 0; f < frames; ++f) {
-      screen[static_cast<std::size_t>(f)] = projectToScreen(camera, size, positions[static_cast<std::size_t>(f)]);
-      visible[static_cast<std::size_t>(f)] = inFront(camera, size, positions[static_cast<std::size_t>(f)]) ? 1 : 0;
+      const auto p = project(positions[static_cast<std::size_t>(f)]);
+      screen[static_cast<std::size_t>(f)] = p.value_or(glm::vec2(0.0f));
+      visible[static_cast<std::size_t>(f)] = p ? 1 : 0;
     }
     for (int f = 0; f + 1 < frames; ++f) {
       const std::size_t i = static_cast<std::size_t>(f);
@@ -206,13 +226,14 @@ void drawMotionTrails(const MotionTrails& trails, const OrbitCamera& camera, glm
 std::vector<TrailKeyMark> trailKeyMarks(const MotionTrails& trails, const OrbitCamera& camera, glm::vec2 size) {
   std::vector<TrailKeyMark> marks;
   const int frames = trails.range.frameCount();
+  const Projector project(camera, size);
   for (const JointTrail& t : trails.trails) {
     const auto positions = trails.positionsOf(t);
     const auto keys = trails.keysOf(t);
     for (int f = 0; f < frames; ++f) {
       const std::size_t i = static_cast<std::size_t>(f);
-      if (!keys[i] || !inFront(camera, size, positions[i])) continue;
-      marks.push_back({t.joint, trails.range.first + f, projectToScreen(camera, size, positions[i])});
+      if (!keys[i]) continue;
+      if (const auto p = project(positions[i])) marks.push_back({t.joint, trails.range.first + f, *p});
     }
   }
   return marks;
