@@ -99,6 +99,7 @@ void drawShortcuts(UiState& ui) {
         {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
         {"Esc or right-click in a drag", "cancel it"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
+        {"M", "motion trails on / off (click a key dot: go to its frame)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
