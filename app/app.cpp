@@ -17,6 +17,7 @@
 #include "render/box_renderer.hpp"
 #include "render/gl_loader.hpp"
 #include "render/offscreen_target.hpp"
+#include "scene/motion_trail.hpp"
 #include "script/script.hpp"
 #include "ui/ui.hpp"
 #include "window_thumbnails.hpp"
@@ -272,6 +273,16 @@ bool App::frame() {
     const editor::Editor& editor = session.editor();
     s.onionSkin.build(session.skeleton(), editor.animation(), editor.frame(), editor.pose(), s.view.onionSkin,
                       s.view.scene.palette, s.drawList.ghosts, !editor.ignoreLimits());
+  }
+  {
+    // Motion trails from this frame's document (edits and the playhead included), in the 3D view
+    // under the panels and the gizmo.
+    const auto selected = session.editor().selected();
+    std::span<const JointIndex> selection;
+    if (selected) selection = std::span<const JointIndex>(&*selected, 1);
+    editor::updateMotionTrails(s.view.motionTrails, session.editor(), selection);
+    scene::drawMotionTrails(s.view.motionTrails.trails, s.view.camera,
+                            glm::vec2(s.view.viewport.width, s.view.viewport.height), s.drawList.screen);
   }
   render::FrameSettings frame;
   frame.width = s.view.viewport.width;

@@ -234,6 +234,7 @@ constexpr Command kCommands[] = {
     {"randomize", 2, randomizeArgs, randomize},
     {"breakdown", 1, firstIsNumber, breakdown},
     {"push-relax", 1, firstIsNumber, pushRelax},
+    {"trails", 1, onOrOff, [](Env& e) -> Result { e.view.motionTrails.on = e.arg(0) == "on"; return std::nullopt; }},
 };
 
 // The command of that name and argument count; `named` says whether the name exists at all.

@@ -101,6 +101,7 @@ void drawShortcuts(UiState& ui) {
         {"O", "onion skin: ghosts before / after the playhead (View > Onion skin settings)"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
         {"Shift+E", "breakdown: 50 % between the keys around the playhead (Joint panel)"},
+        {"M", "motion trails on / off (click a key dot: go to its frame)"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

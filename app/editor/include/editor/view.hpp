@@ -11,6 +11,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "editor/motion_trails.hpp"
 #include "editor/panel_layout.hpp"
 #include "editor/time_axis.hpp"
 #include "posekit/geometry/bounds.hpp"
@@ -61,6 +62,7 @@ struct View {
   // coordinates; width 0 when not shown), for the probe.
   PanelRect breakdownSlider;
   PanelRect pushRelaxSlider;
+  MotionTrailView motionTrails;  // View > Motion trails (editor/motion_trails.hpp)
 
   View() { camera.applyPreset(scene::CameraPreset::ThreeQuarter); }
 
