@@ -218,6 +218,53 @@ TEST_CASE("fk targets: every target matches the portable scalar path to 1e-6, on
   }
 }
 
+// The batch path and the one-pose path are separate code (the batch skips the range check of
+// each angle when a group of poses is in range; AVX-512 holds a one-pose world matrix by rows),
+// so the two are compared on every target, on rest rotations that are the identity (every joint
+// of human.json) and turned ones, with groups both in range and not (every 50th pose).
+TEST_CASE("fk targets: on every target the batch equals one call per pose, for identity and turned rest rotations") {
+  std::vector<std::pair<std::string, Skeleton>> rigs;
+  for (const char* file : {"human.json", "robot_arm.json"}) {
+    auto loaded = io::loadRigFile(std::string(POSEKIT_SOURCE_DIR) + "/assets/rigs/" + file);
+    REQUIRE(loaded.ok());
+    rigs.emplace_back(file, std::move(loaded).value());
+  }
+  std::mt19937 rng(4242);
+  rigs.emplace_back("random tree", makeRandomTree(40, rng).skeleton);
+  int identityRests = 0, turnedRests = 0;
+  for (const auto& rig : rigs) {
+    for (const FkJoint& joint : rig.second.fkJoints()) {
+      const bool identity = joint.rest[0] == 1 && joint.rest[5] == 1 && joint.rest[10] == 1 && joint.rest[1] == 0 &&
+                            joint.rest[2] == 0 && joint.rest[4] == 0 && joint.rest[6] == 0 && joint.rest[8] == 0 &&
+                            joint.rest[9] == 0;
+      ++(identity ? identityRests : turnedRests);
+    }
+  }
+  CHECK(identityRests > 20);
+  CHECK(turnedRests > 20);
+  TargetReset reset;
+  for (const FkTarget& target : supportedFkTargets()) {
+    CAPTURE(std::string(target.name));
+    forceFkTarget(target);
+    for (const auto& [name, skeleton] : rigs) {
+      CAPTURE(name);
+      const std::size_t joints = static_cast<std::size_t>(skeleton.jointCount());
+      const std::size_t count = static_cast<std::size_t>(skeleton.paramCount());
+      constexpr std::size_t kPoses = 100;
+      const std::vector<float> params = randomPoses(skeleton, kPoses, rng);
+      FkBuffers buffers(skeleton);
+      std::vector<glm::mat4> batch(kPoses * joints, glm::mat4(0.0f));
+      computeWorldTransformsBatch(skeleton, params, batch, buffers);
+      float worst = 0.0f;
+      for (std::size_t k = 0; k < kPoses; ++k) {
+        computeForwardKinematics(skeleton, std::span<const float>(params).subspan(k * count, count), buffers);
+        worst = std::max(worst, maxDifference(std::span<const glm::mat4>(batch).subspan(k * joints, joints), buffers.world));
+      }
+      CHECK(worst <= 1e-6f);
+    }
+  }
+}
+
 TEST_CASE("fk: a planar 3-link arm matches the closed-form positions") {
   const Skeleton arm = test::makePlanarArm();
   REQUIRE(arm.paramCount() == 3);

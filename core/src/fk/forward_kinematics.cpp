@@ -38,13 +38,17 @@ namespace hn = hwy::HWY_NAMESPACE;
 // Cody-Waite reduction by pi/2 (three parts, so q * part is exact in float), then the minimax
 // polynomials of Cephes' sinf/cosf on [-pi/4, pi/4] (about 1 ulp), then the quadrant's swap and
 // signs. Lanes with |x| > 8192 (never a real joint angle) or NaN are computed from 0 and flagged
-// in `outOfRange`; the caller redoes them with std::sin and std::cos.
-template <class D, class V>
+// in `outOfRange`; the caller redoes them with std::sin and std::cos. kChecked = false: the
+// caller has checked that every lane is in range, and `outOfRange` is left alone.
+template <bool kChecked = true, class D, class V>
 HWY_INLINE void SinCos(D d, V x, V& sines, V& cosines, V& outOfRange) {
   const hn::RebindToUnsigned<D> du;
-  const V inRange = hn::VecFromMask(d, hn::Abs(x) <= hn::Set(d, 8192.0f));
-  outOfRange = hn::Or(outOfRange, hn::AndNot(inRange, hn::Set(d, 1.0f)));
-  const V v = hn::And(x, inRange);
+  V v = x;
+  if constexpr (kChecked) {
+    const V inRange = hn::VecFromMask(d, hn::Abs(x) <= hn::Set(d, 8192.0f));
+    outOfRange = hn::Or(outOfRange, hn::AndNot(inRange, hn::Set(d, 1.0f)));
+    v = hn::And(x, inRange);
+  }
   const V round = hn::Set(d, 12582912.0f);  // 1.5 * 2^23: y + round holds round(y) in its low bits
   const V shifted = v * hn::Set(d, 0.636619772367581343f) + round;
   const auto quadrant = hn::BitCast(du, shifted);  // low bits: round(2v/pi) mod 4
@@ -233,11 +237,62 @@ HWY_INLINE void StoreRoot(const Mat4& local, float* HWY_RESTRICT localOut, float
     result.col[k] = local.col[k];
   }
 }
+#elif HWY_TARGET <= HWY_AVX3  // 16 lanes (lower target bits are wider targets)
+// AVX-512: a world matrix held as one vector of its rows (block i = row i). Each term of
+// world = parent * local then takes the parent's entries by an in-block broadcast (one cycle)
+// instead of a cross-block permute, so a child waits on its parent for broadcast, multiply, add,
+// add. The sums are the other targets', term for term: entry (i, k) of world is
+// (P[i][0] L[k][0] + P[i][1] L[k][1]) + (P[i][2] L[k][2] + P[i][3] L[k][3]), with L[k][3] the
+// affine 0 0 0 1 (the local matrix's last row holds it, up to the sign of zeros).
+using DM = hn::Full512<float>;
+using VM = hn::Vec<DM>;
+struct ParentColumns {
+  VM rows;  // block i: row i of the matrix
+};
+// Lane 4a + b <- lane 4b + a: column-major to rows and back.
+HWY_INLINE VM Transpose4x4(VM m) {
+  alignas(64) static constexpr std::int32_t kIndex[16] = {0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15};
+  return hn::TableLookupLanes(m, hn::SetTableIndices(DM(), kIndex));
+}
+// Row j of a column-major matrix, in every block.
+template <int J>
+HWY_INLINE VM RowEverywhere(VM m) {
+  alignas(64) static constexpr std::int32_t kIndex[16] = {J, 4 + J, 8 + J, 12 + J, J, 4 + J, 8 + J, 12 + J,
+                                                          J, 4 + J, 8 + J, 12 + J, J, 4 + J, 8 + J, 12 + J};
+  return hn::TableLookupLanes(m, hn::SetTableIndices(DM(), kIndex));
+}
+HWY_INLINE VM Pack(const Mat4& local) {
+  const DM d;
+  const hn::Half<DM> dh;
+  return hn::Combine(d, hn::Combine(dh, local.col[3], local.col[2]), hn::Combine(dh, local.col[1], local.col[0]));
+}
+HWY_INLINE ParentColumns LoadParent(const float* p) { return {Transpose4x4(hn::LoadU(DM(), p))}; }
+// Stores `local` and world = parent * local, and returns the latter's rows in `result` (which
+// may be `p`).
+HWY_INLINE void MultiplyAffine(const ParentColumns& p, const Mat4& local, float* HWY_RESTRICT localOut,
+                               float* HWY_RESTRICT world, ParentColumns& result) {
+  const DM d;
+  const VM l = Pack(local);
+  hn::StoreU(l, d, localOut);
+  alignas(64) static constexpr float kLastRow[16] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const VM w = (hn::Broadcast<0>(p.rows) * RowEverywhere<0>(l) + hn::Broadcast<1>(p.rows) * RowEverywhere<1>(l)) +
+               (hn::Broadcast<2>(p.rows) * RowEverywhere<2>(l) + hn::Broadcast<3>(p.rows) * hn::Load(d, kLastRow));
+  hn::StoreU(Transpose4x4(w), d, world);
+  result.rows = w;
+}
+HWY_INLINE void StoreRoot(const Mat4& local, float* HWY_RESTRICT localOut, float* HWY_RESTRICT world,
+                          ParentColumns& result) {
+  const DM d;
+  const VM l = Pack(local);
+  hn::StoreU(l, d, localOut);
+  hn::StoreU(l, d, world);
+  result.rows = Transpose4x4(l);
+}
 #else
 using DM = hn::CappedTag<float, 16>;
 using VM = hn::Vec<DM>;
 constexpr std::size_t kChunks = 16 / hn::MaxLanes(DM());
-static_assert(kChunks == 1 || kChunks == 2 || kChunks == 4);
+static_assert(kChunks == 2 || kChunks == 4);
 struct ParentColumns {
   VM col[4];
 };
@@ -251,27 +306,17 @@ HWY_INLINE ParentColumns SpreadColumns(const VM* chunks) {
   ParentColumns p;
   if constexpr (kChunks == 4) {
     for (int j = 0; j < 4; ++j) p.col[j] = chunks[j];
-  } else if constexpr (kChunks == 2) {
+  } else {
     for (int j = 0; j < 2; ++j) {
       p.col[2 * j] = hn::ConcatLowerLower(d, chunks[j], chunks[j]);
       p.col[2 * j + 1] = hn::ConcatUpperUpper(d, chunks[j], chunks[j]);
-    }
-  } else {
-    const hn::RebindToSigned<DM> di;
-    for (int j = 0; j < 4; ++j) {
-      const auto index = hn::And(hn::Iota(di, 0), hn::Set(di, 3)) + hn::Set(di, 4 * j);
-      p.col[j] = hn::TableLookupLanes(chunks[0], hn::IndicesFromVec(d, index));
     }
   }
   return p;
 }
 // `local`'s columns packed into kChunks full vectors.
 HWY_INLINE void Pack(const Mat4& local, VM* chunks) {
-#if HWY_TARGET <= HWY_AVX3  // 16 lanes (lower target bits are wider targets)
-  const DM d;
-  const hn::Half<DM> dh;
-  chunks[0] = hn::Combine(d, hn::Combine(dh, local.col[3], local.col[2]), hn::Combine(dh, local.col[1], local.col[0]));
-#elif HWY_TARGET == HWY_AVX2
+#if HWY_TARGET == HWY_AVX2
   const DM d;
   chunks[0] = hn::Combine(d, local.col[1], local.col[0]);
   chunks[1] = hn::Combine(d, local.col[3], local.col[2]);
@@ -372,21 +417,27 @@ HWY_INLINE void TurnEulerSoa(SoaMat& t, EulerOrder order, const VB* s, const VB*
 }
 
 // The joint's `count` parameters for every lane (from `q`, one vector per parameter), and the
-// sines and cosines of those that are angles (from `angleFrom` on).
+// sines and cosines of those that are angles (from `angleFrom` on). `checked`: some lane of some
+// parameter may be out of SinCos' range, so those lanes are redone with std::sin and std::cos.
 struct JointValues {
   VB q[kMaxParamsPerJoint];
   VB s[kMaxParamsPerJoint];
   VB c[kMaxParamsPerJoint];
 };
 
-HWY_INLINE void GatherJoint(const float* HWY_RESTRICT q, int count, int angleFrom, JointValues& v) {
+HWY_INLINE void GatherJoint(const float* HWY_RESTRICT q, int count, int angleFrom, bool checked, JointValues& v) {
   const DB d;
   VB outOfRange = hn::Zero(d);
   for (int k = 0; k < count; ++k) {
     v.q[k] = hn::Load(d, q + k * hn::Lanes(d));
-    if (k >= angleFrom) SinCos(d, v.q[k], v.s[k], v.c[k], outOfRange);
+    if (k < angleFrom) continue;
+    if (HWY_UNLIKELY(checked)) {
+      SinCos<true>(d, v.q[k], v.s[k], v.c[k], outOfRange);
+    } else {
+      SinCos<false>(d, v.q[k], v.s[k], v.c[k], outOfRange);
+    }
   }
-  if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d))))) {
+  if (checked && HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d))))) {
     HWY_ALIGN float x[kMaxBatchLanes], sv[kMaxBatchLanes], cv[kMaxBatchLanes];
     for (int k = angleFrom; k < count; ++k) {
       hn::Store(v.q[k], d, x);
@@ -405,7 +456,7 @@ HWY_INLINE void GatherJoint(const float* HWY_RESTRICT q, int count, int angleFro
 }
 
 // parentFromJoint = T0 * M(q), entry by entry as LocalMatrix computes it.
-HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q) {
+HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q, bool checked) {
   const DB d;
   SoaMat t;
   for (int k = 0; k < 4; ++k) {
@@ -417,19 +468,19 @@ HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q) {
     case FkMotion::Fixed:
       break;
     case FkMotion::RevoluteX:
-      GatherJoint(q, 1, 0, v);
+      GatherJoint(q, 1, 0, checked, v);
       TurnSoa<0>(t, ax * v.s[0], v.c[0]);
       break;
     case FkMotion::RevoluteY:
-      GatherJoint(q, 1, 0, v);
+      GatherJoint(q, 1, 0, checked, v);
       TurnSoa<1>(t, ay * v.s[0], v.c[0]);
       break;
     case FkMotion::RevoluteZ:
-      GatherJoint(q, 1, 0, v);
+      GatherJoint(q, 1, 0, checked, v);
       TurnSoa<2>(t, az * v.s[0], v.c[0]);
       break;
     case FkMotion::Revolute: {
-      GatherJoint(q, 1, 0, v);
+      GatherJoint(q, 1, 0, checked, v);
       const VB s = v.s[0], c = v.c[0];
       const VB k = hn::Set(d, 1.0f) - c;
       const VB coef[3][3] = {
@@ -446,17 +497,17 @@ HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q) {
       break;
     }
     case FkMotion::Prismatic:
-      GatherJoint(q, 1, 1, v);
+      GatherJoint(q, 1, 1, checked, v);
       for (int r = 0; r < 3; ++r) {
         t.m[3][r] = t.m[3][r] + (t.m[0][r] * ax + t.m[1][r] * ay + t.m[2][r] * az) * v.q[0];
       }
       break;
     case FkMotion::Spherical:
-      GatherJoint(q, 3, 0, v);
+      GatherJoint(q, 3, 0, checked, v);
       TurnEulerSoa(t, joint.order, v.s, v.c);
       break;
     case FkMotion::Free:
-      GatherJoint(q, 6, 3, v);
+      GatherJoint(q, 6, 3, checked, v);
       for (int r = 0; r < 3; ++r) {
         t.m[3][r] = t.m[3][r] + (t.m[0][r] * v.q[0] + t.m[1][r] * v.q[1] + t.m[2][r] * v.q[2]);
       }
@@ -568,6 +619,17 @@ HWY_INLINE void TransposeParams(const float* HWY_RESTRICT base, std::size_t coun
   }
 }
 
+// Whether all `count` parameter vectors at `q` are within SinCos' range, none NaN.
+HWY_INLINE bool AllInRange(const float* HWY_RESTRICT q, std::size_t count) {
+  const DB d;
+  const VB limit = hn::Set(d, 8192.0f), one = hn::Set(d, 1.0f);
+  VB outOfRange = hn::Zero(d);
+  for (std::size_t p = 0; p < count; ++p) {
+    outOfRange = hn::Or(outOfRange, hn::AndNot(hn::VecFromMask(d, hn::Abs(hn::Load(d, q + p * hn::Lanes(d))) <= limit), one));
+  }
+  return hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d)));
+}
+
 // `lanes` holds (jointCount * 12 + paramCount) * kMaxBatchLanes floats, aligned for the widest
 // vector: every joint's world matrix for the poses in flight, 12 vectors per joint (entry
 // 3 * column + row), then their parameters, one vector per parameter.
@@ -583,9 +645,11 @@ void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const floa
     // The poses' parameters, transposed: lanes past the last pose repeat it.
     TransposeParams(params + first * count, count, valid, n, q);
     float* out = world + first * stride;
+    // Every parameter within SinCos' range (and none NaN), the common case: no checks per angle.
+    const bool inRange = AllInRange(q, count);
     for (int i = 0; i < jointCount; ++i) {
       const FkJoint& joint = joints[i];
-      const SoaMat local = LocalSoa(joint, q + static_cast<std::size_t>(joint.firstParam) * n);
+      const SoaMat local = LocalSoa(joint, q + static_cast<std::size_t>(joint.firstParam) * n, !inRange);
       float* entries = lanes + static_cast<std::size_t>(i) * 12 * n;
       SoaMat w;
       if (joint.parent == kNoParent) {
