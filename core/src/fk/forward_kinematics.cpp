@@ -85,6 +85,16 @@ void SinCosAll(const float* HWY_RESTRICT x, int count, float* HWY_RESTRICT sines
     hn::StoreU(s, d, sines + i);
     hn::StoreU(c, d, cosines + i);
   }
+#if HWY_TARGET <= HWY_AVX3
+  // The tail through masked loads and stores (native on AVX-512), not memcpy calls.
+  if (i < count) {
+    const auto mask = hn::FirstN(d, static_cast<std::size_t>(count - i));
+    V s, c;
+    SinCos(d, hn::MaskedLoad(mask, d, x + i), s, c, outOfRange);
+    hn::BlendedStore(s, mask, d, sines + i);
+    hn::BlendedStore(c, mask, d, cosines + i);
+  }
+#else
   if (i < count) {
     HWY_ALIGN float in[hn::MaxLanes(d)] = {};
     HWY_ALIGN float outS[hn::MaxLanes(d)];
@@ -97,6 +107,7 @@ void SinCosAll(const float* HWY_RESTRICT x, int count, float* HWY_RESTRICT sines
     std::memcpy(sines + i, outS, static_cast<std::size_t>(count - i) * sizeof(float));
     std::memcpy(cosines + i, outC, static_cast<std::size_t>(count - i) * sizeof(float));
   }
+#endif
   if (!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d)))) {
     for (int k = 0; k < count; ++k) {
       if (!(std::abs(x[k]) <= 8192.0f)) {
