@@ -60,7 +60,7 @@ target_link_libraries(posekit_offscreen PUBLIC posekit_render PRIVATE ${CMAKE_DL
 # posekit_editor: the session layer (document, undo, playback clock, files, view): no ImGui, no
 # GL, no GLFW, tested by unit tests.
 add_library(posekit_editor editor/editor.cpp editor/session.cpp editor/view.cpp editor/gizmo.cpp editor/manipulate.cpp editor/modal_transform.cpp editor/ik_drag.cpp editor/app_files.cpp editor/panel_layout.cpp editor/hierarchy_rows.cpp
-  editor/lint_document.cpp editor/time_axis.cpp)
+  editor/lint_document.cpp editor/time_axis.cpp editor/selection_sets.cpp editor/box_select.cpp)
 target_include_directories(posekit_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor/include)
 target_link_libraries(posekit_editor PUBLIC posekit_core posekit_io posekit_scene PRIVATE posekit_warnings)
 
@@ -103,6 +103,7 @@ add_library(posekit_ui
   ui/lint_dialog.cpp
   ui/main_menu.cpp
   ui/modal_input.cpp
+  ui/selection_sets_panel.cpp
   ui/pose_panel.cpp
   ui/splitters.cpp
   ui/status_bar.cpp

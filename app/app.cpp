@@ -128,6 +128,7 @@ std::optional<int> App::init(const AppOptions& options) {
   s.view.scene.bones = s.view.scene.jointDots = s.settings.bones;
   s.view.localAxes = s.settings.localAxes;
   s.view.panels = s.settings.panels;
+  session.setAllSelectionSets(s.settings.selectionSets);
   if (options.posePath && !session.openPose(*options.posePath)) {
     std::cerr << session.status().message << '\n';
     return cli::kExitBadFile;
@@ -308,6 +309,7 @@ int App::shutdown() {
   s.settings.localAxes = s.view.localAxes;
   s.settings.panels = s.view.panels;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();
+  if (s.session) s.settings.selectionSets = s.session->allSelectionSets();
   if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
   // A clean exit: the user saved or chose to discard, so the recovery file has done its job.
   if (s.session) s.session->removeRecovery();

@@ -155,6 +155,12 @@ if(POSEKIT_BUILD_APP)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_pose_aids_test.py ${POSEKIT_EXE}
                    ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
   set_tests_properties("e2e: pose aids (randomize, ignore limits, gimbal meters)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Multi-select with real input (xdotool): ctrl+click in the viewport, B + drag box select, K keys all.
+  add_test(NAME "e2e-multiselect: ctrl+click toggles, a box selects the joints inside it, K keys them all"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/e2e_multiselect_test.py ${POSEKIT_EXE}
+                   ${PROJECT_SOURCE_DIR}/assets/rigs/human.json)
+  set_tests_properties("e2e-multiselect: ctrl+click toggles, a box selects the joints inside it, K keys them all"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # Real mouse and keyboard input (xdotool) on the window, each case on its own Xvfb. The IK
   # and pin cases skip until the window has IK drags and pins (the script's `pin` line).
   foreach(case_and_name

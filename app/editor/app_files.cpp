@@ -18,6 +18,8 @@ namespace {
 
 constexpr std::string_view kAnimationSeparator = "--- animation ---";
 constexpr std::string_view kRigSeparator = "--- rig ---";
+constexpr std::string_view kSetsSeparator = "--- selection sets ---";
+constexpr std::string_view kSetKey = "selection_set=";
 
 // A value read from the file, or the default when it does not parse completely.
 void readBool(const std::string& text, bool& out) {
@@ -76,6 +78,13 @@ Settings loadSettings(const std::filesystem::path& file) {
       for (Splitter splitter : kAllSplitters) {
         if (key.substr(kPanelPrefix.size()) == toString(splitter)) readPanelSize(value, splitter, settings.panels);
       }
+    } else if (key + "=" == kSetKey) {
+      // RIG<tab>NAME<tab>JOINT...: a line without a rig or a name is skipped.
+      const std::size_t tab = value.find('\t');
+      if (tab == 0 || tab == std::string::npos) continue;
+      if (auto set = parseSelectionSet(std::string_view(value).substr(tab + 1))) {
+        settings.selectionSets[value.substr(0, tab)].push_back(std::move(*set));
+      }
     } else if (key == "recent" && !value.empty() && settings.recentFiles.size() < Settings::kMaxRecent) {
       settings.recentFiles.push_back(value);
     }
@@ -98,11 +107,15 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
   }
   out << "[recent]\n";
   for (const std::string& path : settings.recentFiles) out << "recent=" << path << "\n";
+  if (!settings.selectionSets.empty()) out << "[selection_sets]\n";
+  for (const auto& [rig, sets] : settings.selectionSets) {
+    for (const SelectionSet& set : sets) out << kSetKey << rig << '\t' << formatSelectionSet(set) << "\n";
+  }
   return io::writeTextFileAtomic(file, out.str());
 }
 
 std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
-                                         const io::BvhReadOptions* bvh) {
+                                         const io::BvhReadOptions* bvh, const std::vector<SelectionSet>* sets) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   std::ostringstream out;
@@ -128,6 +141,11 @@ std::optional<std::string> writeRecovery(const std::filesystem::path& file, cons
   }
   // A rig changed since it was opened (Euler orders) comes last: the pose's angles are in its orders.
   if (editor.rigChanged()) out << kRigSeparator << "\n" << io::writeRig(editor.skeleton());
+  // The named selection sets after everything else, one per line (none: the separator alone).
+  if (sets) {
+    out << kSetsSeparator << "\n";
+    for (const SelectionSet& set : *sets) out << kSetKey << formatSelectionSet(set) << "\n";
+  }
   return io::writeTextFileAtomic(file, out.str());
 }
 
@@ -150,10 +168,21 @@ std::optional<Recovery> readRecovery(const std::filesystem::path& file) {
     if (!std::getline(in, poseLine)) return std::nullopt;
   }
   if (!rigLine.starts_with("rig=") || !poseLine.starts_with("pose=")) return std::nullopt;
-  Recovery recovery{rigLine.substr(4), bvh, poseLine.substr(5), {}, {}, {}, {}};
+  Recovery recovery{rigLine.substr(4), bvh, poseLine.substr(5), {}, {}, {}, {}, {}};
   std::ostringstream rest;
   rest << in.rdbuf();
   recovery.poseJson = rest.str();
+  if (const std::size_t separator = recovery.poseJson.find("\n" + std::string(kSetsSeparator) + "\n");
+      separator != std::string::npos) {
+    std::istringstream lines(recovery.poseJson.substr(separator + kSetsSeparator.size() + 2));
+    recovery.poseJson.resize(separator + 1);
+    std::vector<SelectionSet> sets;
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.starts_with(kSetKey)) return std::nullopt;  // not a file this version wrote
+      if (auto set = parseSelectionSet(std::string_view(line).substr(kSetKey.size()))) sets.push_back(std::move(*set));
+    }
+    recovery.selectionSets = std::move(sets);
+  }
   if (const std::size_t separator = recovery.poseJson.find(std::string(kRigSeparator) + "\n");
       separator != std::string::npos) {
     recovery.rigJson = recovery.poseJson.substr(separator + kRigSeparator.size() + 1);

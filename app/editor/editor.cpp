@@ -51,6 +51,8 @@ void Editor::replaceDocument(Document document) {
   savedSkeleton_ = openedSkeleton_ = document_.skeleton;
   frame_ = document_.animation->start();
   selected_.reset();
+  selection_.clear();
+  clickOrder_.clear();
   locked_.assign(document_.skeleton->paramCount(), 0);
   pinned_.assign(document_.skeleton->jointCount(), 0);
   undo_.clear();
@@ -76,10 +78,100 @@ void Editor::markSaved(const std::filesystem::path& path) {
   savedPose_ = document_.pose;
 }
 
+bool Editor::isSelected(JointIndex joint) const {
+  return std::binary_search(selection_.begin(), selection_.end(), joint);
+}
+
 void Editor::select(std::optional<JointIndex> joint) {
   if (joint && (*joint < 0 || *joint >= skeleton().jointCount())) joint.reset();
-  if (selected_ != joint) changed_ = true;
-  selected_ = joint;
+  if (joint) setSelection(std::span<const JointIndex>(&*joint, 1), joint);
+  else setSelection({}, std::nullopt);
+}
+
+void Editor::toggleSelect(JointIndex joint) {
+  if (joint < 0 || joint >= skeleton().jointCount()) return;
+  std::vector<JointIndex> order = clickOrder_;
+  if (isSelected(joint)) {
+    std::erase(order, joint);
+    // The active joint is the last of the click order: taking it out makes the one before active.
+    setSelection(order, order.empty() ? std::nullopt : std::optional(order.back()));
+  } else {
+    order.push_back(joint);
+    setSelection(order, joint);
+  }
+}
+
+void Editor::addToSelection(JointIndex joint) {
+  if (joint < 0 || joint >= skeleton().jointCount()) return;
+  std::vector<JointIndex> order = clickOrder_;
+  std::erase(order, joint);
+  order.push_back(joint);
+  setSelection(order, joint);
+}
+
+void Editor::setSelection(std::span<const JointIndex> joints, std::optional<JointIndex> active) {
+  std::vector<JointIndex> order;
+  for (JointIndex joint : joints) {
+    if (joint < 0 || joint >= skeleton().jointCount()) continue;
+    if (std::find(order.begin(), order.end(), joint) == order.end()) order.push_back(joint);
+  }
+  if (active && std::find(order.begin(), order.end(), *active) != order.end()) {
+    std::erase(order, *active);
+    order.push_back(*active);
+  }
+  const std::optional<JointIndex> nextActive = order.empty() ? std::nullopt : std::optional(order.back());
+  std::vector<JointIndex> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  if (selected_ != nextActive || selection_ != sorted) changed_ = true;
+  selected_ = nextActive;
+  selection_ = std::move(sorted);
+  clickOrder_ = std::move(order);
+}
+
+std::vector<int> Editor::sharedParams(int param) const {
+  std::vector<int> params{param};
+  if (!selected_ || param < 0 || param >= skeleton().paramCount() || skeleton().jointOfParam(param) != *selected_) return params;
+  const JointDesc& active = skeleton().joint(*selected_);
+  const int offset = param - active.firstParam;
+  for (JointIndex joint : selection_) {
+    const JointDesc& desc = skeleton().joint(joint);
+    if (joint == *selected_ || desc.type != active.type || desc.mimic) continue;
+    params.push_back(desc.firstParam + offset);
+  }
+  return params;
+}
+
+std::string Editor::sharedParamLabel(int param) const {
+  const std::vector<int> params = sharedParams(param);
+  if (params.size() == 1) return "Set " + paramLabel(skeleton(), param);
+  const JointDesc& desc = skeleton().joint(skeleton().jointOfParam(param));
+  return "Set " + std::string(desc.paramName(param - desc.firstParam)) + " on " + std::to_string(params.size()) + " joints";
+}
+
+void Editor::setSharedParam(int param, float value) {
+  const std::vector<int> params = sharedParams(param);
+  if (params.size() == 1) return setParam(param, value);
+  Pose next = document_.pose;
+  const float delta = value - document_.pose.params.at(static_cast<std::size_t>(param));
+  for (int p : params) next.params[static_cast<std::size_t>(p)] += delta;
+  commit(std::move(next), sharedParamLabel(param));
+}
+
+void Editor::dragSharedParam(int param, float value) {
+  const std::vector<int> params = sharedParams(param);
+  if (params.size() == 1) return dragParam(param, value);
+  if (!dragBefore_) beginDrag(sharedParamLabel(param));
+  // From the drag's start: a joint held at its limit for part of the drag does not lose the
+  // rest of the motion, and each frame's result depends only on the slider's value.
+  const Pose& start = *dragBefore_;
+  const float delta = value - start.params.at(static_cast<std::size_t>(param));
+  Pose next = document_.pose;
+  for (int p : params) next.params[static_cast<std::size_t>(p)] = start.params[static_cast<std::size_t>(p)] + delta;
+  enforce(next);
+  if (next != document_.pose) {
+    document_.pose = std::move(next);
+    changed_ = true;
+  }
 }
 
 void Editor::enforce(Pose& next) const {
@@ -259,12 +351,23 @@ void Editor::setFrame(double frame) {
   }
 }
 
-void Editor::keyJoint(JointIndex joint) {
-  const JointDesc& desc = skeleton().joint(joint);
-  if (desc.paramCount() == 0) return;
-  std::vector<int> params(desc.paramCount());
-  for (int p = 0; p < desc.paramCount(); ++p) params[p] = desc.firstParam + p;
-  commitAnimation(withKeys(*document_.animation, document_.pose, params), "Key " + desc.name + " at " + formatFrame(frame_));
+void Editor::keyJoint(JointIndex joint) { keyJoints(std::span<const JointIndex>(&joint, 1)); }
+
+void Editor::keySelection() { keyJoints(selection_); }
+
+void Editor::keyJoints(std::span<const JointIndex> joints) {
+  std::vector<int> params;
+  int keyed = 0;
+  for (JointIndex joint : joints) {
+    const JointDesc& desc = skeleton().joint(joint);
+    if (desc.paramCount() == 0) continue;
+    ++keyed;
+    for (int p = 0; p < desc.paramCount(); ++p) params.push_back(desc.firstParam + p);
+  }
+  if (params.empty()) return;
+  const std::string what = keyed == 1 ? skeleton().joint(skeleton().jointOfParam(params.front())).name
+                                      : std::to_string(keyed) + " joints";
+  commitAnimation(withKeys(*document_.animation, document_.pose, params), "Key " + what + " at " + formatFrame(frame_));
 }
 
 void Editor::keyAll() {

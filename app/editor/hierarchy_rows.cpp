@@ -146,4 +146,20 @@ std::optional<GimbalMeter> gimbalMeter(const Skeleton& skeleton, const Pose& pos
   return meter;
 }
 
+std::vector<JointIndex> rowRange(std::span<const HierarchyRow> rows, std::optional<JointIndex> anchor, JointIndex clicked) {
+  const auto find = [&](JointIndex joint) {
+    return std::find_if(rows.begin(), rows.end(), [&](const HierarchyRow& row) { return row.joint == joint; });
+  };
+  const auto to = find(clicked);
+  const auto from = anchor ? find(*anchor) : rows.end();
+  if (from == rows.end() || to == rows.end()) return {clicked};
+  std::vector<JointIndex> joints;
+  const std::ptrdiff_t step = from <= to ? 1 : -1;
+  for (auto it = from;; it += step) {
+    joints.push_back(it->joint);
+    if (it == to) break;
+  }
+  return joints;
+}
+
 }  // namespace posekit::editor

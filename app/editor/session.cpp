@@ -1,5 +1,6 @@
 #include "editor/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -40,7 +41,94 @@ Document makeDocument(io::ImportedFigure figure, const std::filesystem::path& pa
 
 Session::Session(Document document, std::filesystem::path recoveryPath)
     : editor_(std::move(document)), fk_(editor_.skeleton()), recoveryPath_(std::move(recoveryPath)) {
+  builtinSets_ = builtinSelectionSets(editor_.skeleton());
   refresh();
+}
+
+std::string selectionSetKey(const std::filesystem::path& rigPath) {
+  std::error_code ec;
+  return std::filesystem::absolute(rigPath, ec).lexically_normal().string();
+}
+
+const std::vector<SelectionSet>& Session::selectionSets() const {
+  static const std::vector<SelectionSet> kNone;
+  const auto it = selectionSets_.find(selectionSetKey(document().rigPath));
+  return it == selectionSets_.end() ? kNone : it->second;
+}
+
+std::vector<SelectionSet>& Session::currentSets() { return selectionSets_[selectionSetKey(document().rigPath)]; }
+
+bool Session::saveSelectionSet(std::string_view name) {
+  const std::string clean = cleanSetName(name);
+  if (clean.empty()) {
+    setStatus("A selection set needs a name", true);
+    return false;
+  }
+  if (editor_.selection().empty()) {
+    setStatus("Select joints to save as a set", true);
+    return false;
+  }
+  // Click order, the active joint last, so selecting the set again makes the same joint active.
+  std::vector<JointIndex> order(editor_.selection().begin(), editor_.selection().end());
+  std::erase(order, *editor_.selected());
+  order.push_back(*editor_.selected());
+  SelectionSet set{clean, {}};
+  for (JointIndex joint : order) set.joints.push_back(skeleton().joint(joint).name);
+  std::vector<SelectionSet>& sets = currentSets();
+  const auto same = std::find_if(sets.begin(), sets.end(), [&](const SelectionSet& s) { return s.name == clean; });
+  if (same != sets.end()) *same = std::move(set);
+  else sets.push_back(std::move(set));
+  ++selectionSetsRevision_;
+  setStatus("Saved the selection set \"" + clean + "\" (" + std::to_string(order.size()) + " joints)");
+  return true;
+}
+
+bool Session::renameSelectionSet(std::size_t index, std::string_view name) {
+  std::vector<SelectionSet>& sets = currentSets();
+  const std::string clean = cleanSetName(name);
+  if (index >= sets.size()) return false;
+  if (clean.empty()) {
+    setStatus("A selection set needs a name", true);
+    return false;
+  }
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (i != index && sets[i].name == clean) {
+      setStatus("There is a selection set named \"" + clean + "\" already", true);
+      return false;
+    }
+  }
+  if (sets[index].name == clean) return true;
+  sets[index].name = clean;
+  ++selectionSetsRevision_;
+  return true;
+}
+
+bool Session::deleteSelectionSet(std::size_t index) {
+  std::vector<SelectionSet>& sets = currentSets();
+  if (index >= sets.size()) return false;
+  sets.erase(sets.begin() + static_cast<std::ptrdiff_t>(index));
+  ++selectionSetsRevision_;
+  return true;
+}
+
+bool Session::selectSet(const SelectionSet& set) {
+  const std::vector<JointIndex> joints = selectionSetJoints(skeleton(), set);
+  if (joints.empty()) {
+    setStatus("The rig has none of the joints of \"" + set.name + "\"", true);
+    return false;
+  }
+  editor_.setSelection(joints, joints.back());
+  return true;
+}
+
+bool Session::selectSet(std::string_view name) {
+  for (const std::vector<SelectionSet>* list : {&selectionSets(), static_cast<const std::vector<SelectionSet>*>(&builtinSets_)}) {
+    for (const SelectionSet& set : *list) {
+      if (set.name == name) return selectSet(set);
+    }
+  }
+  setStatus("no selection set named \"" + std::string(name) + "\"", true);
+  return false;
 }
 
 bool Session::refresh() {
@@ -79,6 +167,7 @@ bool Session::openRig(const std::filesystem::path& path) {
   rigImportOptions_ = options;
   editor_.replaceDocument(makeDocument(std::move(figure).value(), path));
   fk_ = FkBuffers(editor_.skeleton());
+  builtinSets_ = builtinSelectionSets(editor_.skeleton());
   noteOpened(path);
   rigOpened_ = true;
   if (!warnings.empty()) {
@@ -360,7 +449,7 @@ void Session::maybeWriteRecovery(Clock::time_point now, std::chrono::duration<do
   lastRecoveryWrite_ = now;
   recoveryStale_ = false;
   const bool bvhRig = io::importFormatOf(document().rigPath) == io::ImportFormat::Bvh;
-  if (const auto error = writeRecovery(recoveryPath_, editor_, bvhRig ? &rigImportOptions_.bvh : nullptr)) {
+  if (const auto error = writeRecovery(recoveryPath_, editor_, bvhRig ? &rigImportOptions_.bvh : nullptr, &selectionSets())) {
     setStatus(*error, true);
   }
 }
@@ -406,6 +495,11 @@ bool Session::restoreRecovery(const Recovery& recovery) {
   editor_.replaceDocument(std::move(document));
   if (changedRig) editor_.restoreRig(changedRig);
   fk_ = FkBuffers(editor_.skeleton());
+  builtinSets_ = builtinSelectionSets(editor_.skeleton());
+  if (recovery.selectionSets) {  // newer than what settings.ini had for the rig
+    currentSets() = *recovery.selectionSets;
+    ++selectionSetsRevision_;
+  }
   rigOpened_ = true;
   if (!recovery.posePath.empty()) editor_.markSaved(recovery.posePath);  // keeps the file name for Save
   editor_.applyPose(pose.value(), "Recover pose");

@@ -23,6 +23,11 @@ void View::setTheme(bool light) {
 
 void View::sync(const Editor& editor) {
   scene.selected = editor.selected();
+  scene.alsoSelected.assign(static_cast<std::size_t>(editor.skeleton().jointCount()), 0);
+  for (JointIndex joint : editor.selection()) {
+    if (joint != editor.selected()) scene.alsoSelected[static_cast<std::size_t>(joint)] = 1;
+  }
+  if (editor.selection().size() < 2) scene.alsoSelected.clear();
   scene.hovered = hovered;
   scene.axesJoint = localAxes ? editor.selected() : std::nullopt;
 }

@@ -56,8 +56,12 @@ void BoxInstances::addFigure(const Skeleton& skeleton, std::span<const glm::mat4
       case Side::Right: color = palette.boxRight; break;
     }
     const bool highlighted = static_cast<std::size_t>(i) < options.highlighted.size() && options.highlighted[i] != 0;
+    const bool alsoSelected = static_cast<std::size_t>(i) < options.alsoSelected.size() && options.alsoSelected[i] != 0;
     if (options.selected == i) {
       color = palette.selected;
+    } else if (alsoSelected) {
+      color = glm::mix(color, palette.selected, 0.6f);
+      if (options.hovered == i) color = glm::mix(color, glm::vec3(1.0f), 0.25f);
     } else if (highlighted) {
       color = glm::mix(color, palette.chain, 0.7f);
     } else if (options.hovered == i) {
@@ -103,8 +107,10 @@ void addFigureToDrawList(const Skeleton& skeleton, std::span<const glm::mat4> wo
   if (options.jointDots) {
     for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
       const bool selected = options.selected == i;
-      list.dots.push_back({glm::vec3(world[i][3]),
-                           selected ? glm::vec4(options.palette.selected, 1.0f) : options.palette.bones});
+      const bool alsoSelected = static_cast<std::size_t>(i) < options.alsoSelected.size() && options.alsoSelected[i] != 0;
+      list.dots.push_back({glm::vec3(world[i][3]), selected       ? glm::vec4(options.palette.selected, 1.0f)
+                                                   : alsoSelected ? glm::mix(options.palette.bones, glm::vec4(options.palette.selected, 1.0f), 0.6f)
+                                                                  : options.palette.bones});
     }
   }
 }

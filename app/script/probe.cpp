@@ -178,6 +178,12 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
   const auto selected = session.editor().selected();
   if (selected) string(out, skeleton.joint(*selected).name);
   else out << "null";
+  out << ",\n\"selection\": [";  // every selected joint, ascending by index
+  for (JointIndex joint : session.editor().selection()) {
+    if (joint != session.editor().selection().front()) out << ", ";
+    string(out, skeleton.joint(joint).name);
+  }
+  out << ']';
 
   out << ",\n\"joints\": [";
   for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {

@@ -164,6 +164,16 @@ constexpr Command kCommands[] = {
     {"open-pose", 1, nullptr, [](Env& e) { return e.check(e.session.openPose(e.arg(0))); }},
     {"save-pose", 1, nullptr, [](Env& e) { return e.check(e.session.savePose(e.arg(0))); }},
     {"select", 1, nullptr, [](Env& e) { return e.check(e.session.selectJoint(e.arg(0))); }},
+    {"select-toggle", 1, nullptr, [](Env& e) -> Result {  // ctrl+click's toggle, by name
+       const auto joint = e.session.skeleton().findJoint(e.arg(0));
+       if (!joint) return "select-toggle: no joint named \"" + e.arg(0) + "\"";
+       e.editor().toggleSelect(*joint);
+       return std::nullopt;
+     }},
+    {"select-set", 1, nullptr, [](Env& e) { return e.check(e.session.selectSet(std::string_view(e.arg(0)))); }},
+    // Two words: the built-in sets' names ("select-set left arm").
+    {"select-set", 2, nullptr, [](Env& e) { return e.check(e.session.selectSet(std::string_view(e.arg(0) + " " + e.arg(1)))); }},
+    {"save-selection-set", 1, nullptr, [](Env& e) { return e.check(e.session.saveSelectionSet(e.arg(0))); }},
     {"select-none", 0, nullptr, [](Env& e) -> Result { e.editor().select(std::nullopt); return std::nullopt; }},
     {"set", 2, secondIsNumber, [](Env& e) { return e.check(e.session.setDof(e.arg(0), e.number(1))); }},
     {"reset", 0, nullptr, [](Env& e) -> Result { e.editor().resetAll(); return std::nullopt; }},
@@ -187,7 +197,7 @@ constexpr Command kCommands[] = {
     {"key", 0, nullptr, [](Env& e) -> Result {
        JointIndex joint = 0;
        if (auto error = selected(e, "key: no joint is selected (select one, or use key-all)", joint)) return error;
-       e.editor().keyJoint(joint);
+       e.editor().keySelection();  // every selected joint, as K in the window
        return std::nullopt;
      }},
     {"key-all", 0, nullptr, [](Env& e) -> Result { e.editor().keyAll(); return std::nullopt; }},

@@ -99,6 +99,11 @@ void drawShortcuts(UiState& ui) {
         {"Wheel, PgUp / PgDn in an IK drag", "lengthen / shorten the chain"},
         {"Esc or right-click in a drag", "cancel it"},
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
+        {"Ctrl+click a box or a row", "add to / take out of the selection (the last clicked is active)"},
+        {"Shift+click a row", "select the rows from the active joint's to it"},
+        {"B, then left drag", "box select the joints inside (Ctrl or Shift: add)"},
+        {"K or I / Shift+K", "key the selected joints / every DOF"},
+        {"Shift+S", "Selection sets panel"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

@@ -50,8 +50,9 @@ void dofSlider(Context& context, int param) {
   const bool edited = ImGui::SliderFloat(label.c_str(), &shown, lo, hi, angle ? "%.1f deg" : "%.3f m",
                                          ignore ? ImGuiSliderFlags_None : ImGuiSliderFlags_AlwaysClamp);
   if (outside) ImGui::PopStyleColor(2);
-  if (edited) editor.dragParam(param, shown / scale);
-  if (ImGui::IsItemActivated()) editor.beginDrag("Set " + editor::paramLabel(skeleton, param));
+  // With several joints of this type selected, the same DOF of each moves by the same delta.
+  if (edited) editor.dragSharedParam(param, shown / scale);
+  if (ImGui::IsItemActivated()) editor.beginDrag(editor.sharedParamLabel(param));
   if (ImGui::IsItemDeactivated()) editor.endDrag();
   if (follows && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::SetTooltip("Follows %s: %g x its value %+g", skeleton.joint(joint.mimic->leader).name.c_str(),

@@ -79,7 +79,8 @@ float rowIndent(const RowStyle& style, int depth) { return editor::hierarchyInde
 
 // One row: guide lines for the levels above it, the arrow, the name (clipped by the child
 // window, scrolled sideways), "(pinned)".
-void drawRow(Context& context, const editor::HierarchyRow& row, const RowStyle& style, bool filtering) {
+void drawRow(Context& context, std::span<const editor::HierarchyRow> rows, const editor::HierarchyRow& row, const RowStyle& style,
+             bool filtering) {
   editor::Editor& editor = context.session.editor();
   const Skeleton& skeleton = editor.skeleton();
   const JointDesc& desc = skeleton.joint(row.joint);
@@ -96,11 +97,24 @@ void drawRow(Context& context, const editor::HierarchyRow& row, const RowStyle& 
     if (gx < clipLeft || gx > clipRight) continue;
     draw->AddLine(ImVec2(gx, origin.y), ImVec2(gx, origin.y + style.height), theme::kGuideLine);
   }
-  const bool selected = editor.selected() == row.joint;
-  // The row's selectable spans the content width, so a click anywhere on it selects.
-  if (ImGui::Selectable("##row", selected, ImGuiSelectableFlags_AllowItemOverlap, ImVec2(0, style.height - ImGui::GetStyle().ItemSpacing.y))) {
-    editor.select(row.joint);
+  const bool active = editor.selected() == row.joint;
+  const bool selected = active || editor.isSelected(row.joint);
+  // The row's selectable spans the content width, so a click anywhere on it selects: ctrl+click
+  // toggles the joint in the selection, shift+click selects the rows from the active joint's to it.
+  // Selected rows besides the active one are lit more faintly.
+  if (selected && !active) {
+    ImVec4 faint = ImGui::GetStyleColorVec4(ImGuiCol_Header);
+    faint.w *= 0.45f;
+    ImGui::PushStyleColor(ImGuiCol_Header, faint);
   }
+  if (ImGui::Selectable("##row", selected, ImGuiSelectableFlags_AllowItemOverlap, ImVec2(0, style.height - ImGui::GetStyle().ItemSpacing.y))) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyCtrl) editor.toggleSelect(row.joint);
+    else if (io.KeyShift) editor.setSelection(editor::rowRange(rows, editor.selected(), row.joint), row.joint);
+    else editor.select(row.joint);
+    context.ui.hierarchyScrolledTo = editor.selected();  // clicked here: it is in view already
+  }
+  if (selected && !active) ImGui::PopStyleColor();
   if (ImGui::IsItemHovered()) {
     context.view.hovered = row.joint;
     const std::string parent = desc.parent == kNoParent ? "" : ", child of " + skeleton.joint(desc.parent).name;
@@ -211,7 +225,7 @@ void drawHierarchyPanel(Context& context, const Layout& layout) {
   ImGuiListClipper clipper;
   clipper.Begin(static_cast<int>(rows.size()), style.height);
   while (clipper.Step()) {
-    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) drawRow(context, rows[static_cast<std::size_t>(i)], style, filtering);
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) drawRow(context, rows, rows[static_cast<std::size_t>(i)], style, filtering);
   }
   ImGui::EndChild();
   ImGui::End();

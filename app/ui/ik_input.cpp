@@ -39,7 +39,16 @@ bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport) {
       drag.cancel(editor);  // the pose it started from, and no undo step
       context.ui.escapeTaken = true;
     } else if (ImGui::IsMouseReleased(0)) {
-      drag.commit(editor);
+      // Ctrl+click (no drag) on a box toggles its joint in the selection instead of an IK drag.
+      if (context.ui.ikCtrlClick && io.MouseDragMaxDistanceSqr[0] < theme::kClickSlopPixels * theme::kClickSlopPixels) {
+        const JointIndex joint = drag.joint();
+        drag.cancel(editor);
+        // The drag selected its joint alone: back to the selection before it, then the toggle.
+        editor.setSelection(context.ui.selectionBeforeIk, context.ui.activeBeforeIk);
+        editor.toggleSelect(joint);
+      } else {
+        drag.commit(editor);
+      }
     } else {
       if (io.MouseWheel > 0.0f) drag.lengthen(editor);
       if (io.MouseWheel < 0.0f) drag.shorten(editor);
@@ -52,6 +61,9 @@ bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport) {
   const bool wantsIk = io.KeyCtrl || context.ui.ikTool;
   if (!overViewport || !wantsIk || !ImGui::IsMouseClicked(0)) return false;
   // A click on empty space orbits as usual; on a box it grabs the point under the cursor.
+  context.ui.ikCtrlClick = io.KeyCtrl;
+  context.ui.selectionBeforeIk.assign(editor.selection().begin(), editor.selection().end());
+  context.ui.activeBeforeIk = editor.selected();
   return drag.beginAtCursor(editor, context.view.camera, context.view.viewport, cursor);
 }
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <string>
 
 #include <imgui.h>
 
@@ -66,6 +67,40 @@ void drawEulerOrder(Context& context, JointIndex index) {
   }
 }
 
+// With several joints selected: "3 joints: knee_l, knee_r, elbow_l", and which of them the
+// sliders move (the active joint's type) and which they leave (other types).
+void drawSelectionHeader(Context& context) {
+  const auto wrappedDisabled = [](const char* format, auto... args) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped(format, args...);
+    ImGui::PopStyleColor();
+  };
+  const editor::Editor& editor = context.session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+  const auto selection = editor.selection();
+  std::string names;
+  for (std::size_t i = 0; i < selection.size() && i < 8; ++i) names += (i ? ", " : "") + skeleton.joint(selection[i]).name;
+  if (selection.size() > 8) names += ", ...";
+  ImGui::TextWrapped("%d joints: %s", static_cast<int>(selection.size()), names.c_str());
+  const JointDesc& active = skeleton.joint(*editor.selected());
+  int same = 0;
+  std::string others;
+  for (JointIndex joint : selection) {
+    const JointDesc& desc = skeleton.joint(joint);
+    if (desc.type == active.type && !desc.mimic) ++same;
+    else if (joint != *editor.selected()) others += (others.empty() ? "" : ", ") + desc.name;
+  }
+  if (same > 1) {
+    wrappedDisabled("Sliders move the %d %s joints by the same amount (each within its limits); values shown: %s", same,
+                        std::string(toString(active.type)).c_str(), active.name.c_str());
+  } else {
+    wrappedDisabled("No other selected joint is %s: the sliders move %s only", std::string(toString(active.type)).c_str(),
+                        active.name.c_str());
+  }
+  if (!others.empty()) wrappedDisabled("Not moved by the sliders (another type): %s", others.c_str());
+  ImGui::Separator();
+}
+
 }  // namespace
 
 void drawJointPanel(Context& context, const Layout& layout) {
@@ -79,6 +114,7 @@ void drawJointPanel(Context& context, const Layout& layout) {
   const Skeleton& skeleton = editor.skeleton();
   if (const auto selected = editor.selected()) {
     const JointDesc& joint = skeleton.joint(*selected);
+    if (editor.selection().size() > 1) drawSelectionHeader(context);
     ImGui::Text("%s", joint.name.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("%s%s%s", std::string(toString(joint.type)).c_str(), traits(joint.type).hasOrder ? ", order " : "",

@@ -165,6 +165,7 @@ void drawViewMenu(Context& context) {
   }
   ImGui::MenuItem("Orthographic", "Numpad 5", &view.camera.orthographic);
   ImGui::MenuItem("FK inspector", nullptr, &context.ui.showFkInspector);
+  ImGui::MenuItem("Selection sets", "Shift+S", &context.ui.showSelectionSets);
   ImGui::Separator();
   if (ImGui::MenuItem("Front", "Numpad 1")) applyPreset(view, session, CameraPreset::Front);
   if (ImGui::MenuItem("Back", "Ctrl+Numpad 1")) applyPreset(view, session, CameraPreset::Back);
@@ -278,6 +279,8 @@ void handleShortcuts(Context& context) {
   if (pressed(GLFW_KEY_KP_9)) applyPreset(view, session, CameraPreset::ThreeQuarter);
   if (keys.count(GLFW_KEY_KP_5) % 2 == 1) view.camera.orthographic = !view.camera.orthographic;
   if (pressed(GLFW_KEY_ESCAPE) && !context.ui.escapeTaken) editor.select(std::nullopt);
+  // Multi-select (selection_sets_panel.cpp): shift+S shows or hides the Selection sets panel.
+  if (keys.count(GLFW_KEY_S, kModShift, kModCtrl | kModAlt) % 2 == 1) context.ui.showSelectionSets = !context.ui.showSelectionSets;
 }
 
 }  // namespace posekit::ui

@@ -39,6 +39,7 @@ void drawDopeSheet(Context& context, float height);
 // to run over all three.
 ImDrawList* drawCurveView(Context& context);
 void drawFkInspector(Context& context);  // View > FK inspector (fk_inspector.cpp)
+void drawSelectionSetsPanel(Context& context);  // View > Selection sets (selection_sets_panel.cpp)
 void runLint(Context& context);         // File > Lint (lint_dialog.cpp): lints and shows the list
 void drawLintDialog(Context& context);
 void drawDialogs(Context& context);  // unsaved changes, recovery, help, about

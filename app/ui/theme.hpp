@@ -29,6 +29,8 @@ inline const ImU32 kCursorLabelBackground = IM_COL32(0, 0, 0, 150);  // behind t
 // The IK drag's label, and the pins' markers (in the viewport and the hierarchy).
 inline const ImU32 kChain = IM_COL32(90, 230, 205, 255);
 inline const ImU32 kPin = IM_COL32(255, 90, 160, 255);
+inline const ImU32 kBoxSelectFill = IM_COL32(255, 160, 40, 40);   // the viewport's box select
+inline const ImU32 kBoxSelectEdge = IM_COL32(255, 170, 60, 230);
 inline const ImVec4 kPinText(1.0f, 0.35f, 0.63f, 1.0f);
 // The ruler's ticks and labels and the curve view's value grid: from ImGui's text colours, so
 // they read in the light theme too.

@@ -194,9 +194,9 @@ void drawTimelinePanel(Context& context, const Layout& layout) {
   ImGui::TextDisabled("|");
   ImGui::SameLine();
   ImGui::BeginDisabled(!editor.selected());
-  if (ImGui::Button("Key")) editor.keyJoint(*editor.selected());
+  if (ImGui::Button("Key")) editor.keySelection();
   ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Key the selected joint (K or I)");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Key the selected joints (K or I)");
   ImGui::SameLine();
   if (ImGui::Button("Key all")) editor.keyAll();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Key every DOF (shift+K)");
@@ -278,7 +278,7 @@ void handleTimelineShortcuts(Context& context) {
   if (presses.pressed(GLFW_KEY_K, kModShift, kModCtrl) || presses.pressed(GLFW_KEY_I, kModShift, kModCtrl)) editor.keyAll();
   if ((presses.pressed(GLFW_KEY_K, 0, kModCtrl | kModShift) || presses.pressed(GLFW_KEY_I, 0, kModCtrl | kModShift)) &&
       editor.selected()) {
-    editor.keyJoint(*editor.selected());
+    editor.keySelection();  // every selected joint
   }
 }
 

@@ -30,6 +30,7 @@ void drawUi(Context& context, float contentScale, float pixelRatio) {
   drawTimelinePanel(context, layout);
   drawSplitters(context, layout);  // after the panels, so a press on a bar is the bar's
   drawFkInspector(context);
+  drawSelectionSetsPanel(context);
   drawLintDialog(context);
   drawDialogs(context);
   if (context.ui.modalTransform.active()) return;  // its keys (numpad digits, X, Y, Z) are its own

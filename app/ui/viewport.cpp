@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "editor/box_select.hpp"
 #include "panels.hpp"
 #include "posekit/geometry/ray_box.hpp"
 #include "posekit/math/conventions.hpp"
@@ -124,6 +125,54 @@ bool handleGizmo(Context& context, float pixelRatio, glm::vec2 cursor, bool over
   return drag.active() || ui.hoveredHandle.has_value();
 }
 
+// Box select: B arms it (the status bar says so), a left drag over the viewport draws the box,
+// the release selects the joints whose origins lie in it (ctrl or shift held: adds them). Esc
+// or a right-click disarms. True while it has the mouse.
+bool handleBoxSelect(Context& context, float pixelRatio, glm::vec2 cursor, bool overViewport) {
+  BoxSelect& box = context.ui.boxSelect;
+  const ImGuiIO& io = ImGui::GetIO();
+  editor::View& view = context.view;
+  if (!io.WantCaptureKeyboard && !io.WantTextInput && context.ui.keys.pressed(GLFW_KEY_B, 0, kModCtrl | kModShift)) {
+    box.armed = !box.armed || box.active;
+    if (box.armed) context.session.setStatus("Box select: drag over the joints (ctrl or shift adds; Esc cancels)");
+  }
+  if (!box.armed && !box.active) return false;
+  if (context.ui.keys.pressed(GLFW_KEY_ESCAPE) || ImGui::IsMouseClicked(1)) {
+    box = BoxSelect{};
+    context.ui.escapeTaken = true;
+    return true;
+  }
+  if (!box.active) {
+    if (!overViewport || !ImGui::IsMouseClicked(0)) return false;
+    box.active = true;
+    box.adding = io.KeyCtrl || io.KeyShift;
+    box.startX = cursor.x;
+    box.startY = cursor.y;
+  }
+  const glm::vec2 start(box.startX, box.startY);
+  const auto toWindow = [&](glm::vec2 p) {
+    return ImVec2((p.x + static_cast<float>(view.viewport.x)) / pixelRatio, (p.y + static_cast<float>(view.viewport.y)) / pixelRatio);
+  };
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  draw->AddRectFilled(toWindow(glm::min(start, cursor)), toWindow(glm::max(start, cursor)), theme::kBoxSelectFill);
+  draw->AddRect(toWindow(glm::min(start, cursor)), toWindow(glm::max(start, cursor)), theme::kBoxSelectEdge);
+  if (ImGui::IsMouseReleased(0)) {
+    editor::Session& session = context.session;
+    session.refresh();
+    const std::vector<JointIndex> inside = editor::jointsInViewportBox(session.fk().world, view.camera, view.viewport, start, cursor);
+    editor::Editor& editor = session.editor();
+    if (box.adding || io.KeyCtrl || io.KeyShift) {  // at the press or the release: ctrl may go up with the button
+      for (JointIndex joint : inside) editor.addToSelection(joint);
+    } else {
+      editor.setSelection(inside, editor.selected());
+    }
+    session.setStatus("Box select: " + std::to_string(inside.size()) + " joint" + (inside.size() == 1 ? "" : "s") + ", " +
+                      std::to_string(editor.selection().size()) + " selected");
+    box = BoxSelect{};
+  }
+  return true;
+}
+
 }  // namespace
 
 void handleViewportInput(Context& context, float pixelRatio) {
@@ -137,6 +186,7 @@ void handleViewportInput(Context& context, float pixelRatio) {
   const bool overViewport = vp.contains(mx, my) && !io.WantCaptureMouse && !overToolbar;
 
   const glm::vec2 cursor(mx - vp.x, my - vp.y);
+  if (handleBoxSelect(context, pixelRatio, cursor, overViewport && !drag.active)) return;
   const bool ikDragging = context.session.ikDrag().active(context.session.editor());
   if (handleGizmo(context, pixelRatio, cursor, overViewport && !drag.active && !ikDragging)) return;
   if (handleIkInput(context, cursor, overViewport && !drag.active)) return;
@@ -169,7 +219,12 @@ void handleViewportInput(Context& context, float pixelRatio) {
   }
   if (ImGui::IsMouseReleased(drag.button)) {
     // A click that did not drag selects what is under it; on empty space it clears the selection.
-    if (drag.button == 0 && !drag.moved) context.session.editor().select(view.hovered);
+    // With ctrl it toggles the joint in the selection (and empty space keeps the selection).
+    if (drag.button == 0 && !drag.moved) {
+      editor::Editor& editor = context.session.editor();
+      if (!io.KeyCtrl) editor.select(view.hovered);
+      else if (view.hovered) editor.toggleSelect(*view.hovered);
+    }
     drag.active = false;
   }
 }

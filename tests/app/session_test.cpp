@@ -84,7 +84,7 @@ TEST_CASE("session: a recovery whose pose does not read changes nothing and says
   Session session(document(kRobot));
   session.editor().setParam(0, 0.25f);
   const Pose pose = session.editor().pose();
-  editor::Recovery recovery{kHuman, std::nullopt, {}, "{\"format\": \"posekit-pose\", \"version\": 1,", {}, {}, {}};
+  editor::Recovery recovery{kHuman, std::nullopt, {}, "{\"format\": \"posekit-pose\", \"version\": 1,", {}, {}, {}, {}};
   CHECK_FALSE(session.restoreRecovery(recovery));
   CHECK(session.document().rigPath == kRobot);  // the rig was not replaced (the old half-restore)
   CHECK(session.editor().pose() == pose);
@@ -96,7 +96,7 @@ TEST_CASE("session: a recovery whose animation does not read changes nothing, an
   Session donor(document(kHuman));
   donor.editor().setParam(param(donor, "elbow_l", "angle"), 0.5f);
   const std::string poseJson = io::writePose(donor.skeleton(), donor.editor().pose());
-  editor::Recovery recovery{kHuman, std::nullopt, {}, poseJson, {}, "{\"format\": \"posekit-anim\"}", {}};
+  editor::Recovery recovery{kHuman, std::nullopt, {}, poseJson, {}, "{\"format\": \"posekit-anim\"}", {}, {}};
   Session session(document(kRobot));
   CHECK_FALSE(session.restoreRecovery(recovery));
   CHECK(session.document().rigPath == kRobot);
@@ -107,7 +107,7 @@ TEST_CASE("session: a recovery whose animation does not read changes nothing, an
 TEST_CASE("session: a recovery whose rig is gone changes nothing") {
   test::TempDir dir;
   Session session(document(kRobot));
-  editor::Recovery recovery{dir / "missing.json", std::nullopt, {}, "{}", {}, {}, {}};
+  editor::Recovery recovery{dir / "missing.json", std::nullopt, {}, "{}", {}, {}, {}, {}};
   CHECK_FALSE(session.restoreRecovery(recovery));
   CHECK(session.document().rigPath == kRobot);
   CHECK(session.status().error);

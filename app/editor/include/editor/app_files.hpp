@@ -4,12 +4,14 @@
 // pose, written while editing and removed on a clean exit.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "editor/editor.hpp"
 #include "editor/panel_layout.hpp"
+#include "editor/selection_sets.hpp"
 #include "posekit/io/bvh.hpp"
 
 namespace posekit::editor {
@@ -30,6 +32,8 @@ struct Settings {
   bool localAxes = true;
   PanelLayout panels;  // the sizes dragged to (panel_hierarchy=, panel_joint_panel=, ...); unset ones default
   std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
+  // Named selection sets by rig path ([selection_sets]: selection_set=RIG<tab>NAME<tab>JOINT...).
+  std::map<std::string, std::vector<SelectionSet>> selectionSets;
 
   static constexpr std::size_t kMaxRecent = 10;
   void addRecent(const std::filesystem::path& path) { addRecentFile(recentFiles, path); }
@@ -48,11 +52,15 @@ struct Recovery {
   std::filesystem::path animationPath;  // may be empty
   std::string animationJson;            // a posekit-anim document; empty when the animation was saved
   std::string rigJson;  // a posekit rig document when the rig changed since it was opened (Euler orders); else empty
+  // The open rig's named selection sets (nullopt: a file written before they were kept).
+  std::optional<std::vector<SelectionSet>> selectionSets;
 };
 
-// `bvh`: the options the rig was imported with, when the rig path is a BVH clip.
+// `bvh`: the options the rig was imported with, when the rig path is a BVH clip; `sets`: the
+// rig's named selection sets, kept last in the file.
 std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
-                                         const io::BvhReadOptions* bvh = nullptr);
+                                         const io::BvhReadOptions* bvh = nullptr,
+                                         const std::vector<SelectionSet>* sets = nullptr);
 std::optional<Recovery> readRecovery(const std::filesystem::path& file);
 
 }  // namespace posekit::editor

@@ -136,9 +136,41 @@ class Editor {
   void setFps(double fps);
   void setRange(double start, double end);
 
-  // --- selection ---
+  // --- selection: a set of joints with one active joint (the last clicked). The active joint is
+  // what the joint panel's title, the gizmo, R / G, the breadcrumb and the curve view use; the
+  // set is what keying, the joint panel's shared-DOF edits and the viewport's highlight use.
+  // Selection changes are not undo steps. ---
+  // The active joint (nullopt when nothing is selected).
   std::optional<JointIndex> selected() const { return selected_; }
+  // Every selected joint, ascending by index (the active one included); empty when none.
+  std::span<const JointIndex> selection() const { return selection_; }
+  bool isSelected(JointIndex joint) const;
+  // Replaces the selection by `joint` alone (it becomes active), or clears it with nullopt.
   void select(std::optional<JointIndex> joint);
+  // Ctrl+click: a joint not selected is added and becomes active; a selected one is taken out
+  // (when it was active, the joint selected before it in click order becomes active).
+  void toggleSelect(JointIndex joint);
+  // Adds `joint` (it becomes active); selected already: it only becomes active.
+  void addToSelection(JointIndex joint);
+  // Replaces the selection by `joints` (out-of-range ones and repeats dropped); `active` becomes
+  // the active joint when it is among them, else the last of `joints`.
+  void setSelection(std::span<const JointIndex> joints, std::optional<JointIndex> active = std::nullopt);
+
+  // --- shared-DOF edits of the selection: the DOF `param` of the active joint and the same DOF
+  // (by position) of every other selected joint of the active joint's type. A change applies as
+  // a delta: each joint's DOF moves by what the active one moves, then is clamped to its own
+  // limits (and locks hold). With one joint selected, or `param` not the active joint's, these
+  // are setParam / dragParam. ---
+  // The parameters that move together with `param`: `param` first, then the others ascending.
+  std::vector<int> sharedParams(int param) const;
+  // "Set knee_l.angle" or "Set angle on 3 joints": the undo label of a shared edit.
+  std::string sharedParamLabel(int param) const;
+  void setSharedParam(int param, float value);   // one undo step
+  // During a drag (beginDrag .. endDrag: one undo step); the delta is taken from the drag's start.
+  void dragSharedParam(int param, float value);
+  // Keys every selected joint's DOFs at the current frame: one undo step ("Key 3 joints at 12").
+  void keySelection();
+  void keyJoints(std::span<const JointIndex> joints);
 
   // --- edits: each is one undo step; values are radians and metres, clamped to limits (unless
   // limits are ignored), and a locked parameter keeps its value. A no-op edit records nothing.
@@ -258,6 +290,8 @@ class Editor {
   Document document_;
   Pose savedPose_;
   std::optional<JointIndex> selected_;
+  std::vector<JointIndex> selection_;   // ascending
+  std::vector<JointIndex> clickOrder_;  // the same joints, oldest click first (the active one last)
   std::vector<std::uint8_t> locked_;  // per parameter
   std::vector<std::uint8_t> pinned_;  // per joint
   std::deque<UndoStep> undo_;

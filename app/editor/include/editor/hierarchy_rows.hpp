@@ -33,6 +33,11 @@ std::vector<HierarchyRow> hierarchyRows(const Skeleton& skeleton, std::span<cons
 // Every joint whose name matches `filter`, in skeleton order (depth 0 each): the list mode.
 std::vector<HierarchyRow> hierarchyListRows(const Skeleton& skeleton, std::string_view filter);
 
+// Shift+click in the hierarchy: the joints of the rows from `anchor`'s row to `clicked`'s, both
+// included, in row order from the anchor (so the clicked joint comes last and becomes active).
+// Only {clicked} when the anchor has no row (collapsed away, filtered out, or nullopt).
+std::vector<JointIndex> rowRange(std::span<const HierarchyRow> rows, std::optional<JointIndex> anchor, JointIndex clicked);
+
 // The indent of one step down to `depth` (>= 1): `base` for the first three levels, then
 // shrinking by 0.8 per level down to `least`, so deep trees stay narrow and shallow ones read as usual.
 float hierarchyIndentStep(int depth, float base, float least);

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,7 @@
 #include "editor/app_files.hpp"
 #include "editor/editor.hpp"
 #include "editor/ik_drag.hpp"
+#include "editor/selection_sets.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/interchange.hpp"
 
@@ -99,6 +101,28 @@ class Session {
   // writes it), so undo takes it back.
   bool ikTo(std::string_view joint, const glm::vec3& target);
 
+  // --- named selection sets of the open rig (the Selection sets panel). The session keeps every
+  // rig's sets by its file's absolute path, so opening a rig brings back its own; settings.ini
+  // stores them all and the recovery file the open rig's. Not undo steps. ---
+  const std::vector<SelectionSet>& selectionSets() const;
+  // The built-in sets of the open rig (builtinSelectionSets), made when it opened.
+  const std::vector<SelectionSet>& builtinSets() const { return builtinSets_; }
+  // Saves the current selection (click order) as `name` (cleanSetName); a set of that name is
+  // replaced. False, with the reason in status(), for an empty name or selection.
+  bool saveSelectionSet(std::string_view name);
+  // False (and a message) for an index out of range, an empty name or one another set has.
+  bool renameSelectionSet(std::size_t index, std::string_view name);
+  bool deleteSelectionSet(std::size_t index);
+  // Selects the joints of `set` the rig has (the last one active); false when it has none.
+  bool selectSet(const SelectionSet& set);
+  // By name: the user's sets first, then the built-in ones (the script's `select-set`).
+  bool selectSet(std::string_view name);
+  // Every rig's sets, by rig path (settings.ini's [selection_sets]).
+  const std::map<std::string, std::vector<SelectionSet>>& allSelectionSets() const { return selectionSets_; }
+  void setAllSelectionSets(std::map<std::string, std::vector<SelectionSet>> sets) { selectionSets_ = std::move(sets); }
+  // Counts every change to the sets (the window saves settings.ini when it moves).
+  int selectionSetsRevision() const { return selectionSetsRevision_; }
+
   // The IK drag of the viewport; it keeps one solver workspace for the open rig.
   IkDrag& ikDrag() { return ikDrag_; }
   const IkDrag& ikDrag() const { return ikDrag_; }
@@ -150,6 +174,7 @@ class Session {
 
  private:
   void runPending();
+  std::vector<SelectionSet>& currentSets();
   void noteOpened(const std::filesystem::path& path);
 
   Editor editor_;
@@ -173,6 +198,12 @@ class Session {
   Clock::time_point playStartTime_;
   double playStartFrame_ = 0.0;
   Status status_;
+  std::map<std::string, std::vector<SelectionSet>> selectionSets_;  // by absolute rig path
+  std::vector<SelectionSet> builtinSets_;
+  int selectionSetsRevision_ = 0;
 };
+
+// The key a rig's selection sets are stored under: its path made absolute and normal.
+std::string selectionSetKey(const std::filesystem::path& rigPath);
 
 }  // namespace posekit::editor

@@ -47,7 +47,10 @@ struct SceneOptions {
   GridLayout gridLayout;
   bool bones = false;        // lines from each joint to its children
   bool jointDots = false;
-  std::optional<JointIndex> selected;
+  std::optional<JointIndex> selected;  // the active joint: palette.selected
+  // Per joint, non-zero: selected besides the active one (a multi-selection), drawn half way to
+  // palette.selected. Empty: none. Assigned each frame, like `highlighted`.
+  std::vector<std::uint8_t> alsoSelected;
   std::optional<JointIndex> hovered;
   std::optional<JointIndex> axesJoint;  // draw this joint's local axes (x red, y green, z blue)
   // Per joint, non-zero: tinted with palette.chain (an IK drag's chain). Empty: none. Assigned,

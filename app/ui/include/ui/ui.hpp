@@ -22,6 +22,15 @@
 
 namespace posekit::ui {
 
+// Box select in the viewport: B arms it, the next left drag draws the box (viewport pixels), the
+// release selects the joints whose origins it holds (ctrl or shift at the press or the release: adds them).
+struct BoxSelect {
+  bool armed = false;
+  bool active = false;
+  bool adding = false;  // ctrl or shift was held at the press
+  float startX = 0.0f, startY = 0.0f;
+};
+
 // A mouse button held over the 3D viewport.
 struct ViewportDrag {
   bool active = false;  // a button went down over the viewport and is still held
@@ -97,6 +106,14 @@ struct UiState {
   // The widgets' own state.
   FileDialog dialog;
   ViewportDrag viewportDrag;
+  BoxSelect boxSelect;
+  bool ikCtrlClick = false;       // the IK drag under way began with ctrl held (a ctrl+click toggles instead)
+  std::vector<JointIndex> selectionBeforeIk;  // what was selected when it began
+  std::optional<JointIndex> activeBeforeIk;
+  bool showSelectionSets = false;  // View > Selection sets
+  std::array<char, 64> selectionSetName{};  // the Selection sets panel's name field
+  std::optional<std::size_t> renamingSet;   // the set whose name is being edited
+  std::array<char, 64> renameBuffer{};
   editor::GizmoDrag gizmoDrag;               // a drag of one of the gizmo's handles
   std::optional<std::size_t> hoveredHandle;  // the gizmo handle under the cursor
   scene::Overlay gizmoOverlay;               // its drawing, reused frame after frame
