@@ -90,7 +90,9 @@ void drawSelectionHeader(Context& context) {
     if (desc.type == active.type && !desc.mimic) ++same;
     else if (joint != *editor.selected()) others += (others.empty() ? "" : ", ") + desc.name;
   }
-  if (same > 1) {
+  if (active.paramCount() == 0) {
+    wrappedDisabled("%s is fixed: select a joint with DOFs to edit the ones they share", active.name.c_str());
+  } else if (same > 1) {
     wrappedDisabled("Sliders move the %d %s joints by the same amount (each within its limits); values shown: %s", same,
                         std::string(toString(active.type)).c_str(), active.name.c_str());
   } else {

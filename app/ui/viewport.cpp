@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -164,7 +165,15 @@ bool handleBoxSelect(Context& context, float pixelRatio, glm::vec2 cursor, bool 
     if (box.adding || io.KeyCtrl || io.KeyShift) {  // at the press or the release: ctrl may go up with the button
       for (JointIndex joint : inside) editor.addToSelection(joint);
     } else {
-      editor.setSelection(inside, editor.selected());
+      // The active joint stays when it is inside; else the last one inside with DOFs to pose.
+      std::optional<JointIndex> active = editor.selected();
+      if (!active || std::find(inside.begin(), inside.end(), *active) == inside.end()) {
+        active.reset();
+        for (JointIndex joint : inside) {
+          if (session.skeleton().joint(joint).paramCount() > 0) active = joint;
+        }
+      }
+      editor.setSelection(inside, active);
     }
     session.setStatus("Box select: " + std::to_string(inside.size()) + " joint" + (inside.size() == 1 ? "" : "s") + ", " +
                       std::to_string(editor.selection().size()) + " selected");
