@@ -117,7 +117,12 @@ bool Session::selectSet(const SelectionSet& set) {
     setStatus("The rig has none of the joints of \"" + set.name + "\"", true);
     return false;
   }
-  editor_.setSelection(joints, joints.back());
+  // The last joint with DOFs is active (a built-in arm ends in a fixed hand tip, with nothing to pose).
+  JointIndex active = joints.back();
+  for (JointIndex joint : joints) {
+    if (skeleton().joint(joint).paramCount() > 0) active = joint;
+  }
+  editor_.setSelection(joints, active);
   return true;
 }
 

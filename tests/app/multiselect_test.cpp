@@ -330,6 +330,11 @@ TEST_CASE("multiselect: save a set, select it again (the same active joint), ren
   // Built-in sets by name, as the script's select-set does.
   REQUIRE(session.selectSet(std::string_view("left leg")));
   CHECK(names(rig, editor.selection()) == Names{"thigh_l", "knee_l", "ankle_l", "toe_l"});
+  CHECK(editor.selected() == joint(rig, "toe_l"));
+  // The arm ends in the fixed hand_tip_l: the wrist, the last joint with DOFs, is active.
+  REQUIRE(session.selectSet(std::string_view("left arm")));
+  CHECK(editor.selection().size() == 6);
+  CHECK(editor.selected() == joint(rig, "wrist_l"));
   CHECK_FALSE(session.selectSet(std::string_view("tail")));
 }
 

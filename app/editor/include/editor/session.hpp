@@ -113,7 +113,8 @@ class Session {
   // False (and a message) for an index out of range, an empty name or one another set has.
   bool renameSelectionSet(std::size_t index, std::string_view name);
   bool deleteSelectionSet(std::size_t index);
-  // Selects the joints of `set` the rig has (the last one active); false when it has none.
+  // Selects the joints of `set` the rig has (the last one with DOFs active, else the last); false
+  // when it has none.
   bool selectSet(const SelectionSet& set);
   // By name: the user's sets first, then the built-in ones (the script's `select-set`).
   bool selectSet(std::string_view name);
