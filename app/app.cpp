@@ -133,6 +133,7 @@ std::optional<int> App::init(const AppOptions& options) {
   s.view.localAxes = s.settings.localAxes;
   s.view.panels = s.settings.panels;
   s.view.onionSkin = s.settings.onionSkin;
+  session.setAllSelectionSets(s.settings.selectionSets);
   if (options.posePath && !session.openPose(*options.posePath)) {
     std::cerr << session.status().message << '\n';
     return cli::kExitBadFile;
@@ -277,10 +278,7 @@ bool App::frame() {
   {
     // Motion trails from this frame's document (edits and the playhead included), in the 3D view
     // under the panels and the gizmo.
-    const auto selected = session.editor().selected();
-    std::span<const JointIndex> selection;
-    if (selected) selection = std::span<const JointIndex>(&*selected, 1);
-    editor::updateMotionTrails(s.view.motionTrails, session.editor(), selection);
+    editor::updateMotionTrails(s.view.motionTrails, session.editor(), session.editor().selection());
     scene::drawMotionTrails(s.view.motionTrails.trails, s.view.camera,
                             glm::vec2(s.view.viewport.width, s.view.viewport.height), s.drawList.screen);
   }
@@ -340,6 +338,7 @@ int App::shutdown() {
   s.settings.poseLibrary = s.ui.poses.show;
   s.settings.poseBlend = s.ui.poses.blend;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();
+  if (s.session) s.settings.selectionSets = s.session->allSelectionSets();
   if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
   // A clean exit: the user saved or chose to discard, so the recovery file has done its job.
   if (s.session) s.session->removeRecovery();

@@ -51,10 +51,12 @@ void drawBreakdownPanel(Context& context) {
   UiState::BreakdownState& state = context.ui.breakdown;
   context.view.breakdownSlider = {};
   context.view.pushRelaxSlider = {};
-  // The scope: the selected joint, or every joint (with nothing selected, or "all joints").
+  // The scope: the selected joints, or every joint (with nothing selected, or "all joints").
   std::vector<JointIndex> joints;
-  if (!state.allJoints && editor.selected()) joints.push_back(*editor.selected());
-  const std::string scope = joints.empty() ? std::string("every joint") : editor.skeleton().joint(joints.front()).name;
+  if (!state.allJoints) joints.assign(editor.selection().begin(), editor.selection().end());
+  const std::string scope = joints.empty()       ? std::string("every joint")
+                            : joints.size() == 1 ? editor.skeleton().joint(joints.front()).name
+                                                 : std::to_string(joints.size()) + " joints";
 
   ImGui::TextUnformatted("Breakdown");
   ImGui::SameLine();

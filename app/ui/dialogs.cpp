@@ -102,6 +102,11 @@ void drawShortcuts(UiState& ui) {
         {"P", "pin / unpin the selected joint (IK keeps it in place)"},
         {"Shift+E", "breakdown: 50 % between the keys around the playhead (Joint panel)"},
         {"M", "motion trails on / off (click a key dot: go to its frame)"},
+        {"Ctrl+click a box or a row", "add to / take out of the selection (the last clicked is active)"},
+        {"Shift+click a row", "select the rows from the active joint's to it"},
+        {"B, then left drag", "box select the joints inside (Ctrl or Shift: add)"},
+        {"K or I / Shift+K", "key the selected joints / every DOF"},
+        {"Shift+S", "Selection sets panel"},
         {"Esc", "clear the selection"},  {"Ctrl+Q", "quit"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

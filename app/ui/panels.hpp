@@ -43,6 +43,7 @@ void drawDopeSheet(Context& context, float height);
 ImDrawList* drawCurveView(Context& context);
 void drawFkInspector(Context& context);  // View > FK inspector (fk_inspector.cpp)
 void drawPoseLibrary(Context& context);  // View > Pose library: the Poses panel (pose_library_panel.cpp)
+void drawSelectionSetsPanel(Context& context);  // View > Selection sets (selection_sets_panel.cpp)
 void runLint(Context& context);         // File > Lint (lint_dialog.cpp): lints and shows the list
 void drawLintDialog(Context& context);
 // View > Onion skin and its settings, and its key O (onion_skin_menu.cpp).

@@ -21,12 +21,9 @@ void setName(PoseLibraryState& state, const std::string& name) {
   std::copy_n(name.begin(), std::min(name.size(), state.name.size() - 1), state.name.begin());
 }
 
-// The joints "the selection" means for now: the selected joint (empty when none). Multi-select
-// will pass its whole set here.
+// The selected joints (empty when none).
 std::vector<JointIndex> selectedJoints(const editor::Editor& editor) {
-  std::vector<JointIndex> joints;
-  if (const auto selected = editor.selected()) joints.push_back(*selected);
-  return joints;
+  return {editor.selection().begin(), editor.selection().end()};
 }
 
 void applyEntry(Context& context, const editor::LibraryEntry& entry, bool selectionOnly) {

@@ -4,12 +4,14 @@
 // pose, written while editing and removed on a clean exit.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "editor/editor.hpp"
 #include "editor/panel_layout.hpp"
+#include "editor/selection_sets.hpp"
 #include "posekit/io/bvh.hpp"
 #include "scene/onion_skin.hpp"
 
@@ -35,6 +37,8 @@ struct Settings {
   // [pose_library]
   bool poseLibrary = false;    // pose_library_show: the Poses panel is open
   float poseBlend = 1.0f;      // pose_library_blend: its blend slider, 0..1
+  // Named selection sets by rig path ([selection_sets]: selection_set=RIG<tab>NAME<tab>JOINT...).
+  std::map<std::string, std::vector<SelectionSet>> selectionSets;
 
   static constexpr std::size_t kMaxRecent = 10;
   void addRecent(const std::filesystem::path& path) { addRecentFile(recentFiles, path); }
@@ -53,11 +57,15 @@ struct Recovery {
   std::filesystem::path animationPath;  // may be empty
   std::string animationJson;            // a posekit-anim document; empty when the animation was saved
   std::string rigJson;  // a posekit rig document when the rig changed since it was opened (Euler orders); else empty
+  // The open rig's named selection sets (nullopt: a file written before they were kept).
+  std::optional<std::vector<SelectionSet>> selectionSets;
 };
 
-// `bvh`: the options the rig was imported with, when the rig path is a BVH clip.
+// `bvh`: the options the rig was imported with, when the rig path is a BVH clip; `sets`: the
+// rig's named selection sets, kept last in the file.
 std::optional<std::string> writeRecovery(const std::filesystem::path& file, const Editor& editor,
-                                         const io::BvhReadOptions* bvh = nullptr);
+                                         const io::BvhReadOptions* bvh = nullptr,
+                                         const std::vector<SelectionSet>* sets = nullptr);
 std::optional<Recovery> readRecovery(const std::filesystem::path& file);
 
 }  // namespace posekit::editor

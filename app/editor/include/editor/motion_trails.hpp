@@ -6,7 +6,7 @@
 //   Poses: each frame as scrubbing there would show it (Editor::poseAt); the playhead's own frame
 //     shows the pose as it stands, unkeyed edits and drags included, so the trail runs through the
 //     figure while it is edited.
-//   Joints: the selection's (the UI passes the selected joint), or every joint with allJoints.
+//   Joints: the selection's (every selected joint), or every joint with allJoints.
 // Nothing is built while the animation has no curves.
 
 #include <optional>
