@@ -668,7 +668,8 @@ bool Editor::applyPoseBlend(const Pose& pose, std::span<const JointIndex> listed
   }
   if (!only.empty()) std::erase_if(joints, [&](JointIndex j) { return std::find(only.begin(), only.end(), j) == only.end(); });
   if (joints.empty()) return false;
-  Pose next = blendPose(rig, document_.pose, target, amount, joints);
+  // Unclamped here: commit clamps what the blend changed, and keeps it with Ignore limits on.
+  Pose next = blendPose(rig, document_.pose, target, amount, joints, false);
   const Pose before = document_.pose;
   commit(std::move(next), std::move(label));
   return document_.pose != before;

@@ -31,7 +31,7 @@ glm::quat slerpShortest(glm::quat q, glm::quat r, float t) {
 }
 
 void blendJoint(const Skeleton& skeleton, const JointDesc& joint, std::span<const float> from, std::span<const float> to,
-                float t, std::span<float> out) {
+                float t, bool applyLimits, std::span<float> out) {
   const int euler = joint.eulerParam();
   for (int p = joint.firstParam; p < joint.firstParam + joint.paramCount(); ++p) {
     if (euler >= 0 && p >= euler && p < euler + 3) continue;
@@ -57,14 +57,16 @@ void blendJoint(const Skeleton& skeleton, const JointDesc& joint, std::span<cons
   }
   for (int p = joint.firstParam; p < joint.firstParam + joint.paramCount(); ++p) {
     const ParamLimit& limit = skeleton.paramLimit(p);
-    out[p] = std::isnan(out[p]) ? limit.defaultValue : std::clamp(out[p], limit.min, limit.max);
+    if (std::isnan(out[p])) out[p] = limit.defaultValue;
+    else if (applyLimits) out[p] = std::clamp(out[p], limit.min, limit.max);
   }
-  if (joint.swingTwist) clampSwingTwist(joint, out, from);
+  if (applyLimits && joint.swingTwist) clampSwingTwist(joint, out, from);
 }
 
 }  // namespace
 
-Pose blendPose(const Skeleton& skeleton, const Pose& from, const Pose& to, float t, std::span<const JointIndex> joints) {
+Pose blendPose(const Skeleton& skeleton, const Pose& from, const Pose& to, float t, std::span<const JointIndex> joints,
+               bool applyLimits) {
   const auto count = static_cast<std::size_t>(skeleton.paramCount());
   if (from.params.size() != count || to.params.size() != count) {
     throw std::invalid_argument("blendPose: poses have " + std::to_string(from.params.size()) + " and " +
@@ -79,9 +81,9 @@ Pose blendPose(const Skeleton& skeleton, const Pose& from, const Pose& to, float
   Pose result = from;
   if (t == 0.0f) return result;
   if (joints.empty()) {
-    for (const JointDesc& joint : skeleton.joints()) blendJoint(skeleton, joint, from.params, to.params, t, result.params);
+    for (const JointDesc& joint : skeleton.joints()) blendJoint(skeleton, joint, from.params, to.params, t, applyLimits, result.params);
   } else {
-    for (const JointIndex j : joints) blendJoint(skeleton, skeleton.joint(j), from.params, to.params, t, result.params);
+    for (const JointIndex j : joints) blendJoint(skeleton, skeleton.joint(j), from.params, to.params, t, applyLimits, result.params);
   }
   applyMimic(skeleton, result.params);
   return result;

@@ -22,6 +22,9 @@ namespace posekit {
 // t = 0 gives `from` unchanged. t outside [0, 1] extrapolates (the breakdown tool's overshoot):
 // linearly, and for rotations along the same great circle. Throws std::invalid_argument when a
 // pose does not fit the skeleton or a joint index is out of range.
-Pose blendPose(const Skeleton& skeleton, const Pose& from, const Pose& to, float t, std::span<const JointIndex> joints = {});
+// Without `applyLimits` the blended DOFs are not clamped or projected (NaNs still become defaults,
+// mimics still follow): for a caller that applies limits itself, as the editor's edits do.
+Pose blendPose(const Skeleton& skeleton, const Pose& from, const Pose& to, float t, std::span<const JointIndex> joints = {},
+               bool applyLimits = true);
 
 }  // namespace posekit
