@@ -72,6 +72,11 @@ std::optional<std::string> PoseLibrary::checkName(std::string_view name) {
 std::optional<std::string> PoseLibrary::save(std::string_view name, const Skeleton& skeleton, const Pose& pose,
                                              std::span<const JointIndex> joints, bool overwrite) {
   if (auto why = checkName(name)) return "Cannot save pose \"" + std::string(name) + "\": " + *why;
+  // A partial pose of joints without DOFs (fixed ones only) would hold no values, and a pose file
+  // with none reads back as a whole pose: applying it would reset the figure.
+  if (!joints.empty() && std::none_of(joints.begin(), joints.end(), [&](JointIndex j) { return skeleton.joint(j).paramCount() > 0; })) {
+    return "Cannot save pose \"" + std::string(name) + "\": none of the selected joints has a value to save (they are fixed)";
+  }
   const auto user = userFolder();
   if (!user) return "No user pose folder to save into";
   const std::filesystem::path path = folders_[*user].path / (std::string(name) + ".json");

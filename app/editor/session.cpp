@@ -187,10 +187,19 @@ bool Session::openRig(const std::filesystem::path& path) {
 }
 
 bool Session::openPose(const std::filesystem::path& path) {
-  auto pose = io::loadPoseFile(path, editor_.skeleton());
+  std::vector<JointIndex> listed;
+  auto pose = io::loadPoseFile(path, editor_.skeleton(), &listed);
   if (!pose) {
     setStatus(pose.error().toString(), true);
     return false;
+  }
+  if (!listed.empty()) {
+    // A partial pose (the pose library's save of a selection) changes only the joints it lists,
+    // and does not become the document's file: saving must not write the whole figure over it.
+    editor_.applyPoseBlend(pose.value(), listed, {}, 1.0f, false, "Open " + path.filename().string());
+    noteOpened(path);
+    setStatus("Applied partial pose " + path.string() + " (" + std::to_string(listed.size()) + " joints)");
+    return true;
   }
   editor_.applyPose(pose.value(), "Open " + path.filename().string());
   editor_.markSaved(path);

@@ -119,11 +119,71 @@ TEST_CASE("pose library: the blend slider applies a pose partway, by slerp") {
   const Pose start = editor.pose();
   const Pose reaching = loadBundled(skeleton, "reaching.json");
   CHECK(editor.applyPoseBlend(reaching, {}, {}, 0.5f, false, "Pose reaching 50%"));
-  CHECK(worldDifference(worldOf(skeleton, editor.pose()), worldOf(skeleton, blendPose(skeleton, start, reaching, 0.5f))) < 1e-6f);
+  // The shoulder (spherical) turns to the slerp midpoint of its two orientations: the normalised
+  // sum of the two quaternions (taken on the same side), built here from glm's own conversion.
+  const JointDesc& shoulder = skeleton.joint(*skeleton.findJoint("upper_arm_l"));
+  const auto angles = [&](const Pose& p) {
+    const int first = shoulder.eulerParam();
+    return glm::vec3(p.params[first], p.params[first + 1], p.params[first + 2]);
+  };
+  const glm::quat qa = glm::quat_cast(eulerToMatrix(shoulder.order, angles(start)));
+  glm::quat qb = glm::quat_cast(eulerToMatrix(shoulder.order, angles(reaching)));
+  if (glm::dot(qa, qb) < 0.0f) qb = -qb;
+  REQUIRE(std::abs(glm::dot(qa, qb)) < 0.999f);  // the pose really turns the shoulder
+  const glm::mat3 midpoint = glm::mat3_cast(glm::normalize(qa + qb));
+  CHECK(test::maxDifference(eulerToMatrix(shoulder.order, angles(editor.pose())), midpoint) < 1e-5f);
   // The elbow (revolute) is halfway in angle.
   const int elbow = skeleton.joint(*skeleton.findJoint("elbow_l")).firstParam;
   CHECK(editor.pose().params[elbow] == doctest::Approx(0.5f * (start.params[elbow] + reaching.params[elbow])));
   CHECK_FALSE(editor.applyPoseBlend(reaching, {}, {}, 0.0f, false, "nothing"));  // 0: no change, no step
+}
+
+TEST_CASE("pose library: with Ignore limits on, a pose's values outside the limits are kept") {
+  auto session = test::humanSession();
+  editor::Editor& editor = session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+  const int elbow = skeleton.joint(*skeleton.findJoint("elbow_l")).firstParam;
+  Pose beyond = editor.pose();
+  beyond.params[elbow] = skeleton.paramLimit(elbow).max + 0.5f;
+  editor.setIgnoreLimits(true);
+  CHECK(editor.applyPoseBlend(beyond, {}, {}, 1.0f, false, "Pose beyond"));
+  CHECK(editor.pose().params[elbow] == beyond.params[elbow]);
+  editor.undo();
+  editor.setIgnoreLimits(false);
+  CHECK(editor.applyPoseBlend(beyond, {}, {}, 1.0f, false, "Pose beyond"));
+  CHECK(editor.pose().params[elbow] == skeleton.paramLimit(elbow).max);
+}
+
+TEST_CASE("pose library: File > Open of a partial pose changes its joints only and does not become the pose's file") {
+  auto session = test::humanSession();
+  editor::Editor& editor = session.editor();
+  const Skeleton& skeleton = editor.skeleton();
+  test::TempDir dir;
+  PoseLibrary library(posekit::editor::defaultLibraryFolders(kBundled, dir.path()));
+  const Pose reaching = loadBundled(skeleton, "reaching.json");
+  const JointIndex elbow = *skeleton.findJoint("elbow_l");
+  const std::vector<JointIndex> only = {elbow};
+  REQUIRE_FALSE(library.save("elbow", skeleton, reaching, only));
+  const std::filesystem::path file = library.entries()[*library.findUserPose("elbow")].path;
+  const Pose sitting = loadBundled(skeleton, "sitting.json");
+  editor.applyPose(sitting, "start");
+  REQUIRE(session.openPose(file));
+  Pose expected = sitting;
+  expected.params[skeleton.joint(elbow).firstParam] = reaching.params[skeleton.joint(elbow).firstParam];
+  CHECK(editor.pose().params == expected.params);
+  CHECK(session.document().posePath != file);  // Ctrl+S will not write the whole figure over it
+}
+
+TEST_CASE("pose library: a selection of fixed joints only is not saved (it would read back as a whole pose)") {
+  test::TempDir dir;
+  auto session = test::humanSession();
+  const Skeleton& skeleton = session.editor().skeleton();
+  PoseLibrary library(posekit::editor::defaultLibraryFolders(kBundled, dir.path()));
+  const std::vector<JointIndex> tips = {*skeleton.findJoint("hand_tip_l"), *skeleton.findJoint("head_end")};
+  const auto error = library.save("tips", skeleton, session.editor().pose(), tips);
+  REQUIRE(error);
+  CHECK(error->find("none of the selected joints has a value") != std::string::npos);
+  CHECK_FALSE(library.findUserPose("tips"));
 }
 
 TEST_CASE("pose library: save a selection as a partial pose, which applies to those joints only") {
