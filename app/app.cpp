@@ -68,6 +68,7 @@ struct App::State {
   std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
   std::filesystem::path configFolder;
   editor::Settings settings;
+  int savedSelectionSetsRevision = 0;  // the session's selection sets as settings.ini last got them
   std::optional<editor::Session> session;
   editor::View view;
   ui::UiState ui;
@@ -241,6 +242,13 @@ bool App::frame() {
   if (s.busyFrames > 0) --s.busyFrames;
   if (!busy && !event && !s.window->closeRequested()) {
     session.maybeWriteRecovery(editor::Clock::now(), kRecoveryInterval);
+  // Selection sets are the user's work too: settings.ini gets them as soon as they change, not only
+  // at a clean exit (the recovery file holds them only while the document has unsaved work).
+  if (session.selectionSetsRevision() != s.savedSelectionSetsRevision) {
+    s.savedSelectionSetsRevision = session.selectionSetsRevision();
+    s.settings.selectionSets = session.allSelectionSets();
+    if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
+  }
     return true;
   }
   if (s.window->closeRequested()) {
