@@ -129,14 +129,23 @@ void MotionTrailBuilder::build(const Skeleton& skeleton, const Animation& animat
     for (const int param : keyParams_) {
       const Curve* curve = animation.curve(param);
       if (!curve) continue;
+      const auto mark = [&](double frame) {
+        const double whole = std::round(frame);
+        if (std::abs(frame - whole) > kFrameTolerance) return;
+        if (whole < range.first || whole > range.last) return;
+        out.keys[base + static_cast<std::size_t>(static_cast<int>(whole) - range.first)] = 1;
+      };
+      if (curve->isSampled()) {
+        // A sampled curve (a BVH import's) has a value every frame: its ends are its keys, as the
+        // dope sheet shows it (a band with a diamond at each end) and Editor::keyFrames lists it.
+        mark(curve->firstFrame());
+        mark(curve->lastFrame());
+        continue;
+      }
       const auto keys = curve->keys();
       auto it = std::lower_bound(keys.begin(), keys.end(), static_cast<double>(range.first) - kFrameTolerance,
                                  [](const Key& k, double frame) { return k.frame < frame; });
-      for (; it != keys.end() && it->frame <= static_cast<double>(range.last) + kFrameTolerance; ++it) {
-        const double whole = std::round(it->frame);
-        if (std::abs(it->frame - whole) > kFrameTolerance) continue;
-        out.keys[base + static_cast<std::size_t>(static_cast<int>(whole) - range.first)] = 1;
-      }
+      for (; it != keys.end() && it->frame <= static_cast<double>(range.last) + kFrameTolerance; ++it) mark(it->frame);
     }
   }
 }

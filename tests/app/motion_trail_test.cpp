@@ -150,6 +150,20 @@ TEST_CASE("motion trails: key parameters are the ancestors' DOFs and the joint's
   CHECK_THROWS_AS(scene::trailKeyParams(human, 999), std::invalid_argument);
 }
 
+TEST_CASE("motion trails: a sampled curve (a BVH import's) marks its two ends as keys") {
+  Slider s;
+  std::vector<float> samples;
+  for (int f = 2; f <= 9; ++f) samples.push_back(0.1f * static_cast<float>(f));
+  s.animation.setCurve(0, Curve::sampled(2.0, samples));  // frames 2 .. 9
+  scene::MotionTrailBuilder builder;
+  scene::MotionTrails trails;
+  const JointIndex joints[] = {1};
+  builder.build(s.skeleton, s.animation, {0, 12}, joints, s.sampler(), trails);
+  REQUIRE(trails.trails.size() == 1);
+  CHECK(keyFramesOf(trails, 0) == std::vector<int>{2, 9});
+  CHECK(trails.positionsOf(trails.trails[0])[5].x == doctest::Approx(0.5f));  // the sample at frame 5
+}
+
 TEST_CASE("motion trails: speeds in m/s per frame, colours ordered slow to fast") {
   Slider s;
   scene::MotionTrailBuilder builder;
