@@ -142,7 +142,8 @@ void drawSampledMenu(Context& context, std::optional<JointIndex> joint) {
   editor::Editor& editor = context.session.editor();
   if (!editor.sampledRange()) return;
   ImGui::Separator();
-  static float toleranceDegrees = 0.1f, toleranceMillimetres = 1.0f;
+  float& toleranceDegrees = context.ui.dopeSheet.reduceDegrees;
+  float& toleranceMillimetres = context.ui.dopeSheet.reduceMillimetres;
   std::vector<JointIndex> joints;
   if (joint && editor.sampledRange(joint)) joints.push_back(*joint);  // the UI's single selection
   const std::string what = joints.empty() ? "all joints" : editor.skeleton().joint(joints[0]).name;

@@ -50,6 +50,9 @@ struct DopeSheetState {
   std::optional<Column> selection;
   bool dragging = false;
   std::vector<JointIndex> expanded;
+  // The key menu's "Reduce keys" tolerance for sampled curves.
+  float reduceDegrees = 0.1f;
+  float reduceMillimetres = 1.0f;
 };
 
 // What a drag in the curve view holds: the selected keys, a Bezier handle of the one selected
