@@ -242,13 +242,6 @@ bool App::frame() {
   if (s.busyFrames > 0) --s.busyFrames;
   if (!busy && !event && !s.window->closeRequested()) {
     session.maybeWriteRecovery(editor::Clock::now(), kRecoveryInterval);
-  // Selection sets are the user's work too: settings.ini gets them as soon as they change, not only
-  // at a clean exit (the recovery file holds them only while the document has unsaved work).
-  if (session.selectionSetsRevision() != s.savedSelectionSetsRevision) {
-    s.savedSelectionSetsRevision = session.selectionSetsRevision();
-    s.settings.selectionSets = session.allSelectionSets();
-    if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
-  }
     return true;
   }
   if (s.window->closeRequested()) {
@@ -271,6 +264,13 @@ bool App::frame() {
   editor::trackFigure(s.view, session);  // the grid under the root; the camera with it when following
   s.view.sync(session.editor());
   session.maybeWriteRecovery(editor::Clock::now(), kRecoveryInterval);
+  // Selection sets are the user's work too: settings.ini gets them as soon as they change, not only
+  // at a clean exit (the recovery file holds them only while the document has unsaved work).
+  if (session.selectionSetsRevision() != s.savedSelectionSetsRevision) {
+    s.savedSelectionSetsRevision = session.selectionSetsRevision();
+    s.settings.selectionSets = session.allSelectionSets();
+    if (const auto error = editor::saveSettings(s.configFolder / "settings.ini", s.settings)) std::cerr << "warning: " << *error << '\n';
+  }
 
   // A few of the Poses panel's thumbnails (at most ~8 ms a frame), drawn in the window's context;
   // frames keep coming while more wait.
