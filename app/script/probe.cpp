@@ -200,6 +200,15 @@ std::optional<std::string> writeProbe(const std::string& path, const editor::Ses
     string(out, skeleton.joint(joint).name);
   }
   out << ']';
+  out << ",\n\"pinned\": [";  // every pinned joint, ascending by index
+  bool firstPin = true;
+  for (JointIndex joint = 0; joint < skeleton.jointCount(); ++joint) {
+    if (!session.editor().pinned(joint)) continue;
+    if (!firstPin) out << ", ";
+    firstPin = false;
+    string(out, skeleton.joint(joint).name);
+  }
+  out << ']';
 
   out << ",\n\"joints\": [";
   for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {

@@ -551,13 +551,19 @@ def ik_case(posekit, rig, display, work):
 def pin_case(posekit, rig, display, work):
     require_feature(posekit, work)
     # The foot is pinned as a user pins it: selected, then P.
-    win = Window(posekit, display, work, script(rig, work, sync_lines(work, "pin") + drag_lines(work) +
-                                                f"probe {work}/end-probe.json", setup="select ankle_l"))
+    win = Window(posekit, display, work, script(rig, work, sync_lines(work, "pin") + f"probe {work}/pin-probe.json\n" +
+                                                drag_lines(work) + f"probe {work}/end-probe.json", setup="select ankle_l"))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
         win.find()
         probe = read_json(f"{work}/probe.json")
+        if probe["pinned"]:
+            raise Fail(f"joints are pinned before P: {probe['pinned']}")
         win.key("pin", "p")
+        wait_for(f"{work}/pin-probe.json", win.process, "the probe after P")
+        pinned = read_json(f"{work}/pin-probe.json")["pinned"]
+        if pinned != ["ankle_l"]:
+            raise Fail(f"P with ankle_l selected should pin ankle_l alone; pinned: {pinned}")
         hips = joint(probe, "hips")
         press = (round(hips["window"][0]), round(hips["window"][1]))
         grabbed_joint, _ = pick(probe, *press)
