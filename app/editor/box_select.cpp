@@ -20,4 +20,19 @@ std::vector<JointIndex> jointsInViewportBox(std::span<const glm::mat4> world, co
   return joints;
 }
 
+void applyBoxSelect(Editor& editor, std::span<const JointIndex> inside, bool adding) {
+  std::vector<JointIndex> joints;
+  if (adding) joints.assign(editor.selection().begin(), editor.selection().end());
+  joints.insert(joints.end(), inside.begin(), inside.end());
+  const auto selected = [&](JointIndex joint) { return std::find(joints.begin(), joints.end(), joint) != joints.end(); };
+  const auto poseable = [&](JointIndex joint) { return editor.skeleton().joint(joint).paramCount() > 0; };
+  std::optional<JointIndex> active = editor.selected();
+  if (!active || !selected(*active) || !poseable(*active)) {
+    const auto last = std::find_if(inside.rbegin(), inside.rend(), poseable);
+    if (last != inside.rend()) active = *last;
+    else if (active && !selected(*active)) active.reset();
+  }
+  editor.setSelection(joints, active);
+}
+
 }  // namespace posekit::editor

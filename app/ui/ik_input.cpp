@@ -39,16 +39,7 @@ bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport) {
       drag.cancel(editor);  // the pose it started from, and no undo step
       context.ui.escapeTaken = true;
     } else if (ImGui::IsMouseReleased(0)) {
-      // Ctrl+click (no drag) on a box toggles its joint in the selection instead of an IK drag.
-      if (context.ui.ikCtrlClick && io.MouseDragMaxDistanceSqr[0] < theme::kClickSlopPixels * theme::kClickSlopPixels) {
-        const JointIndex joint = drag.joint();
-        drag.cancel(editor);
-        // The drag selected its joint alone: back to the selection before it, then the toggle.
-        editor.setSelection(context.ui.selectionBeforeIk, context.ui.activeBeforeIk);
-        editor.toggleSelect(joint);
-      } else {
-        drag.commit(editor);
-      }
+      drag.commit(editor);
     } else {
       if (io.MouseWheel > 0.0f) drag.lengthen(editor);
       if (io.MouseWheel < 0.0f) drag.shorten(editor);
@@ -58,12 +49,32 @@ bool handleIkInput(Context& context, glm::vec2 cursor, bool overViewport) {
     }
     return true;
   }
+  if (auto& press = context.ui.ctrlPress) {
+    // A ctrl press on a box waits, changing nothing, until it is a click or a drag.
+    if (!ImGui::IsMouseDown(0)) {
+      editor.toggleSelect(press->joint);
+      press.reset();
+    } else if (ImGui::IsMouseDragging(0, theme::kClickSlopPixels)) {
+      const glm::vec2 grab = press->cursor;
+      press.reset();
+      if (drag.beginAtCursor(editor, context.view.camera, context.view.viewport, grab)) drag.update(editor, cursor);
+    } else if (context.ui.keys.pressed(GLFW_KEY_ESCAPE)) {
+      press.reset();
+      context.ui.escapeTaken = true;
+    }
+    return true;
+  }
   const bool wantsIk = io.KeyCtrl || context.ui.ikTool;
   if (!overViewport || !wantsIk || !ImGui::IsMouseClicked(0)) return false;
   // A click on empty space orbits as usual; on a box it grabs the point under the cursor.
-  context.ui.ikCtrlClick = io.KeyCtrl;
-  context.ui.selectionBeforeIk.assign(editor.selection().begin(), editor.selection().end());
-  context.ui.activeBeforeIk = editor.selected();
+  if (io.KeyCtrl) {
+    const Ray ray = context.view.camera.rayThroughPixel(cursor.x, cursor.y, static_cast<float>(context.view.viewport.width),
+                                                        static_cast<float>(context.view.viewport.height));
+    const auto hit = pickJoint(session.skeleton(), session.fk().world, ray);
+    if (!hit) return false;
+    context.ui.ctrlPress = UiState::CtrlPress{cursor, hit->joint};
+    return true;
+  }
   return drag.beginAtCursor(editor, context.view.camera, context.view.viewport, cursor);
 }
 

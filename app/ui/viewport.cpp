@@ -162,19 +162,8 @@ bool handleBoxSelect(Context& context, float pixelRatio, glm::vec2 cursor, bool 
     session.refresh();
     const std::vector<JointIndex> inside = editor::jointsInViewportBox(session.fk().world, view.camera, view.viewport, start, cursor);
     editor::Editor& editor = session.editor();
-    if (box.adding || io.KeyCtrl || io.KeyShift) {  // at the press or the release: ctrl may go up with the button
-      for (JointIndex joint : inside) editor.addToSelection(joint);
-    } else {
-      // The active joint stays when it is inside; else the last one inside with DOFs to pose.
-      std::optional<JointIndex> active = editor.selected();
-      if (!active || std::find(inside.begin(), inside.end(), *active) == inside.end()) {
-        active.reset();
-        for (JointIndex joint : inside) {
-          if (session.skeleton().joint(joint).paramCount() > 0) active = joint;
-        }
-      }
-      editor.setSelection(inside, active);
-    }
+    // Ctrl or shift adds, at the press or the release (ctrl may go up with the button).
+    editor::applyBoxSelect(editor, inside, box.adding || io.KeyCtrl || io.KeyShift);
     session.setStatus("Box select: " + std::to_string(inside.size()) + " joint" + (inside.size() == 1 ? "" : "s") + ", " +
                       std::to_string(editor.selection().size()) + " selected");
     box = BoxSelect{};

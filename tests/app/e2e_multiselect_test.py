@@ -5,11 +5,14 @@ geometry).
 
 The script opens the bundled human, looks from a fixed camera, selects knee_l, and after each
 signal writes a probe (which joints are selected, where every joint is on the screen). The test:
-  1. ctrl+clicks elbow_l's box: elbow_l joins the selection and is the active joint;
+  1. ctrl+clicks elbow_l's box: while the button is held nothing changes; released, elbow_l joins
+     the selection and is the active joint;
   2. ctrl+clicks it again: it leaves, knee_l is active again;
   3. presses B and drags a box round the left arm's joints: exactly the joints whose origins
-     the probe puts inside the box are selected (a plain box replaces the selection);
-  4. presses B and ctrl-drags a box round the right leg: those joints are added;
+     the probe puts inside the box are selected (a plain box replaces the selection), and the
+     active one has DOFs;
+  4. presses B and ctrl-drags a box round the right leg: those joints are added, the active
+     joint stays;
   5. presses K: every selected joint with DOFs is keyed (the saved animation's channels).
 Screenshots of each step go to POSEKIT_E2E_SCREENSHOTS (when set; ImageMagick's `import`).
 
@@ -124,6 +127,8 @@ def run(posekit, rig, display, work):
 
     start = m.read_json(f"{work}/probe.json")
     checks = []
+    got = selection(work, "ctrl1-down")
+    checks.append(("a held ctrl+press changes nothing yet (no IK drag selecting elbow_l alone)", got == ("knee_l", ["knee_l"]), got))
     got = selection(work, "ctrl1")
     checks.append(("ctrl+click adds elbow_l and makes it active", got == ("elbow_l", ["elbow_l", "knee_l"]), got))
     got = selection(work, "ctrl2")
@@ -132,17 +137,20 @@ def run(posekit, rig, display, work):
     got = selection(work, "arm")
     checks.append((f"box select takes the joints inside the box ({in_arm}), replacing the selection",
                    got[1] == in_arm and set(arm) <= set(in_arm) and "knee_l" not in got[1], got))
+    with open(rig) as f:
+        fixed = {j["name"] for j in json.load(f)["joints"] if j["type"] == "fixed"}
+    checks.append(("the box's active joint has DOFs (not a fixed tip)", got[0] not in fixed and got[0] in got[1], got[0]))
+    arm_active = got[0]
     in_leg = inside(start, leg_lo, leg_hi)
     got = selection(work, "leg")
     checks.append((f"ctrl+box adds {in_leg}", got[1] == sorted(set(in_arm) | set(in_leg)) and set(leg) <= set(in_leg), got))
+    checks.append(("ctrl+box keeps the active joint", got[0] == arm_active, got[0]))
     if m.changed(m.pose_values(f"{work}/start.json"), m.pose_values(f"{work}/leg.json")):
         checks.append(("clicks and boxes change no value", False, m.changed(m.pose_values(f"{work}/start.json"),
                                                                               m.pose_values(f"{work}/leg.json"))))
     with open(f"{work}/keyed.posekit-anim.json") as f:
         anim = json.load(f)
     keyed = sorted({c["joint"] for c in anim.get("channels", [])})
-    with open(rig) as f:
-        fixed = {j["name"] for j in json.load(f)["joints"] if j["type"] == "fixed"}
     movable = sorted(n for n in got[1] if n not in fixed)  # fixed joints have nothing to key
     checks.append((f"K keys every selected joint with DOFs ({movable})", keyed == movable, keyed))
     failed = [c for c in checks if not c[1]]

@@ -260,6 +260,47 @@ TEST_CASE("multiselect: box select takes the joints whose origins project inside
   CHECK(editor::jointsInViewportBox(fk.world, camera, viewport, {0, 0}, {5, 5}).empty());
 }
 
+TEST_CASE("multiselect: a box keeps a poseable active joint; a fixed joint it catches never becomes active over one with DOFs") {
+  Editor editor(openDocument(kHuman));
+  const Skeleton& rig = editor.skeleton();
+  const std::vector<JointIndex> hand = {joint(rig, "wrist_l"), joint(rig, "hand_tip_l")};  // ascending, as the box gives them
+
+  // Adding (ctrl or shift): the active elbow stays active, the box's joints join it.
+  editor.select(joint(rig, "elbow_l"));
+  editor::applyBoxSelect(editor, hand, true);
+  CHECK(names(rig, editor.selection()) == Names{"elbow_l", "wrist_l", "hand_tip_l"});
+  REQUIRE(editor.selected());
+  CHECK(rig.joint(*editor.selected()).name == "elbow_l");
+
+  // Adding while a fixed joint is active: the last joint inside with DOFs takes over.
+  editor.select(joint(rig, "hand_tip_r"));
+  editor::applyBoxSelect(editor, hand, true);
+  CHECK(names(rig, editor.selection()) == Names{"wrist_l", "hand_tip_l", "hand_tip_r"});
+  REQUIRE(editor.selected());
+  CHECK(rig.joint(*editor.selected()).name == "wrist_l");
+
+  // Replacing: the elbow is not inside, so the wrist is active, not the fixed tip after it.
+  editor.select(joint(rig, "elbow_l"));
+  editor::applyBoxSelect(editor, hand, false);
+  CHECK(names(rig, editor.selection()) == Names{"wrist_l", "hand_tip_l"});
+  REQUIRE(editor.selected());
+  CHECK(rig.joint(*editor.selected()).name == "wrist_l");
+
+  // Only fixed joints inside: one of them is active (there is nothing else to show).
+  const JointIndex tip = joint(rig, "hand_tip_l");
+  editor::applyBoxSelect(editor, std::span<const JointIndex>(&tip, 1), false);
+  CHECK(names(rig, editor.selection()) == Names{"hand_tip_l"});
+  CHECK(editor.selected() == std::optional<JointIndex>(tip));
+
+  // An empty box replaces the selection with nothing; adding nothing keeps it.
+  editor.select(joint(rig, "elbow_l"));
+  editor::applyBoxSelect(editor, {}, true);
+  CHECK(names(rig, editor.selection()) == Names{"elbow_l"});
+  editor::applyBoxSelect(editor, {}, false);
+  CHECK(editor.selection().empty());
+  CHECK_FALSE(editor.selected());
+}
+
 // --- built-in sets ---
 
 TEST_CASE("multiselect: the human rig's built-in sets come from its _l/_r names and the hierarchy") {

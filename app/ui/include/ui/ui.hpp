@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "editor/app_files.hpp"
 #include "editor/gizmo.hpp"
 #include "editor/modal_transform.hpp"
@@ -142,9 +144,13 @@ struct UiState {
   FileDialog dialog;
   ViewportDrag viewportDrag;
   BoxSelect boxSelect;
-  bool ikCtrlClick = false;       // the IK drag under way began with ctrl held (a ctrl+click toggles instead)
-  std::vector<JointIndex> selectionBeforeIk;  // what was selected when it began
-  std::optional<JointIndex> activeBeforeIk;
+  // A ctrl press on a box, held but not yet moved past the click slop: released there it toggles
+  // the joint in the selection; moved, it becomes an IK drag grabbed where it was pressed.
+  struct CtrlPress {
+    glm::vec2 cursor;  // viewport pixels
+    JointIndex joint;
+  };
+  std::optional<CtrlPress> ctrlPress;
   bool showSelectionSets = false;  // View > Selection sets
   std::array<char, 64> selectionSetName{};  // the Selection sets panel's name field
   std::optional<std::size_t> renamingSet;   // the set whose name is being edited
