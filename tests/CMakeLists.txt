@@ -190,7 +190,7 @@ if(POSEKIT_BUILD_APP)
       "resize|dragging the hierarchy splitter moves the 3D view by as much, a double-click restores it, the size is saved"
       "follow|shift+F keeps the walking root in place on screen, shift+Home frames the whole walk"
       "align|ruler, dope sheet and curve view put a frame at the same x, also after zoom, pan, Home and a followed jump, and a ruler click moves the playhead there"
-      "curves|a box selects keys across curves and a drag moves them together, one undo step")
+      "curves|a box selects keys across curves, a drag moves them together and Delete removes them, each one undo step")
     string(REPLACE "|" ";" parts "${case_and_name}")
     list(GET parts 0 case)
     list(GET parts 1 name)

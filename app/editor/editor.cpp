@@ -390,6 +390,26 @@ bool Editor::deleteKey(int param, double frame) {
 }
 
 
+bool Editor::deleteCurveKeys(std::span<const KeyRef> keys) {
+  Animation next = *document_.animation;
+  std::size_t removed = 0;
+  for (const Channel& channel : document_.animation->channels()) {
+    if (std::none_of(keys.begin(), keys.end(), [&](const KeyRef& ref) { return ref.param == channel.param; })) continue;
+    std::vector<Key> kept = editableKeys(channel.curve);
+    const std::size_t before = kept.size();
+    std::erase_if(kept, [&](const Key& k) {
+      return std::any_of(keys.begin(), keys.end(), [&](const KeyRef& ref) { return ref.param == channel.param && sameFrame(k.frame, ref.frame); });
+    });
+    if (kept.size() == before) continue;
+    removed += before - kept.size();
+    if (kept.empty()) next.removeCurve(channel.param);
+    else next.setCurve(channel.param, Curve(std::move(kept), channel.curve.extrapolation()));
+  }
+  if (removed == 0) return false;
+  commitAnimation(std::move(next), "Delete " + std::to_string(removed) + (removed == 1 ? " key" : " keys"));
+  return true;
+}
+
 bool Editor::inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const {
   if (onlyParam) return param == *onlyParam;
   return !joint || skeleton().jointOfParam(param) == *joint;

@@ -286,6 +286,16 @@ void drawAndEditKeys(Context& context, const Canvas& canvas, const std::vector<S
   const double dframe = keysDrag ? state.dragFrames : 0.0;
   const float dshown = keysDrag ? state.dragValue : 0.0f;
   const auto near = [&](ImVec2 p) { return std::abs(io.MousePos.x - p.x) <= kPickPixels && std::abs(io.MousePos.y - p.y) <= kPickPixels; };
+  // Delete (or Backspace) over the curve view, or with it focused, removes the selected keys.
+  if (!state.selection.empty() && state.drag == CurveDrag::None && (hovered || ImGui::IsWindowFocused()) && !io.WantTextInput &&
+      (context.ui.keys.pressed(GLFW_KEY_DELETE) || context.ui.keys.pressed(GLFW_KEY_BACKSPACE))) {
+    const std::size_t count = state.selection.size();
+    if (editor.deleteCurveKeys(state.selection)) {
+      context.session.setStatus("Deleted " + std::to_string(count) + (count == 1 ? " key" : " keys"));
+    }
+    state.selection.clear();
+    return;
+  }
   const bool press = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && state.drag == CurveDrag::None;
   bool picked = false;
 

@@ -34,7 +34,8 @@ Cases:
                     the dragged pixels, Home frames the playback range, the view follows a
                     jump of the playhead out of it (shift+right): aligned after each
   curves            box-select on empty space takes the keys of all three curves at one frame, a
-                    drag of one moves them together by whole frames, one ctrl+z undoes it
+                    drag of one moves them together by whole frames, Delete removes the three,
+                    one ctrl+z brings them back, a second undoes the move
 The ik and pin cases skip (77) until the window has IK drags and pins: the script language's
 `pin` line is their sign.
 
@@ -917,7 +918,9 @@ def curves_case(posekit, rig, display, work):
              "".join(f"frame {f}\nset upper_arm_l.rz {v}\nset upper_arm_l.rx {v / 2}\nkey\n"
                      for f, v in zip(ALIGN_KEYS, (10, 40, -20))) + f"frame 20\nsave-anim {work}/keyed.anim.json")
     body = (drag_lines(work, "box-") + f"probe {work}/boxed.probe.json\n" + drag_lines(work) +
-            f"save-anim {work}/moved.anim.json\n" + sync_lines(work, "undone") + f"save-anim {work}/undone.anim.json\n")
+            f"save-anim {work}/moved.anim.json\n" + sync_lines(work, "deleted") + f"save-anim {work}/deleted.anim.json\n" +
+            sync_lines(work, "undeleted") + f"save-anim {work}/undeleted.anim.json\n" +
+            sync_lines(work, "undone") + f"save-anim {work}/undone.anim.json\n")
     win = Window(posekit, display, work, script(rig, work, body, setup=setup))
     try:
         wait_for(f"{work}/probe.json", win.process, "the probe")
@@ -945,12 +948,17 @@ def curves_case(posekit, rig, display, work):
         win.drag((round(x), round(y)), (round(x + axis_x(axis, 15.3) - axis_x(axis, 12)), round(y)),
                  before_release=lambda: win.screenshot("curves-drag"))
         win.screenshot("curves-moved")
+        win.key("deleted", "Delete")  # the three moved keys are still selected, the mouse over the curves
+        win.screenshot("curves-deleted")
+        win.key("undeleted", "ctrl", "z")
         win.key("undone", "ctrl", "z")
         win.finish()
     finally:
         win.kill()
     keyed = anim_frames(f"{work}/keyed.anim.json", "upper_arm_l")
     moved = anim_frames(f"{work}/moved.anim.json", "upper_arm_l")
+    deleted = anim_frames(f"{work}/deleted.anim.json", "upper_arm_l")
+    undeleted = anim_frames(f"{work}/undeleted.anim.json", "upper_arm_l")
     undone = anim_frames(f"{work}/undone.anim.json", "upper_arm_l")
     if sorted(keyed) != ["rx", "ry", "rz"]:
         raise Fail(f"the setup should key upper_arm_l's rx, ry, rz; keyed {sorted(keyed)}")
@@ -960,11 +968,18 @@ def curves_case(posekit, rig, display, work):
         if moved.get(dof) != expected:
             problems.append(f"upper_arm_l.{dof}: the key at 12 should move to 15 with its value, the others stay: "
                             f"expected {expected}, got {moved.get(dof)}")
+        remaining = [(f, v) for f, v in keys if f != 12]
+        if deleted.get(dof) != remaining:
+            problems.append(f"upper_arm_l.{dof}: Delete should remove the selected key (moved to 15), the others stay: "
+                            f"expected {remaining}, got {deleted.get(dof)}")
+    if undeleted != moved:
+        problems.append(f"one ctrl+z should undo the whole delete: moved {moved}, after undo {undeleted}")
     if undone != keyed:
-        problems.append(f"one ctrl+z should undo the whole move: keyed {keyed}, after undo {undone}")
+        problems.append(f"a second ctrl+z should undo the whole move: keyed {keyed}, after undo {undone}")
     if problems:
         raise Fail("\n".join(problems))
-    log(f"ok: the box selected rx, ry, rz at 12; the drag moved all three to 15 with their values; ctrl+z put them back")
+    log(f"ok: the box selected rx, ry, rz at 12; the drag moved all three to 15 with their values; Delete removed them; "
+        f"ctrl+z brought them back, a second put them at 12")
 
 
 CASES = {

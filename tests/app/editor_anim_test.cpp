@@ -248,6 +248,23 @@ TEST_CASE("editor anim: setKey edits one key's value, frame, interpolation and h
   CHECK(editor.animation().curve(kElbow)->keys()[1].value == 0.8f);
 }
 
+TEST_CASE("editor anim: keys selected across curves are deleted together, as one step") {
+  Editor editor = keyedEditor();  // elbow 0.2 at 0, 0.8 at 10; ball's DOFs at 0 and 10
+  const std::size_t depth = editor.undoDepth();
+  const std::vector<posekit::editor::KeyRef> keys{{kElbow, 10}, {kBallX, 0}, {kBallX, 10}, {kBallX + 1, 5}};  // the last is not there
+  CHECK(editor.deleteCurveKeys(keys));
+  CHECK(editor.undoDepth() == depth + 1);
+  CHECK(editor.undoLabel() == "Delete 3 keys");
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0});
+  CHECK(editor.animation().curve(kBallX) == nullptr);  // both its keys gone: no curve
+  CHECK(framesOf(editor, kBallX + 1) == std::vector<double>{0, 10});  // not selected: stays
+  CHECK_FALSE(editor.deleteCurveKeys(std::vector<posekit::editor::KeyRef>{{kElbow, 7}}));  // nothing there
+  CHECK(editor.undoDepth() == depth + 1);
+  editor.undo();
+  CHECK(framesOf(editor, kElbow) == std::vector<double>{0, 10});
+  CHECK(framesOf(editor, kBallX) == std::vector<double>{0, 10});
+}
+
 TEST_CASE("editor anim: keys selected across curves move together by frames and values, as one step") {
   Editor editor = keyedEditor();  // elbow 0.2 at 0, 0.8 at 10; ball's DOFs at 0 and 10
   const float ballX10 = editor.animation().curve(kBallX)->keys()[1].value;

@@ -125,6 +125,9 @@ class Editor {
   // land on another key of its curve; false too when nothing would change. Throws
   // std::invalid_argument when `dvalues` and `keys` differ in size.
   bool moveCurveKeys(std::span<const KeyRef> keys, double dframe, std::span<const float> dvalues);
+  // Removes each of `keys` (within kFrameTolerance; ones not there are skipped) as one undo step:
+  // Delete on the curve view's selection. False when none was there.
+  bool deleteCurveKeys(std::span<const KeyRef> keys);
   // Copies those keys; pasting puts them at `frame` on the same DOFs (keys there are replaced).
   bool copyKeys(std::optional<JointIndex> joint, double frame, std::optional<int> onlyParam = std::nullopt);
   bool pasteKeys(double frame);
