@@ -134,6 +134,15 @@ std::optional<int> App::init(const AppOptions& options) {
   s.view.localAxes = s.settings.localAxes;
   s.view.panels = s.settings.panels;
   s.view.onionSkin = s.settings.onionSkin;
+  s.view.jointLimits = s.settings.jointLimits;
+  s.view.follow = s.settings.follow;
+  s.view.showKeys = s.settings.showKeys;
+  s.view.motionTrails.on = s.settings.trails;
+  s.view.motionTrails.allJoints = s.settings.trailsAllJoints;
+  s.view.motionTrails.wholeRange = s.settings.trailsWholeRange;
+  s.view.motionTrails.halfWidth = s.settings.trailFrames;
+  s.ui.showSelectionSets = s.settings.selectionSetsPanel;
+  session.setAutoImportScale(s.settings.autoImportScale);
   session.setAllSelectionSets(s.settings.selectionSets);
   if (options.posePath && !session.openPose(*options.posePath)) {
     std::cerr << session.status().message << '\n';
@@ -343,6 +352,15 @@ int App::shutdown() {
   s.settings.localAxes = s.view.localAxes;
   s.settings.panels = s.view.panels;
   s.settings.onionSkin = s.view.onionSkin;
+  s.settings.jointLimits = s.view.jointLimits;
+  s.settings.follow = s.view.follow;
+  s.settings.showKeys = s.view.showKeys;
+  s.settings.trails = s.view.motionTrails.on;
+  s.settings.trailsAllJoints = s.view.motionTrails.allJoints;
+  s.settings.trailsWholeRange = s.view.motionTrails.wholeRange;
+  s.settings.trailFrames = s.view.motionTrails.halfWidth;
+  s.settings.selectionSetsPanel = s.ui.showSelectionSets;
+  if (s.session) s.settings.autoImportScale = s.session->autoImportScale();
   s.settings.poseLibrary = s.ui.poses.show;
   s.settings.poseBlend = s.ui.poses.blend;
   if (s.session) s.settings.recentFiles = s.session->recentFiles();

@@ -47,6 +47,7 @@ void readPanelSize(const std::string& text, Splitter splitter, PanelLayout& pane
 }
 
 constexpr std::string_view kPanelPrefix = "panel_";
+constexpr int kMaxTrailFrames = 100000;  // as the Motion trails menu's field clamps it
 
 // The [onion_skin] section's keys; false when `key` is none of them.
 bool readOnionSkin(const std::string& key, const std::string& value, scene::OnionSkinSettings& onion) {
@@ -97,6 +98,19 @@ Settings loadSettings(const std::filesystem::path& file) {
     else if (key == "grid") readBool(value, settings.grid);
     else if (key == "bones") readBool(value, settings.bones);
     else if (key == "local_axes") readBool(value, settings.localAxes);
+    else if (key == "joint_limits") readBool(value, settings.jointLimits);
+    else if (key == "follow") readBool(value, settings.follow);
+    else if (key == "keys") readBool(value, settings.showKeys);
+    else if (key == "selection_sets_panel") readBool(value, settings.selectionSetsPanel);
+    else if (key == "auto_scale") readBool(value, settings.autoImportScale);
+    else if (key == "motion_trails") readBool(value, settings.trails);
+    else if (key == "motion_trails_all") readBool(value, settings.trailsAllJoints);
+    else if (key == "motion_trails_whole") readBool(value, settings.trailsWholeRange);
+    else if (key == "motion_trails_frames") {
+      int frames = -1;
+      readInt(value, 0, kMaxTrailFrames, frames);
+      if (frames >= 0) settings.trailFrames = frames;
+    }
     else if (readOnionSkin(key, value, settings.onionSkin)) continue;
     else if (key == "pose_library_show") readBool(value, settings.poseLibrary);
     else if (key == "pose_library_blend") readFloat(value, 0.0f, 1.0f, settings.poseBlend);
@@ -125,7 +139,12 @@ std::optional<std::string> saveSettings(const std::filesystem::path& file, const
   out << "# posekit settings, rewritten when posekit exits\n[window]\n"
       << "window_width=" << settings.windowWidth << "\nwindow_height=" << settings.windowHeight << "\n"
       << "[view]\nlight_theme=" << settings.lightTheme << "\ngrid=" << settings.grid << "\nbones=" << settings.bones
-      << "\nlocal_axes=" << settings.localAxes << "\n[panels]\n";
+      << "\nlocal_axes=" << settings.localAxes << "\njoint_limits=" << settings.jointLimits << "\nfollow=" << settings.follow
+      << "\nkeys=" << settings.showKeys << "\nselection_sets_panel=" << settings.selectionSetsPanel
+      << "\n[import]\nauto_scale=" << settings.autoImportScale << "\n[motion_trails]\nmotion_trails=" << settings.trails
+      << "\nmotion_trails_all=" << settings.trailsAllJoints << "\nmotion_trails_whole=" << settings.trailsWholeRange << "\n";
+  if (settings.trailFrames) out << "motion_trails_frames=" << *settings.trailFrames << "\n";
+  out << "[panels]\n";
   for (Splitter splitter : kAllSplitters) {
     if (const auto size = settings.panels.stored(splitter)) {
       out << kPanelPrefix << toString(splitter) << '=' << formatDouble(std::round(*size * 10.0f) / 10.0) << "\n";

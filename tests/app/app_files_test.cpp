@@ -126,6 +126,60 @@ TEST_CASE("app files: settings survive a save and a load") {
   CHECK(reloaded.recentFiles.empty());
 }
 
+TEST_CASE("app files: the view toggles, Import's auto scale and the motion trails' settings survive a save and a load") {
+  TempDir dir;
+  const fs::path file = dir.path() / "settings.ini";
+  const Settings defaults;
+  CHECK_FALSE(defaults.jointLimits);
+  CHECK_FALSE(defaults.follow);
+  CHECK_FALSE(defaults.showKeys);
+  CHECK_FALSE(defaults.selectionSetsPanel);
+  CHECK(defaults.autoImportScale);
+  CHECK_FALSE(defaults.trails);
+  CHECK_FALSE(defaults.trailFrames);
+
+  Settings on;  // every one away from its default
+  on.jointLimits = on.follow = on.showKeys = on.selectionSetsPanel = true;
+  on.autoImportScale = false;
+  on.trails = on.trailsAllJoints = on.trailsWholeRange = true;
+  on.trailFrames = 36;
+  REQUIRE_FALSE(editor::saveSettings(file, on).has_value());
+  const Settings loaded = editor::loadSettings(file);
+  CHECK(loaded.jointLimits);
+  CHECK(loaded.follow);
+  CHECK(loaded.showKeys);
+  CHECK(loaded.selectionSetsPanel);
+  CHECK_FALSE(loaded.autoImportScale);
+  CHECK(loaded.trails);
+  CHECK(loaded.trailsAllJoints);
+  CHECK(loaded.trailsWholeRange);
+  CHECK(loaded.trailFrames == std::optional<int>(36));
+
+  // And back: the defaults written are the defaults read (no frames line: one second at the fps).
+  REQUIRE_FALSE(editor::saveSettings(file, defaults).has_value());
+  const Settings back = editor::loadSettings(file);
+  CHECK_FALSE(back.jointLimits);
+  CHECK_FALSE(back.follow);
+  CHECK_FALSE(back.showKeys);
+  CHECK_FALSE(back.selectionSetsPanel);
+  CHECK(back.autoImportScale);
+  CHECK_FALSE(back.trails);
+  CHECK_FALSE(back.trailsAllJoints);
+  CHECK_FALSE(back.trailsWholeRange);
+  CHECK_FALSE(back.trailFrames);
+
+  // Bad values keep the defaults; frames out of range are clamped.
+  writeFile(file, "[view]\nfollow=maybe\nkeys=2\n[motion_trails]\nmotion_trails_frames=ten\n");
+  const Settings bad = editor::loadSettings(file);
+  CHECK_FALSE(bad.follow);
+  CHECK_FALSE(bad.showKeys);
+  CHECK_FALSE(bad.trailFrames);
+  writeFile(file, "[motion_trails]\nmotion_trails_frames=-4\n");
+  CHECK(editor::loadSettings(file).trailFrames == std::optional<int>(0));
+  writeFile(file, "[motion_trails]\nmotion_trails_frames=9999999\n");
+  CHECK(editor::loadSettings(file).trailFrames == std::optional<int>(100000));
+}
+
 TEST_CASE("app files: recent files are newest first, at most 10, and a reopened file moves to the front") {
   TempDir dir;
   Settings settings;

@@ -31,6 +31,17 @@ struct Settings {
   bool grid = true;
   bool bones = false;
   bool localAxes = true;
+  bool jointLimits = false;         // joint_limits: the selected joint's cone and twist arc shown
+  bool follow = false;              // follow: View > Follow
+  bool showKeys = false;            // keys: the dope sheet and curve view open
+  bool selectionSetsPanel = false;  // selection_sets_panel: the Selection sets panel open
+  bool autoImportScale = true;      // [import] auto_scale: Import > auto scale
+  // [motion_trails]: motion_trails=, motion_trails_all=, motion_trails_whole=, motion_trails_frames=
+  // (frames either side; absent: one second at the clip's fps)
+  bool trails = false;
+  bool trailsAllJoints = false;
+  bool trailsWholeRange = false;
+  std::optional<int> trailFrames;
   PanelLayout panels;  // the sizes dragged to (panel_hierarchy=, panel_joint_panel=, ...); unset ones default
   std::vector<std::string> recentFiles;  // newest first, at most kMaxRecent
   scene::OnionSkinSettings onionSkin;  // [onion_skin]: onion_skin=, onion_skin_before=, _after=, _spacing=, _step=
