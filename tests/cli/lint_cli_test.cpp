@@ -93,6 +93,11 @@ std::vector<Row> rows() {
       {"a Bezier overshoot between good keys", Kind::Anim,
        anim(postKeys(R"([{"frame": 0, "value": 0, "interp": "bezier", "out": [5, 200]}, {"frame": 10, "value": 0, "in": [-5, 200]}])")),
        "post.angle frame 5: error: sampled value 150 deg is above the maximum 120 deg between keys (frames 4 to 6)\n", 1},
+      {"a sampled curve's samples past a limit are one run, not a line per frame", Kind::Anim,
+       anim(R"([{"joint": "post", "dof": "angle", "sample_start": 0, "samples": [0, 100, 125, 140, 130, 110, 90, 121, 0, 0, 0]}])"),
+       "post.angle frame 3: error: sample 140 deg is above the maximum 120 deg (frames 2 to 4)\n"
+       "post.angle frame 7: error: sample 121 deg is above the maximum 120 deg\n",
+       1},
       {"animation key value null", Kind::Anim,
        anim(postKeys(R"([{"frame": 0, "value": 0}, {"frame": 5, "value": null}, {"frame": 10, "value": 0}])")),
        std::string("post.angle frame 5: error: key value ") + kNull + "\n", 1},

@@ -285,9 +285,11 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
     if (before != keys.begin() && keyViolates(skeleton, channel.param, *std::prev(before))) return;
     const float value = run.worstParams[0];
     const auto message = limitMessage(kindOf(skeleton, channel.param), value, skeleton.paramLimit(channel.param));
+    // A sampled curve (BVH import) has no keys: its samples are what it holds, reported as runs
+    // rather than a line per frame.
+    const std::string text = channel.curve.isSampled() ? "sample " + *message : "sampled value " + *message + " between keys";
     runProblems.push_back({{channel.param, order++},
-                           paramProblem(skeleton, channel.param, run.worstFrame, LintSeverity::Error,
-                                        "sampled value " + *message + " between keys" + spanText(run))});
+                           paramProblem(skeleton, channel.param, run.worstFrame, LintSeverity::Error, text + spanText(run))});
   };
   const auto closeGimbal = [&](JointIndex j) {
     Run& run = gimbalRuns[static_cast<std::size_t>(j)];
