@@ -11,6 +11,7 @@
 
 #include "editor/editor.hpp"
 #include "posekit/math/conventions.hpp"
+#include "support/anim_rig.hpp"
 #include "support/fixtures.hpp"
 
 using namespace posekit;
@@ -20,19 +21,10 @@ using test::spec;
 
 namespace {
 
-// root (fixed); elbow (revolute about z, [0, 2.5]); ball (spherical, unlimited).
-Editor makeEditor() {
-  auto skeleton = std::make_shared<const Skeleton>(
-      test::build({spec("root", std::nullopt, JointType::Fixed),
-                   test::withLimit(spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}), 0, 0.0f, 2.5f, 0.0f),
-                   spec("ball", "root", JointType::Spherical, {0, 0.2f, 0})},
-                  "anim-rig"));
-  Pose pose = defaultPose(*skeleton);
-  return Editor(Document{skeleton, "rig.json", std::move(pose), {}, std::nullopt, {}});
-}
+Editor makeEditor() { return test::makeAnimRigEditor(); }  // the elbow at 0 by default
 
-constexpr int kElbow = 0;  // the elbow's only parameter comes first: root is fixed
-constexpr int kBallX = 1;
+constexpr int kElbow = test::kAnimElbow;
+constexpr int kBallX = test::kAnimBallX;
 
 }  // namespace
 

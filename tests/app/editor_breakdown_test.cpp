@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include "editor/editor.hpp"
+#include "support/anim_rig.hpp"
 #include "support/fixtures.hpp"
 
 using namespace posekit;
@@ -18,20 +19,11 @@ using test::spec;
 
 namespace {
 
-// root (fixed); elbow (revolute about z, [0, 2.5], default 0.1); ball (spherical, unlimited).
-Editor makeEditor() {
-  auto skeleton = std::make_shared<const Skeleton>(
-      test::build({spec("root", std::nullopt, JointType::Fixed),
-                   test::withLimit(spec("elbow", "root", JointType::Revolute, {0.3f, 0, 0}), 0, 0.0f, 2.5f, 0.1f),
-                   spec("ball", "root", JointType::Spherical, {0, 0.2f, 0})},
-                  "anim-rig"));
-  Pose pose = defaultPose(*skeleton);
-  return Editor(Document{skeleton, "rig.json", std::move(pose), {}, std::nullopt, {}});
-}
+Editor makeEditor() { return test::makeAnimRigEditor(0.1f); }  // the elbow at 0.1 rad by default
 
-constexpr JointIndex kElbowJoint = 1, kBallJoint = 2;
-constexpr int kElbow = 0;  // the elbow's only parameter comes first: root is fixed
-constexpr int kBallX = 1;
+constexpr JointIndex kElbowJoint = test::kAnimElbowJoint, kBallJoint = test::kAnimBallJoint;
+constexpr int kElbow = test::kAnimElbow;
+constexpr int kBallX = test::kAnimBallX;
 
 // The elbow keyed 0.2 at frame 0 and 1.2 at frame 20, the ball's rz 0 and 0.8 there; playhead at 5.
 Editor keyedEditor() {
