@@ -5,6 +5,7 @@
 
 #include "editor/hierarchy_rows.hpp"
 #include "posekit/io/pose_json.hpp"
+#include "scene/thumbnail.hpp"
 
 namespace posekit::editor {
 namespace {
@@ -98,14 +99,7 @@ std::optional<std::string> PoseLibrary::checkUserEntry(std::size_t entry, std::s
 }
 
 void PoseLibrary::removeThumbnails(const LibraryEntry& entry) const {
-  // Every STEM.KEY.png of the pose (the key 0 matches none of them, so all go).
-  const std::filesystem::path& cache = folders_[entry.folder].cache;
-  const std::string stem = entry.name + ".";
-  std::error_code ec;
-  for (const auto& file : std::filesystem::directory_iterator(cache, ec)) {
-    const std::string name = file.path().filename().string();
-    if (name.starts_with(stem) && name.size() == stem.size() + 16 + 4 && name.ends_with(".png")) std::filesystem::remove(file.path(), ec);
-  }
+  scene::removeThumbnails(folders_[entry.folder].cache, entry.path);
 }
 
 std::optional<std::string> PoseLibrary::rename(std::size_t entry, std::string_view newName) {

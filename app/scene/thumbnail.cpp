@@ -60,14 +60,25 @@ std::optional<std::string> writeThumbnail(const std::filesystem::path& png, cons
   return error;
 }
 
-void removeStaleThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key) {
-  const std::string keep = thumbnailPath(cache, pose, key).filename().string();
+namespace {
+
+void removeThumbnailsBut(const std::filesystem::path& cache, const std::filesystem::path& pose, const std::string& keep) {
   const std::string stem = pose.stem().string();
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(cache, ec)) {
     const std::string name = entry.path().filename().string();
     if (name != keep && isThumbnailOf(name, stem)) std::filesystem::remove(entry.path(), ec);
   }
+}
+
+}  // namespace
+
+void removeStaleThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key) {
+  removeThumbnailsBut(cache, pose, thumbnailPath(cache, pose, key).filename().string());
+}
+
+void removeThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose) {
+  removeThumbnailsBut(cache, pose, std::string());
 }
 
 OrbitCamera thumbnailCamera(const Skeleton& skeleton, std::span<const glm::mat4> world, int width, int height) {

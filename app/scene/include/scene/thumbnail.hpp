@@ -35,8 +35,10 @@ std::filesystem::path thumbnailPath(const std::filesystem::path& cache, const st
 // time, the file a few percent larger.
 std::optional<std::string> writeThumbnail(const std::filesystem::path& png, const Image& image);
 
-// Removes every CACHE/STEM.*.png of `pose` but the one for `key` (errors are ignored).
+// Removes every CACHE/STEM.KEY.png of `pose` but the one for `key` (errors are ignored).
 void removeStaleThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose, std::uint64_t key);
+// Removes every one of them (a pose renamed or deleted).
+void removeThumbnails(const std::filesystem::path& cache, const std::filesystem::path& pose);
 
 // The three-quarter view framed on the posed figure's boxes, for an image of this size.
 OrbitCamera thumbnailCamera(const Skeleton& skeleton, std::span<const glm::mat4> world, int width, int height);
