@@ -606,8 +606,7 @@ int Editor::convertSampledCurves(std::span<const JointIndex> joints, std::option
     ++changed;
   }
   if (changed == 0) return 0;
-  const std::string what = joints.size() == 1 ? skeleton().joint(joints[0]).name : joints.empty() ? "all joints" : "joints";
-  commitAnimation(std::move(next), (tolerance ? "Reduce keys " : "Convert to keys ") + what);
+  commitAnimation(std::move(next), (tolerance ? "Reduce keys " : "Convert to keys ") + jointsLabel(joints));
   return changed;
 }
 
@@ -849,7 +848,7 @@ void Editor::cancelDrag() {
 }
 
 std::string Editor::jointsLabel(std::span<const JointIndex> joints) const {
-  if (joints.empty()) return "all";
+  if (joints.empty()) return "all joints";
   if (joints.size() == 1) return skeleton().joint(joints.front()).name;
   return std::to_string(joints.size()) + " joints";
 }

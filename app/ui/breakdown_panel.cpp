@@ -54,9 +54,7 @@ void drawBreakdownPanel(Context& context) {
   // The scope: the selected joints, or every joint (with nothing selected, or "all joints").
   std::vector<JointIndex> joints;
   if (!state.allJoints) joints.assign(editor.selection().begin(), editor.selection().end());
-  const std::string scope = joints.empty()       ? std::string("every joint")
-                            : joints.size() == 1 ? editor.skeleton().joint(joints.front()).name
-                                                 : std::to_string(joints.size()) + " joints";
+  const std::string scope = editor.jointsLabel(joints);
 
   ImGui::TextUnformatted("Breakdown");
   ImGui::SameLine();

@@ -146,7 +146,7 @@ void drawSampledMenu(Context& context, std::optional<JointIndex> joint) {
   float& toleranceMillimetres = context.ui.dopeSheet.reduceMillimetres;
   std::vector<JointIndex> joints;
   if (joint && editor.sampledRange(joint)) joints.push_back(*joint);  // the UI's single selection
-  const std::string what = joints.empty() ? "all joints" : editor.skeleton().joint(joints[0]).name;
+  const std::string what = editor.jointsLabel(joints);
   const auto report = [&](int curves, const char* verb) {
     context.session.setStatus(std::string(verb) + " " + std::to_string(curves) + " sampled curves");
   };

@@ -58,7 +58,7 @@ TEST_CASE("editor breakdown: sets the joints to the blend of their keys, as one 
   CHECK(editor.breakdown(1.0f, {}));
   CHECK(editor.pose().params[kElbow] == 1.2f);
   CHECK(editor.pose().params[kBallX + 2] == 0.8f);
-  CHECK(editor.undoLabel() == "Breakdown 100 % all");
+  CHECK(editor.undoLabel() == "Breakdown 100 % all joints");
   CHECK(editor.breakdown(0.0f, {}));
   CHECK(editor.pose().params[kElbow] == 0.2f);
   CHECK(editor.pose().params[kBallX + 2] == 0.0f);

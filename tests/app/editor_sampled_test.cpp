@@ -136,6 +136,10 @@ TEST_CASE("editor sampled: Convert to keys and Reduce keys, each one undo step, 
   CHECK(editor.animation().curve(param(skeleton, "hips", "tx"))->isSampled());
   CHECK(editor.convertSampledCurves(one) == 0);  // nothing sampled left there: no step
   CHECK(editor.undoDepth() == depth + 1);
+  const std::vector<JointIndex> two{*skeleton.findJoint("knee_l"), *skeleton.findJoint("knee_r")};
+  CHECK(editor.convertSampledCurves(two) == 2);
+  CHECK(editor.undoLabel() == "Convert to keys 2 joints");
+  editor.undo();
 
   // Reduce the rest within 0.01 degree and 0.1 mm: far fewer keys, every frame within tolerance.
   const editor::Editor::KeyTolerance tolerance{static_cast<float>(0.01 * 3.14159265358979 / 180.0), 1e-4f};

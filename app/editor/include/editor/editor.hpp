@@ -93,6 +93,9 @@ class Editor {
   // Moves the playhead; animated DOFs take their curves' values there (clamped to limits unless
   // they are ignored), others keep theirs. Not an undo step: time is not an edit.
   void setFrame(double frame);
+  // How labels and messages name a scope of joints: "elbow_l", "3 joints", or "all joints" when
+  // `joints` is empty (the commands that take a span read empty as every joint).
+  std::string jointsLabel(std::span<const JointIndex> joints) const;
   // The pose setFrame(frame) would make, without moving the playhead.
   Pose poseAt(double frame) const;
   // The same into `params` (size skeleton().paramCount(); throws std::invalid_argument otherwise),
@@ -332,8 +335,6 @@ class Editor {
   // True when `param` is in the column scope of `joint` / `onlyParam` (see moveKeys).
   bool inScope(int param, std::optional<JointIndex> joint, std::optional<int> onlyParam) const;
   std::vector<int> changedParams(const Pose& before, const Pose& after) const;
-  // "elbow_l", "all" or "3 joints" for labels.
-  std::string jointsLabel(std::span<const JointIndex> joints) const;
   void enforce(Pose& next) const;  // limits and locks, relative to the current pose
   // Clamps the values of `next` that differ from `before` (all of them but NaNs kept when limits
   // are ignored) and sets the mimic joints whose leader or own value changed. Allocates nothing.
