@@ -14,12 +14,10 @@ Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool 
 """
 
 import os
-import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from e2e_mouse_test import (SKIP, Display, Fail, Skip, Window, drag_lines, pose_values, read_json,  # noqa: E402
+from e2e_mouse_test import (Fail, Window, drag_lines, pose_values, read_json, run_case,  # noqa: E402
                             script, sync_lines, wait_for)
 
 SETUP = """select elbow_l
@@ -114,28 +112,7 @@ def main():
     if len(sys.argv) != 3:
         print("usage: e2e_breakdown_test.py POSEKIT RIG")
         return 2
-    posekit, rig = sys.argv[1], os.path.abspath(sys.argv[2])
-    for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
-        if shutil.which(tool) is None:
-            print(f"e2e-breakdown: SKIP: {tool} is not installed (scripts/setup installs {package})")
-            return SKIP
-    work = tempfile.mkdtemp(prefix="posekit_e2e_breakdown_")
-    display = None
-    try:
-        display = Display()
-        run(posekit, rig, display, work)
-    except Skip as skip:
-        print(f"e2e-breakdown: SKIP: {skip}")
-        shutil.rmtree(work)
-        return SKIP
-    except Fail as failure:
-        print(f"e2e-breakdown: FAIL: {failure}\n(files kept in {work})")
-        return 1
-    finally:
-        if display:
-            display.close()
-    shutil.rmtree(work)
-    return 0
+    return run_case("e2e-breakdown", run, sys.argv[1], os.path.abspath(sys.argv[2]), "posekit_e2e_breakdown_")
 
 
 if __name__ == "__main__":

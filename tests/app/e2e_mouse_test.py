@@ -978,8 +978,8 @@ def curves_case(posekit, rig, display, work):
         problems.append(f"a second ctrl+z should undo the whole move: keyed {keyed}, after undo {undone}")
     if problems:
         raise Fail("\n".join(problems))
-    log(f"ok: the box selected rx, ry, rz at 12; the drag moved all three to 15 with their values; Delete removed them; "
-        f"ctrl+z brought them back, a second put them at 12")
+    log("ok: the box selected rx, ry, rz at 12; the drag moved all three to 15 with their values; Delete removed them; "
+        "ctrl+z brought them back, a second put them at 12")
 
 
 CASES = {
@@ -997,32 +997,39 @@ CASES = {
 }
 
 
-def main():
-    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
-        print(f"usage: e2e_mouse_test.py POSEKIT RIG CASE   (CASE: {', '.join(CASES)})")
-        return 2
-    posekit, rig, case = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+def run_case(label, run, posekit, rig, work_prefix):
+    """Runs `run(posekit, rig, display, work)` on its own Xvfb display, in a fresh work folder:
+    0 when it passes (the folder removed), 1 on a Fail (the folder kept and named), SKIP (77)
+    when Xvfb or xdotool is missing or the case skips. Every e2e test file's main() ends here."""
     for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
         if shutil.which(tool) is None:
-            print(f"e2e-mouse: SKIP: {tool} is not installed (scripts/setup installs {package})")
+            print(f"{label}: SKIP: {tool} is not installed (scripts/setup installs {package})")
             return SKIP
-    work = tempfile.mkdtemp(prefix=f"posekit_e2e_mouse_{case}_")
+    work = tempfile.mkdtemp(prefix=work_prefix)
     display = None
     try:
         display = Display()
-        CASES[case](posekit, rig, display, work)
+        run(posekit, rig, display, work)
     except Skip as skip:
-        print(f"e2e-mouse: SKIP: {skip}")
+        print(f"{label}: SKIP: {skip}")
         shutil.rmtree(work)
         return SKIP
     except Fail as failure:
-        print(f"e2e-mouse: FAIL: {failure}\n(files kept in {work})")
+        print(f"{label}: FAIL: {failure}\n(files kept in {work})")
         return 1
     finally:
         if display:
             display.close()
     shutil.rmtree(work)
     return 0
+
+
+def main():
+    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
+        print(f"usage: e2e_mouse_test.py POSEKIT RIG CASE   (CASE: {', '.join(CASES)})")
+        return 2
+    posekit, rig, case = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+    return run_case("e2e-mouse", CASES[case], posekit, rig, f"posekit_e2e_mouse_{case}_")
 
 
 if __name__ == "__main__":

@@ -22,9 +22,7 @@ Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool 
 
 import json
 import os
-import shutil
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -164,28 +162,7 @@ def main():
     if len(sys.argv) != 3:
         print("usage: e2e_multiselect_test.py POSEKIT RIG")
         return 2
-    posekit, rig = sys.argv[1], os.path.abspath(sys.argv[2])
-    for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
-        if shutil.which(tool) is None:
-            print(f"e2e-multiselect: SKIP: {tool} is not installed (scripts/setup installs {package})")
-            return m.SKIP
-    work = tempfile.mkdtemp(prefix="posekit_e2e_multiselect_")
-    display = None
-    try:
-        display = m.Display()
-        run(posekit, rig, display, work)
-    except m.Skip as skip:
-        print(f"e2e-multiselect: SKIP: {skip}")
-        shutil.rmtree(work)
-        return m.SKIP
-    except m.Fail as failure:
-        print(f"e2e-multiselect: FAIL: {failure}\n(files kept in {work})")
-        return 1
-    finally:
-        if display:
-            display.close()
-    shutil.rmtree(work)
-    return 0
+    return m.run_case("e2e-multiselect", run, sys.argv[1], os.path.abspath(sys.argv[2]), "posekit_e2e_multiselect_")
 
 
 if __name__ == "__main__":

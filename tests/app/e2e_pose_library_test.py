@@ -12,7 +12,6 @@ Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool 
 """
 
 import glob
-import json
 import os
 import shutil
 import sys

@@ -15,9 +15,7 @@ POSEKIT_E2E_SCREENSHOTS=DIR saves the screen with the trails on into DIR (ImageM
 
 import math
 import os
-import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import e2e_mouse_test as m  # noqa: E402  (Window, Display, sync_lines, ...)
@@ -97,28 +95,7 @@ def main():
     if len(sys.argv) != 3:
         print("usage: e2e_trails_test.py POSEKIT RIG")
         return 2
-    posekit, rig = sys.argv[1], os.path.abspath(sys.argv[2])
-    for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
-        if shutil.which(tool) is None:
-            print(f"e2e trails: SKIP: {tool} is not installed (scripts/setup installs {package})")
-            return m.SKIP
-    work = tempfile.mkdtemp(prefix="posekit_e2e_trails_")
-    display = None
-    try:
-        display = m.Display()
-        run(posekit, rig, display, work)
-    except m.Skip as skip:
-        print(f"e2e trails: SKIP: {skip}")
-        shutil.rmtree(work)
-        return m.SKIP
-    except m.Fail as failure:
-        print(f"e2e trails: FAIL: {failure}\n(files kept in {work})")
-        return 1
-    finally:
-        if display:
-            display.close()
-    shutil.rmtree(work)
-    return 0
+    return m.run_case("e2e trails", run, sys.argv[1], os.path.abspath(sys.argv[2]), "posekit_e2e_trails_")
 
 
 if __name__ == "__main__":
