@@ -31,7 +31,7 @@ glm::quat slerpExtrapolated(const glm::quat& q0, glm::quat q1, float t) {
 }  // namespace
 
 void slerpJointValues(const JointDesc& joint, std::span<const float> from, std::span<const float> to, float t,
-                      std::span<float> out) {
+                      std::span<float> out, EulerNearest nearest) {
   const auto count = static_cast<std::size_t>(joint.paramCount());
   if (from.size() != count || to.size() != count || out.size() != count) {
     throw std::invalid_argument("slerpJointValues: joint '" + joint.name + "' has " + std::to_string(count) +
@@ -39,7 +39,7 @@ void slerpJointValues(const JointDesc& joint, std::span<const float> from, std::
                                 " and " + std::to_string(out.size()));
   }
   // The ends exactly: a breakdown at 0 % or 100 % is the key, not a float's rounding of it.
-  if (t == 0.0f || t == 1.0f) {
+  if (t == 0.0f || (t == 1.0f && nearest == EulerNearest::Blend)) {
     const std::span<const float> end = t == 0.0f ? from : to;
     if (end.data() != out.data()) std::copy(end.begin(), end.end(), out.begin());
     return;
@@ -55,19 +55,24 @@ void slerpJointValues(const JointDesc& joint, std::span<const float> from, std::
   }
   for (std::size_t p = 0; p < count; ++p) out[p] = from[p] + (to[p] - from[p]) * t;
   if (euler < 0) return;
-  const glm::quat q0 = glm::normalize(glm::quat_cast(eulerToMatrix(joint.order, e0)));
-  const glm::quat q1 = glm::normalize(glm::quat_cast(eulerToMatrix(joint.order, e1)));
-  const glm::quat q = slerpExtrapolated(q0, q1, t);
   glm::vec3 lo, hi;
   for (int a = 0; a < 3; ++a) {
     lo[a] = joint.limits[static_cast<std::size_t>(euler + a)].min;
     hi[a] = joint.limits[static_cast<std::size_t>(euler + a)].max;
   }
-  // Nearest the linear blend (what out holds now): continuous with both ends, as sampling a
-  // quaternion joint resolves its slerp.
-  const glm::vec3 reference(out[static_cast<std::size_t>(euler)], out[static_cast<std::size_t>(euler + 1)],
-                            out[static_cast<std::size_t>(euler + 2)]);
-  const glm::vec3 angles = nearestEuler(joint.order, glm::mat3_cast(q), reference, lo, hi);
+  glm::vec3 angles;
+  if (t == 1.0f) {  // EulerNearest::From: `to`'s own orientation, on `from`'s branch
+    angles = nearestEquivalentEuler(joint.order, e1, e0, lo, hi);
+  } else {
+    const glm::quat q0 = glm::normalize(glm::quat_cast(eulerToMatrix(joint.order, e0)));
+    const glm::quat q1 = glm::normalize(glm::quat_cast(eulerToMatrix(joint.order, e1)));
+    const glm::quat q = slerpExtrapolated(q0, q1, t);
+    // Blend: nearest the linear blend (what out holds now), continuous with both ends, as
+    // sampling a quaternion joint resolves its slerp. From: nearest where the joint starts.
+    const glm::vec3 blend(out[static_cast<std::size_t>(euler)], out[static_cast<std::size_t>(euler + 1)],
+                          out[static_cast<std::size_t>(euler + 2)]);
+    angles = nearestEuler(joint.order, glm::mat3_cast(q), nearest == EulerNearest::Blend ? blend : e0, lo, hi);
+  }
   for (int a = 0; a < 3; ++a) out[static_cast<std::size_t>(euler + a)] = angles[a];
 }
 

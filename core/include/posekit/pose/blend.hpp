@@ -10,7 +10,8 @@
 namespace posekit {
 
 // The pose a fraction `t` of the way from `from` to `to`, for the joints in `joints` (empty: every
-// joint); the other joints keep their values in `from`. Per joint:
+// joint); the other joints keep their values in `from`. Per joint (slerpJointValues with
+// EulerNearest::From, then the limits):
 // - a spherical or free joint's rotation goes by quaternion slerp (the shorter way round) from
 //   its orientation in `from` to the one in `to`, and comes back as the Euler angles nearest its
 //   values in `from` (within its angle limits where a solution fits, nearestEuler), so nothing
