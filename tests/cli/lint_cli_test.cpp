@@ -58,6 +58,12 @@ struct Row {
   std::string rig = lintbotRig();
 };
 
+// A ball joint with a 30 deg swing cone about its bone (y) and +-20 deg of twist.
+const std::string kConeRig = lintbotRig("[0, 1, 0]", R"(,
+    {"name": "ball", "parent": "base", "type": "spherical", "order": "XYZ", "offset": {"translation": [-0.4, 0.1, 0]},
+     "dofs": [{"name": "rx", "default": 0}, {"name": "ry", "default": 0}, {"name": "rz", "default": 0}],
+     "swing": {"axis": [0, 1, 0], "limits": [30, 30]}, "twist": [-20, 20], "proxy": {"center": [0, 0, 0], "size": [0, 0, 0]}})");
+
 const char* kNull = "null is not a number (JSON writers put null for NaN and infinities)";
 
 std::vector<Row> rows() {
@@ -129,6 +135,13 @@ std::vector<Row> rows() {
        anim(R"([{"joint": "arm", "dof": "angle", "keys": [{"frame": 0, "value": 0, "interp": "step"},
                 {"frame": 4, "value": -90, "interp": "step"}, {"frame": 7, "value": 0}]}])"),
        "base frame 4: warning: its box runs 200 mm into the box of arm (frames 4 to 6)\n", 0},
+      {"pose with a ball joint tipped out of its swing cone", Kind::Pose, pose(R"({"ball": {"rx": 50}})"),
+       "ball: error: outside its swing cone or twist range\n", 1, kConeRig},
+      {"pose with a ball joint inside its cone", Kind::Pose, pose(R"({"ball": {"rx": 20, "ry": 10}})"), "", 0, kConeRig},
+      // rx 5.5 deg a frame: past the 30 deg cone from frame 6 (33 deg) on, worst at 10 (55 deg).
+      {"a ball joint swung out of its cone for frames 6 to 10", Kind::Anim,
+       anim(R"([{"joint": "ball", "dof": "rx", "keys": [{"frame": 0, "value": 0}, {"frame": 10, "value": 55}]}])"),
+       "ball frame 10: error: outside its swing cone or twist range (frames 6 to 10)\n", 1, kConeRig},
       {"rig: a rest rotation BVH bakes in", Kind::None, "",
        "tip: warning: BVH export: no rest rotations in BVH; the rest rotation (0, 0, 90 deg, XYZ) is baked into its "
        "rotation channels, which then are not its DOF values\n",

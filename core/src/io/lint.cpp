@@ -267,6 +267,7 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
   std::vector<std::pair<std::pair<int, long>, LintProblem>> runProblems;  // by (what and whose, when found)
   std::vector<Run> limitRuns(channels.size());
   std::vector<Run> gimbalRuns(static_cast<std::size_t>(skeleton.jointCount()));
+  std::vector<Run> coneRuns(static_cast<std::size_t>(skeleton.jointCount()));
   const BoxPairs boxes = boxPairs(skeleton);
   std::vector<Run> boxRuns(boxes.pairs.size());
   std::vector<float> boxDepth(boxes.pairs.size(), 0.0f);
@@ -301,6 +302,14 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
                            paramProblem(skeleton, state->param, run.worstFrame, LintSeverity::Warning,
                                         gimbalMessage(desc, run.worstParams, *state) + spanText(run))});
   };
+  const auto closeCone = [&](JointIndex j) {
+    Run& run = coneRuns[static_cast<std::size_t>(j)];
+    if (!run.open) return;
+    run.open = false;
+    runProblems.push_back({{skeleton.paramCount() + j, order++},
+                           {skeleton.joint(j).name, j, run.worstFrame, LintSeverity::Error,
+                            "outside its swing cone or twist range" + spanText(run)}});
+  };
   const auto closeBox = [&](std::size_t p) {
     Run& run = boxRuns[p];
     if (!run.open) return;
@@ -312,6 +321,7 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
   };
 
   Pose pose = defaultPose(skeleton);
+  std::vector<float> coneScratch;
   AnimationCursor cursor(animation);
   FkBuffers fk(skeleton);
   for (const double frame : frames) {
@@ -333,7 +343,21 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
       }
     }
     for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
-      if (const auto state = nearGimbalLock(skeleton.joint(j), pose.params)) {
+      const JointDesc& desc = skeleton.joint(j);
+      if (desc.swingTwist) {  // as pose lint checks it, every frame: worst where the cone moves the angles most
+        std::vector<float>& clamped = coneScratch;
+        clamped.assign(pose.params.begin(), pose.params.end());
+        if (clampSwingTwist(desc, clamped)) {
+          float moved = 0.0f;
+          for (int p = desc.firstParam; p < desc.firstParam + desc.paramCount(); ++p) {
+            moved = std::max(moved, std::abs(clamped[static_cast<std::size_t>(p)] - pose.params[static_cast<std::size_t>(p)]));
+          }
+          extend(coneRuns[static_cast<std::size_t>(j)], frame, moved, {}, false);
+        } else {
+          closeCone(j);
+        }
+      }
+      if (const auto state = nearGimbalLock(desc, pose.params)) {
         extend(gimbalRuns[static_cast<std::size_t>(j)], frame, -state->distance, pose.params, true);
       } else {
         closeGimbal(j);
@@ -348,7 +372,10 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
     }
   }
   for (std::size_t c = 0; c < channels.size(); ++c) closeLimit(c);
-  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) closeGimbal(j);
+  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+    closeCone(j);
+    closeGimbal(j);
+  }
   for (std::size_t p = 0; p < boxes.pairs.size(); ++p) closeBox(p);
   std::stable_sort(runProblems.begin(), runProblems.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (auto& [key, problem] : runProblems) problems.push_back(std::move(problem));
