@@ -1,9 +1,12 @@
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <imgui.h>
 
 #include "posekit/math/conventions.hpp"
+#include "posekit/joint/swing_twist.hpp"
 #include "posekit/math/euler.hpp"
 #include "scene/gizmo.hpp"
 #include "theme.hpp"
@@ -35,6 +38,37 @@ void drawGimbalWarning(Context& context, JointIndex index) {
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("Same orientation, other Euler solution: first and last +180, middle 180 - middle");
   }
+}
+
+// A swing-twist joint's place in its limits: how far out in its cone the bone points and where
+// the twist lies in its range, each as a bar (orange on the boundary, where the clamp holds it).
+void drawSwingTwistReadout(const editor::Editor& editor, const JointDesc& joint) {
+  const SwingTwistLimit& limit = *joint.swingTwist;
+  const int first = joint.eulerParam();
+  const auto& params = editor.pose().params;
+  const glm::vec3 euler(params[first], params[first + 1], params[first + 2]);
+  const SwingTwistAngles angles = decomposeSwingTwist(limit, eulerToQuat(joint.order, euler));
+  const float fraction = swingConeFraction(limit, angles);
+  const float span = limit.twistMax - limit.twistMin;
+  const float twistAt = span > 0.0f ? (angles.twist - limit.twistMin) / span : 1.0f;
+  const float width = ImGui::GetFontSize() * 9;
+  const auto bar = [&](float value, bool boundary, const char* overlay) {
+    ImGui::PushStyleColor(ImGuiCol_PlotHistogram, boundary ? theme::kWarning : ImGui::GetStyleColorVec4(ImGuiCol_SliderGrab));
+    ImGui::ProgressBar(std::clamp(value, 0.0f, 1.0f), ImVec2(width, 0), overlay);
+    ImGui::PopStyleColor();
+  };
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "%.0f %% of the cone", static_cast<double>(std::min(fraction, 9.99f) * 100.0f));
+  bar(fraction, fraction > 0.999f, overlay);
+  ImGui::SameLine();
+  ImGui::Text("swing %.1f deg", static_cast<double>(radiansToDegrees(std::hypot(angles.a, angles.b))));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("How far the bone points from its rest direction, and how much of its cone that uses");
+  std::snprintf(overlay, sizeof overlay, "%.0f .. %.0f deg", static_cast<double>(radiansToDegrees(limit.twistMin)),
+                static_cast<double>(radiansToDegrees(limit.twistMax)));
+  bar(twistAt, twistAt < 0.001f || twistAt > 0.999f, overlay);
+  ImGui::SameLine();
+  ImGui::Text("twist %.1f deg", static_cast<double>(radiansToDegrees(angles.twist)));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The turn about the bone, in its twist range");
 }
 
 // The Euler order of a spherical or free joint: a new one keeps the orientation (the pose's
@@ -123,6 +157,7 @@ void drawJointPanel(Context& context, const Layout& layout) {
                         traits(joint.type).hasOrder ? std::string(toString(joint.order)).c_str() : "");
     if (joint.parent != kNoParent) ImGui::TextDisabled("parent %s", skeleton.joint(joint.parent).name.c_str());
     for (int p = 0; p < joint.paramCount(); ++p) dofSlider(context, joint.firstParam + p);
+    if (joint.swingTwist) drawSwingTwistReadout(editor, joint);
     if (joint.paramCount() == 0) ImGui::TextDisabled("A fixed joint: nothing to pose.");
     if (traits(joint.type).hasOrder) {
       drawEulerOrder(context, *selected);

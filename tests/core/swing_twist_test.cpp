@@ -245,6 +245,27 @@ TEST_CASE("swing-twist: hand-worked clamps of the hip-like cone") {
   CHECK(c.b == doctest::Approx(0.2f));
 }
 
+TEST_CASE("swing-twist: the cone fraction is 0 at rest, 1 on the boundary, linear along a direction, per quadrant") {
+  const SwingTwistLimit limit = hipLike();  // +a 20, -a 120, +b 45, -b 30 degrees
+  CHECK(swingConeFraction(limit, {0.0f, 0.0f, 0.5f}) == 0.0f);  // twist does not count
+  CHECK(swingConeFraction(limit, {degreesToRadians(10.0f), 0.0f, 0.0f}) == doctest::Approx(0.5f));
+  CHECK(swingConeFraction(limit, {degreesToRadians(-60.0f), 0.0f, 0.0f}) == doctest::Approx(0.5f));
+  CHECK(swingConeFraction(limit, {0.0f, degreesToRadians(45.0f), 0.0f}) == doctest::Approx(1.0f));
+  CHECK(swingConeFraction(limit, {0.0f, degreesToRadians(-45.0f), 0.0f}) == doctest::Approx(1.5f));  // past -b's 30
+  // Every boundary point is at 1 and a point half way to it at 0.5, all round the cone.
+  for (int i = 0; i < 16; ++i) {
+    const glm::vec2 p = boundaryPoint(limit, i * 2.0 * 3.14159265358979 / 16.0);
+    CAPTURE(i);
+    CHECK(swingConeFraction(limit, {p.x, p.y, 0.0f}) == doctest::Approx(1.0f).epsilon(1e-5));
+    CHECK(swingConeFraction(limit, {p.x / 2, p.y / 2, 0.0f}) == doctest::Approx(0.5f).epsilon(1e-5));
+    CHECK(insideSwingTwist(limit, {p.x * 0.99f, p.y * 0.99f, 0.0f}, 0.0f));
+  }
+  SwingTwistLimit flat = limit;
+  flat.halfAngles[1] = 0.0f;  // no swing along -a at all
+  CHECK(std::isinf(swingConeFraction(flat, {-0.1f, 0.0f, 0.0f})));
+  CHECK(swingConeFraction(flat, {0.0f, degreesToRadians(45.0f), 0.0f}) == doctest::Approx(1.0f));
+}
+
 TEST_CASE("swing-twist: clampEdited projects a joint the edit turned, not one it left alone") {
   const Skeleton skeleton = hipRig(EulerOrder::YZX);
   const JointDesc& hip = skeleton.joint(*skeleton.findJoint("hip"));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -136,6 +137,15 @@ glm::mat3 composeSwingTwist(const SwingTwistLimit& limit, const SwingTwistAngles
 bool insideSwingTwist(const SwingTwistLimit& limit, const SwingTwistAngles& angles, float slack) {
   return insideCone(limit, angles.a, angles.b, slack) && angles.twist >= limit.twistMin - slack &&
          angles.twist <= limit.twistMax + slack;
+}
+
+float swingConeFraction(const SwingTwistLimit& limit, const SwingTwistAngles& angles) {
+  const auto term = [&](int axis, float value) {
+    const float r = quadrantRadius(limit, axis, value);
+    if (r <= 0.0f) return value != 0.0f ? std::numeric_limits<float>::infinity() : 0.0f;
+    return (value / r) * (value / r);
+  };
+  return std::sqrt(term(0, angles.a) + term(1, angles.b));
 }
 
 SwingTwistAngles clampSwingTwistAngles(const SwingTwistLimit& limit, const SwingTwistAngles& angles) {

@@ -46,6 +46,12 @@ glm::mat3 composeSwingTwist(const SwingTwistLimit& limit, const SwingTwistAngles
 // rotation clamped onto the boundary and rounded through Euler angles still counts as inside).
 bool insideSwingTwist(const SwingTwistLimit& limit, const SwingTwistAngles& angles, float slack = 1e-5f);
 
+// How far out the swing lies in its cone: sqrt((a / Ra)^2 + (b / Rb)^2) with the quadrant's
+// half-angles, so 0 at rest, 1 on the boundary, above 1 outside, and along any one direction
+// linear in the swing angle (the joint panel's readout). A zero half-angle counts a swing that
+// way as infinitely far out.
+float swingConeFraction(const SwingTwistLimit& limit, const SwingTwistAngles& angles);
+
 // The nearest allowed angles: the swing (a, b) to the nearest point of the elliptical cone in the
 // (a, b) plane, the twist to the nearer end of [twistMin, twistMax] (measured round the circle).
 // Angles already inside come back unchanged.
