@@ -280,8 +280,11 @@ bool App::frame() {
   scene::addFigureToDrawList(session.skeleton(), session.fk().world, s.view.scene, s.drawList);
   if (s.view.onionSkin.enabled) {  // sampled and FK'd again each drawn frame: edits show at once
     const editor::Editor& editor = session.editor();
-    s.onionSkin.build(session.skeleton(), editor.animation(), editor.frame(), editor.pose(), s.view.onionSkin,
-                      s.view.scene.palette, s.drawList.ghosts, !editor.ignoreLimits());
+    // Each ghost as scrubbing to its frame would pose the figure (limits, Ignore limits and
+    // unanimated DOFs as Editor::poseAt treats them), like the motion trails.
+    const scene::GhostSampler sample = [&editor](double frame, std::span<float> params) { editor.poseAt(frame, params); };
+    s.onionSkin.build(session.skeleton(), editor.animation(), editor.frame(), s.view.onionSkin, s.view.scene.palette,
+                      sample, s.drawList.ghosts, session.fk().world);
   }
   {
     // Motion trails from this frame's document (edits and the playhead included), in the 3D view

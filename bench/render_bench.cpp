@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <random>
@@ -53,6 +54,13 @@ constexpr int kCrowd = 1000;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (every llvmpipe thread included), in milliseconds.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 using offscreen::GlBackend;
@@ -202,6 +210,7 @@ void Frame(benchmark::State& state, GlBackend backend, int figures, Clip clip = 
   frame.height = kHeight;
 
   double fkMs = 0, buildMs = 0, submitMs = 0, finishMs = 0;
+  const double cpuStart = processCpuMs();
   for (auto _ : state) {
     auto t = Clock::now();
     computeWorldTransformsBatch(skeleton, poses, world, scratch);
@@ -215,7 +224,10 @@ void Frame(benchmark::State& state, GlBackend backend, int figures, Clip clip = 
       if (k == 0) scene::addFigureToDrawList(skeleton, figureWorld, options, list);
       else list.boxes.addFigure(skeleton, figureWorld, options, placement[k]);
     }
-    if (animation && ghosts > 0) onion.build(skeleton, *animation, playhead, current, onionSettings, options.palette, list.ghosts);
+    if (animation && ghosts > 0) {
+      onion.build(skeleton, *animation, playhead, current, onionSettings, options.palette, list.ghosts, true,
+                  std::span<const glm::mat4>(world).first(skeleton.jointCount()));
+    }
     buildMs += millisecondsSince(t);
 
     t = Clock::now();
@@ -228,6 +240,7 @@ void Frame(benchmark::State& state, GlBackend backend, int figures, Clip clip = 
     finishMs += millisecondsSince(t);
   }
   const double n = static_cast<double>(state.iterations());
+  state.counters["cpu_ms"] = (processCpuMs() - cpuStart) / n;
   state.counters["fk_ms"] = fkMs / n;
   state.counters["build_ms"] = buildMs / n;
   state.counters["submit_ms"] = submitMs / n;

@@ -14,6 +14,8 @@ out vec3 vNormal;
 out vec4 vColor;
 flat out uint vId;
 
+invariant gl_Position;  // as box_flat.vert's: a ghost and the figure agree where they coincide
+
 void main() {
   vec4 world = aWorldFromBox * vec4(aPosition * aSizeId.xyz, 1.0);
   vNormal = mat3(aWorldFromBox) * aNormal;

@@ -292,7 +292,8 @@ class FrameWalk {
   // The ghosts of the frame `at` last gave (none when the onion skin is off), appended to `out`.
   void addGhosts(int frame, const scene::Palette& palette, scene::BoxInstances& out) {
     if (!onionSkin_.enabled || !figure_.animation) return;
-    onion_.build(figure_.skeleton, *figure_.animation, animated_ ? frame : playhead_, figure_.pose, onionSkin_, palette, out);
+    onion_.build(figure_.skeleton, *figure_.animation, animated_ ? frame : playhead_, figure_.pose, onionSkin_, palette, out,
+                 true, fk_.world);
   }
   // Every frame's boxes together: one camera framed on them does not jump. (Not the ghosts': the
   // camera is the one the same command without --ghosts uses, as the window's does not move.)

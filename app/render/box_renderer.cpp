@@ -67,6 +67,7 @@ struct BoxRenderer::Gl {
   ShaderProgram lineProgram{"line.vert", "line.frag"};
   ShaderProgram backgroundProgram{"background.vert", "background.frag"};
   ShaderProgram overlayProgram{"overlay.vert", "overlay.frag"};
+  ShaderProgram ghostProgram{"box_flat.vert", "box_flat.frag"};
 
   GLuint cubeVertices = 0, cubeIndices = 0;
   GLsizei cubeIndexCount = 0;
@@ -254,8 +255,14 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
   // Ghosts (the onion skin) over the figure, farthest in time first as the list holds them:
   // depth-tested so the live figure hides what lies behind it (and a ghost where the figure
   // stands), but writing no depth, so every ghost blends over the ones before it. Back faces are
-  // culled so a box shows one layer of its tint, not two.
+  // culled so a box shows one layer of its tint, not two. Lit per vertex (box_flat.vert: the
+  // same light, a flat colour per face), which on llvmpipe costs a third less than box.frag.
   if (!list.ghosts.boxes().empty()) {
+    glUseProgram(gl.ghostProgram.id());
+    glUniformMatrix4fv(gl.ghostProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+    glUniform3fv(gl.ghostProgram.uniform("uKeyDirection"), 1, glm::value_ptr(key));
+    glUniform3fv(gl.ghostProgram.uniform("uFillDirection"), 1, glm::value_ptr(fill));
+    glUniform1f(gl.ghostProgram.uniform("uAmbient"), 0.28f);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     glDepthMask(GL_FALSE);

@@ -118,16 +118,37 @@ std::vector<GhostFrame> ghostFrames(const Animation& animation, double playhead,
 }
 
 void OnionSkin::build(const Skeleton& skeleton, const Animation& animation, double playhead, const Pose& pose,
-                      const OnionSkinSettings& settings, const Palette& palette, BoxInstances& out, bool clampLimits) {
+                      const OnionSkinSettings& settings, const Palette& palette, BoxInstances& out, bool clampLimits,
+                      std::span<const glm::mat4> figureWorld) {
+  const int params = skeleton.paramCount();
+  if (static_cast<int>(pose.params.size()) != params) {
+    throw std::invalid_argument("OnionSkin::build: pose has " + std::to_string(pose.params.size()) +
+                                " parameters, skeleton has " + std::to_string(params));
+  }
+  const GhostSampler sample = [&](double frame, std::span<float> into) {
+    sampleAnimation(skeleton, animation, frame, into);
+    // As the playhead would make it there: DOFs no curve drives keep the current pose's values,
+    // and only what the curves changed is clamped.
+    for (int p = 0; p < params; ++p) {
+      if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) into[p] = pose.params[p];
+    }
+    clampEdited(skeleton, pose.params, into, !clampLimits);
+  };
+  build(skeleton, animation, playhead, settings, palette, sample, out, figureWorld);
+}
+
+void OnionSkin::build(const Skeleton& skeleton, const Animation& animation, double playhead,
+                      const OnionSkinSettings& settings, const Palette& palette, const GhostSampler& sample,
+                      BoxInstances& out, std::span<const glm::mat4> figureWorld) {
   const int joints = skeleton.jointCount();
   const int params = skeleton.paramCount();
   if (animation.paramCount() != params || animation.jointCount() != joints) {
     throw std::invalid_argument("OnionSkin::build: the animation has " + std::to_string(animation.paramCount()) +
                                 " parameters, the skeleton " + std::to_string(params));
   }
-  if (static_cast<int>(pose.params.size()) != params) {
-    throw std::invalid_argument("OnionSkin::build: pose has " + std::to_string(pose.params.size()) +
-                                " parameters, skeleton has " + std::to_string(params));
+  if (!figureWorld.empty() && static_cast<int>(figureWorld.size()) != joints) {
+    throw std::invalid_argument("OnionSkin::build: figureWorld has " + std::to_string(figureWorld.size()) +
+                                " transforms, the skeleton " + std::to_string(joints) + " joints");
   }
   frames_ = ghostFrames(animation, playhead, settings);
   if (frames_.empty()) return;
@@ -139,15 +160,8 @@ void OnionSkin::build(const Skeleton& skeleton, const Animation& animation, doub
   const std::size_t ghostCount = frames_.size();
   params_.resize(ghostCount * static_cast<std::size_t>(params));
   world_.resize(ghostCount * static_cast<std::size_t>(joints));
-  pose_.params.resize(static_cast<std::size_t>(params));
   for (std::size_t g = 0; g < ghostCount; ++g) {
-    sampleAnimation(skeleton, animation, frames_[g].frame, pose_.params);
-    // As the playhead would make it there: DOFs no curve drives keep the current pose's values.
-    for (int p = 0; p < params; ++p) {
-      if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) pose_.params[p] = pose.params[p];
-    }
-    if (clampLimits) clampToLimits(skeleton, pose_);
-    std::copy(pose_.params.begin(), pose_.params.end(), params_.begin() + static_cast<std::ptrdiff_t>(g * params));
+    sample(frames_[g].frame, std::span<float>(params_).subspan(g * static_cast<std::size_t>(params), static_cast<std::size_t>(params)));
   }
   computeWorldTransformsBatch(skeleton, params_, world_, *scratch_);
 
@@ -158,6 +172,7 @@ void OnionSkin::build(const Skeleton& skeleton, const Animation& animation, doub
     for (JointIndex i = 0; i < joints; ++i) {
       const ProxyBox& box = skeleton.joint(i).proxy;
       if (box.size.x <= 0.0f || box.size.y <= 0.0f || box.size.z <= 0.0f) continue;
+      if (!figureWorld.empty() && w[static_cast<std::size_t>(i)] == figureWorld[static_cast<std::size_t>(i)]) continue;
       out.add({w[static_cast<std::size_t>(i)] * toMat4(box.jointFromBox()), glm::vec4(box.size, 0.0f), color});
     }
   }

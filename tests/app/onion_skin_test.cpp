@@ -2,6 +2,9 @@
 // boxes at FK of the ghost frame.
 
 #include <algorithm>
+#include <memory>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <initializer_list>
 #include <utility>
@@ -9,6 +12,7 @@
 
 #include <doctest/doctest.h>
 
+#include "editor/editor.hpp"
 #include "posekit/animation/animation.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -274,6 +278,98 @@ TEST_CASE("onion skin: ghosts follow edits of the pose and of the keys, with no 
   onion.build(skeleton, animation, 20.0, pose, settings(1, 1), scene::darkPalette(), boxes);
   const float expectedY = -0.05f + (1.20f + 0.05f) * 0.1f;
   CHECK(onion.world(1)[0][3].y - hipsAfter[3].y == doctest::Approx(expectedY - (-0.05f + 0.25f * 0.1f)).epsilon(1e-4));
+}
+
+TEST_CASE("onion skin: a ghost is the figure scrubbed to its frame, an unanimated DOF outside its limits included") {
+  const auto skeleton = std::make_shared<const Skeleton>(human());
+  const int elbowR = param(*skeleton, "elbow_r", 0);  // no curve drives it; limits 0..150 degrees
+  editor::Editor editor(editor::Document{skeleton, "human.json", defaultPose(*skeleton), {}, testAnimation(*skeleton), {}});
+  editor.setFrame(20.0);
+  // Left outside its limits while they were ignored, then limits on again: nobody touched it
+  // since, so scrubbing keeps it there.
+  editor.setIgnoreLimits(true);
+  editor.setParam(elbowR, 3.0f);
+  editor.setIgnoreLimits(false);
+  REQUIRE(editor.pose().params[elbowR] == 3.0f);
+  REQUIRE(editor.outOfLimits(elbowR));
+
+  const auto hand = static_cast<std::size_t>(*skeleton->findJoint("wrist_r"));
+  const scene::GhostSampler sample = [&](double frame, std::span<float> params) { editor.poseAt(frame, params); };
+  scene::OnionSkin withSampler, withPose;
+  scene::BoxInstances boxes;
+  withSampler.build(*skeleton, editor.animation(), 20.0, settings(2, 2), scene::darkPalette(), sample, boxes);
+  // The pose form (posekit render --ghosts) poses them the same way.
+  withPose.build(*skeleton, editor.animation(), 20.0, editor.pose(), settings(2, 2), scene::darkPalette(), boxes);
+  REQUIRE(withSampler.frames().size() == 4);
+  REQUIRE(withPose.frames().size() == 4);
+
+  FkBuffers fk(*skeleton);
+  for (std::size_t g = 0; g < 4; ++g) {
+    const double frame = withSampler.frames()[g].frame;
+    CAPTURE(frame);
+    // What the figure shows scrubbed there, on a copy of the editor.
+    editor::Editor scrubbed = editor;
+    scrubbed.setFrame(frame);
+    CHECK(scrubbed.pose().params[elbowR] == 3.0f);
+    computeForwardKinematics(*skeleton, scrubbed.pose(), fk);
+    CHECK(test::maxDifference(withSampler.world(g)[hand], fk.world[hand]) < 1e-5f);
+    CHECK(test::maxDifference(withPose.world(g)[hand], fk.world[hand]) < 1e-5f);
+    // Clamping every DOF would have bent the elbow back to 150 degrees: a different hand.
+    Pose clamped = scrubbed.pose();
+    clampToLimits(*skeleton, clamped);
+    computeForwardKinematics(*skeleton, clamped, fk);
+    CHECK(test::maxDifference(withSampler.world(g)[hand], fk.world[hand]) > 1e-2f);
+  }
+}
+
+TEST_CASE("onion skin: given the live figure, a ghost box exactly where its box stands is left out") {
+  const Skeleton skeleton = human();
+  Animation animation(skeleton, 30.0, 0.0, 40.0);
+  const int elbowL = param(skeleton, "elbow_l", 0);
+  animation.setCurve(elbowL, linear({{0, 0.2f}, {40, 1.4f}}));  // the left forearm moves, nothing else
+  Pose pose = defaultPose(skeleton);
+  pose.params[elbowL] = 0.8f;  // frame 20
+  FkBuffers fk(skeleton);
+  computeForwardKinematics(skeleton, pose, fk);  // the window's FK of the figure: one pose
+
+  // The joints that move: elbow_l and the joints below it, with a box.
+  const auto elbow = *skeleton.findJoint("elbow_l");
+  std::vector<JointIndex> moving;
+  int proxies = 0;
+  for (JointIndex i = 0; i < skeleton.jointCount(); ++i) {
+    const ProxyBox& proxy = skeleton.joint(i).proxy;
+    if (proxy.size.x <= 0 || proxy.size.y <= 0 || proxy.size.z <= 0) continue;
+    ++proxies;
+    for (JointIndex j = i; j != kNoParent; j = skeleton.parents()[j]) {
+      if (j == elbow) {
+        moving.push_back(i);
+        break;
+      }
+    }
+  }
+  REQUIRE(moving.size() >= 2);  // the forearm and the hand at least
+  REQUIRE(static_cast<int>(moving.size()) < proxies);
+
+  scene::OnionSkin onion;
+  scene::BoxInstances all, culled;
+  onion.build(skeleton, animation, 20.0, pose, settings(2, 2), scene::darkPalette(), all);
+  CHECK(all.boxes().size() == 4 * static_cast<std::size_t>(proxies));
+  onion.build(skeleton, animation, 20.0, pose, settings(2, 2), scene::darkPalette(), culled, true, fk.world);
+  REQUIRE(culled.boxes().size() == 4 * moving.size());
+  for (std::size_t g = 0; g < 4; ++g) {
+    Pose ghost = pose;
+    ghost.params[elbowL] = 0.2f + 1.2f * static_cast<float>(onion.frames()[g].frame / 40.0);
+    FkBuffers expected(skeleton);
+    computeForwardKinematics(skeleton, ghost, expected);
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      const auto i = static_cast<std::size_t>(moving[k]);
+      const glm::mat4 box = expected.world[i] * toMat4(skeleton.joint(moving[k]).proxy.jointFromBox());
+      CHECK(test::maxDifference(culled.boxes()[g * moving.size() + k].worldFromBox, box) < 1e-5f);
+    }
+  }
+  std::vector<glm::mat4> tooShort(3);
+  CHECK_THROWS_AS(onion.build(skeleton, animation, 20.0, pose, settings(2, 2), scene::darkPalette(), culled, true, tooShort),
+                  std::invalid_argument);
 }
 
 TEST_CASE("onion skin: spacing names") {

@@ -6,6 +6,7 @@
 // pick id 0 and go into DrawList::ghosts, which neither picking nor the ID pass reads.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -67,17 +68,32 @@ float ghostAlpha(int distance, int count);
 // the animation has no channels. `alpha` fades by the ghost's place among those of its side.
 std::vector<GhostFrame> ghostFrames(const Animation& animation, double playhead, const OnionSkinSettings& settings);
 
+// Writes the pose at `frame` into `params` (size skeleton.paramCount()): the figure as moving
+// the playhead to `frame` would pose it. The window passes Editor::poseAt.
+using GhostSampler = std::function<void(double frame, std::span<float> params)>;
+
 // Builds the ghosts of one figure; keeps its buffers from call to call.
 class OnionSkin {
  public:
-  // Computes the ghost frames (ghostFrames), the pose at each (the animation sampled there; DOFs
-  // no curve drives keep their values in `pose`, the current pose; then clampToLimits unless
-  // `clampLimits` is false, as with Ignore limits), their FK in one batch, and appends their boxes
-  // to `out`: every joint's proxy box (zero-size proxies skipped) in palette.ghostBefore or
-  // palette.ghostAfter with the ghost's alpha, pick id 0. Throws std::invalid_argument when the
-  // animation or `pose` does not fit the skeleton.
+  // Computes the ghost frames (ghostFrames), the pose at each from `sample`, their FK in one
+  // batch, and appends their boxes to `out`: every joint's proxy box (zero-size proxies skipped)
+  // in palette.ghostBefore or palette.ghostAfter with the ghost's alpha, pick id 0. Given the
+  // live figure's world transforms (`figureWorld`, jointCount of them), a ghost box whose joint
+  // has exactly the live figure's transform is left out: the figure's opaque box, drawn first at
+  // the same depth, hides it anyway (the body of a clip that moves one arm), and drawing it would
+  // only cost time. Throws std::invalid_argument when the animation or `figureWorld` does not fit
+  // the skeleton.
+  void build(const Skeleton& skeleton, const Animation& animation, double playhead, const OnionSkinSettings& settings,
+             const Palette& palette, const GhostSampler& sample, BoxInstances& out,
+             std::span<const glm::mat4> figureWorld = {});
+  // The same with each ghost posed as Editor::poseAt poses a document holding `pose`: the
+  // animation sampled there, DOFs no curve drives keep their values in `pose`, and what the
+  // curves changed clamped to the limits (clampEdited; nothing clamped when `clampLimits` is
+  // false, as with Ignore limits), so an unanimated DOF left outside its limits stays where it
+  // is. Throws std::invalid_argument also when `pose` does not fit the skeleton.
   void build(const Skeleton& skeleton, const Animation& animation, double playhead, const Pose& pose,
-             const OnionSkinSettings& settings, const Palette& palette, BoxInstances& out, bool clampLimits = true);
+             const OnionSkinSettings& settings, const Palette& palette, BoxInstances& out, bool clampLimits = true,
+             std::span<const glm::mat4> figureWorld = {});
 
   // The last build's ghost frames, and the world transforms of ghost `index` (jointCount of them).
   std::span<const GhostFrame> frames() const { return frames_; }
@@ -87,7 +103,6 @@ class OnionSkin {
   std::vector<GhostFrame> frames_;
   std::vector<float> params_;     // every ghost's pose, one after the other
   std::vector<glm::mat4> world_;  // every ghost's world transforms
-  Pose pose_;                     // one ghost's pose while it is sampled and clamped
   std::optional<FkBuffers> scratch_;
   int jointCount_ = 0;
   int paramCount_ = 0;
