@@ -15,7 +15,8 @@
 //                      real clip), against Frame/HumanWave without ghosts
 // Counters split a frame into its stages, in milliseconds: fk_ms, build_ms (instances on the
 // CPU; the ghosts' sampling and FK too), submit_ms (upload and draw calls), finish_ms (glFinish:
-// llvmpipe rasterizes here).
+// llvmpipe rasterizes here), and cpu_ms, the whole process's CPU time per frame (llvmpipe's
+// threads included): the work a frame takes, steadier than wall time while other builds run.
 //
 //   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
