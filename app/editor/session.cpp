@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "posekit/io/anim_json.hpp"
+#include "posekit/io/bvh.hpp"
 #include "posekit/io/file.hpp"
 #include "posekit/io/file_format.hpp"
 #include "posekit/io/import_scale.hpp"
@@ -154,15 +155,15 @@ bool Session::consumeRigOpened() {
 bool Session::openRig(const std::filesystem::path& path) {
   io::ImportOptions options = importOptions_;
   const bool bvh = io::importFormatOf(path) == io::ImportFormat::Bvh;
-  if (bvh && autoImportScale_) options.bvh.scale = 1.0;  // measured as the file says, then scaled
-  auto figure = io::openFigureFile(path, options);
-  if (figure && bvh && autoImportScale_) {
-    const double scale = io::chooseImportScale(io::restHeight(figure.value().skeleton));
-    if (scale != 1.0) {
-      options.bvh.scale = scale;
-      figure = io::openFigureFile(path, options);
+  if (bvh && autoImportScale_) {
+    // Measured as the file says, from its hierarchy alone, then read once at the chosen scale (a
+    // long clip read twice cost twice the time, and both copies were alive at once).
+    options.bvh.scale = 1.0;
+    if (const auto rig = io::loadBvhSkeleton(path, options.bvh)) {
+      options.bvh.scale = io::chooseImportScale(io::restHeight(rig.value()));
     }
   }
+  auto figure = io::openFigureFile(path, options);
   if (!figure) {
     setStatus(figure.error().toString(), true);
     return false;

@@ -12,6 +12,8 @@
 
 #include "posekit/io/bvh.hpp"
 
+#include "support/temp_dir.hpp"
+
 using namespace posekit;
 
 namespace {
@@ -338,4 +340,111 @@ TEST_CASE("bvh: the broken files in tests/data/bvh are refused with their line a
     REQUIRE_FALSE(result.ok());
     CHECK(result.error().toString() == path + ":" + row.where + ": " + row.message);
   }
+}
+
+namespace {
+
+// Chunk sizes for loadBvhFile that put chunk boundaries inside numbers, rows, CRLFs and the
+// hierarchy's tokens, and one larger than every file here.
+constexpr std::size_t kChunkSizes[] = {1, 2, 3, 5, 7, 16, 61, 1 << 20};
+
+// Both figures, compared exactly: joints, frame range, and every curve's every sample.
+void checkSameFigure(const io::BvhFigure& a, const io::BvhFigure& b) {
+  REQUIRE(a.skeleton.jointCount() == b.skeleton.jointCount());
+  for (int j = 0; j < a.skeleton.jointCount(); ++j) CHECK(a.skeleton.joint(j).name == b.skeleton.joint(j).name);
+  CHECK(a.animation.start() == b.animation.start());
+  CHECK(a.animation.end() == b.animation.end());
+  CHECK(a.animation.fps() == b.animation.fps());
+  REQUIRE(a.skeleton.paramCount() == b.skeleton.paramCount());
+  for (int p = 0; p < a.skeleton.paramCount(); ++p) {
+    const Curve* ca = a.animation.curve(p);
+    const Curve* cb = b.animation.curve(p);
+    REQUIRE((ca == nullptr) == (cb == nullptr));
+    if (ca == nullptr) continue;
+    REQUIRE(ca->isSampled() == cb->isSampled());
+    const auto sa = ca->samples();
+    const auto sb = cb->samples();
+    REQUIRE(sa.size() == sb.size());
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      if (sa[i] != sb[i]) FAIL("param " << p << " sample " << i << ": " << sa[i] << " vs " << sb[i]);
+    }
+  }
+}
+
+// A longer clip whose rows are longer than most chunks: 40 frames of varied numbers, CRLF ends.
+std::string longerClip() {
+  std::string text = replaceAll(firstLines(16), "\n", "\r\n") + "Frames: 40\r\nFrame Time: 0.0083333\r\n";
+  for (int f = 0; f < 40; ++f) {
+    for (int c = 0; c < 7; ++c) text += (c ? " " : "") + std::to_string((f * 7 + c) % 23 - 11) + "." + std::to_string(f * 31 % 1000);
+    text += "\r\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("bvh: loadBvhFile reads in chunks and gives readBvh's errors, warnings and curves for any chunk size") {
+  test::TempDir dir("posekit-bvh-chunks");
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const BadBvh& row : badFiles()) files.emplace_back(row.name, row.text);
+  files.emplace_back("base", kBase);
+  files.emplace_back("CRLF and blank lines at the end", replaceAll(std::string(kBase) + "\n\n   \n\t\n", "\n", "\r\n"));
+  files.emplace_back("no newline at the end", std::string(kBase).substr(0, std::string(kBase).size() - 1));
+  files.emplace_back("rows past Frames:", replaceLine(17, "Frames: 1"));
+  files.emplace_back("no rows, no newline after Frame Time", firstLines(17) + "Frame Time: 0.04");
+  files.emplace_back("a longer clip", longerClip());
+  files.emplace_back("a longer clip cut short", longerClip().substr(0, longerClip().size() - 40));
+  for (const auto& [name, text] : files) {
+    CAPTURE(name);
+    const std::string path = dir.write("clip.bvh", text);
+    const auto whole = io::readBvh(text, path);
+    for (const std::size_t chunk : kChunkSizes) {
+      CAPTURE(chunk);
+      const auto chunked = io::loadBvhFile(path, {}, chunk);
+      REQUIRE(chunked.ok() == whole.ok());
+      CHECK(chunked.warnings() == whole.warnings());
+      if (!whole.ok()) {
+        CHECK(chunked.error().toString() == whole.error().toString());
+      } else {
+        checkSameFigure(chunked.value(), whole.value());
+      }
+    }
+  }
+}
+
+TEST_CASE("bvh: loadBvhFile of a missing file or a directory names the path and the reason") {
+  test::TempDir dir("posekit-bvh-chunks");
+  const auto missing = io::loadBvhFile(dir / "missing.bvh");
+  REQUIRE_FALSE(missing.ok());
+  CHECK(missing.error().toString() == (dir / "missing.bvh").string() + ": cannot open: No such file or directory");
+  const auto directory = io::loadBvhFile(dir.path());
+  REQUIRE_FALSE(directory.ok());
+  CHECK(directory.error().toString() == dir.path().string() + ": cannot read: is a directory");
+}
+
+TEST_CASE("bvh: loadBvhSkeleton gives loadBvhFile's skeleton from the hierarchy alone, at any scale") {
+  test::TempDir dir("posekit-bvh-chunks");
+  const std::string clip = std::string(POSEKIT_SOURCE_DIR) + "/tests/data/bvh/short_row.bvh";  // its MOTION is broken
+  for (const double scale : {1.0, 0.01}) {
+    CAPTURE(scale);
+    io::BvhReadOptions options;
+    options.scale = scale;
+    const std::string path = dir.write("clip.bvh", longerClip());
+    const auto whole = io::loadBvhFile(path, options);
+    const auto rig = io::loadBvhSkeleton(path, options);
+    REQUIRE(whole.ok());
+    REQUIRE(rig.ok());
+    REQUIRE(rig.value().jointCount() == whole.value().skeleton.jointCount());
+    for (int j = 0; j < rig.value().jointCount(); ++j) {
+      CHECK(rig.value().joint(j).name == whole.value().skeleton.joint(j).name);
+      CHECK(rig.value().joint(j).offset == whole.value().skeleton.joint(j).offset);
+      CHECK(rig.value().joint(j).proxy == whole.value().skeleton.joint(j).proxy);
+      CHECK(rig.value().joint(j).limits == whole.value().skeleton.joint(j).limits);
+    }
+    CHECK(io::loadBvhSkeleton(clip, options).ok());
+  }
+  const std::string broken = dir.write("broken.bvh", replaceLine(8, "\t\tCHANNELS 1 Xrotation"));
+  const auto refused = io::loadBvhSkeleton(broken);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().toString() == io::readBvh(replaceLine(8, "\t\tCHANNELS 1 Xrotation"), broken).error().toString());
 }

@@ -3,11 +3,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -45,7 +50,6 @@ class Scanner {
  public:
   explicit Scanner(std::string_view text) : text_(text) {}
 
-  std::size_t remaining() const { return text_.size() - pos_; }
   bool atEnd() {
     skipSpace();
     return pos_ >= text_.size();
@@ -101,11 +105,15 @@ class Scanner {
     }
   }
 
-  // Fails at the last token; failAt at a column of the last row read by nextLine.
+  // Fails at the last token.
   [[noreturn]] void fail(std::string message) const { throw ParseError{tokenWhere_, std::move(message)}; }
-  [[noreturn]] void failAt(std::size_t columnInRow, std::string message) const {
-    throw ParseError{{tokenWhere_.line, static_cast<int>(columnInRow)}, std::move(message)};
-  }
+
+  // Where the scan stands: the offset into the text and the line there.
+  std::size_t position() const { return pos_; }
+  int line() const { return line_; }
+  // True once a scan has run into the end of the text: a token, a blank or a line there may go on
+  // in bytes not yet read, so what was found is only final when the text is the whole file.
+  bool reachedEnd() const { return pos_ >= text_.size(); }
 
   static std::string describe(std::string_view token) {
     return token.empty() ? "the end of the file" : inQuotes(token.substr(0, 40));
@@ -354,10 +362,10 @@ struct Motion {
   std::vector<std::vector<float>> columns;  // per channel, frameCount values in file units
 };
 
-// `limits` holds per channel the largest magnitude a sane file has there.
-Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<std::string>& warnings,
-                   std::string_view displayName) {
-  const int channelCount = static_cast<int>(limits.size());
+// MOTION up to its rows: the frame count and time, the columns reserved. `bytesLeft` is what
+// follows the header in the file: each value takes at least two characters ("0 "), so it bounds
+// what a lying Frames: can make us reserve.
+Motion parseMotionHeader(Scanner& in, int channelCount, std::size_t bytesLeft) {
   Motion motion;
   const std::string_view section = in.next();
   if (section == "ROOT") in.fail("a second ROOT: only one skeleton per file is supported; expected \"MOTION\"");
@@ -376,32 +384,42 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
   if (!std::isfinite(1.0 / motion.frameTime)) in.fail("Frame Time " + timeText + " is too small");
   in.finishLine();
 
-  // Each value takes at least two characters ("0 "), so the rest of the text bounds what a lying
-  // Frames: can make us reserve.
   const std::size_t perRow = static_cast<std::size_t>(std::max(channelCount, 1));
-  const std::size_t rowsThatFit = (in.remaining() / 2 + 1) / perRow + 1;
+  const std::size_t rowsThatFit = (bytesLeft / 2 + 1) / perRow + 1;
   motion.columns.resize(static_cast<std::size_t>(channelCount));
   for (auto& column : motion.columns) column.reserve(std::min<std::size_t>(static_cast<std::size_t>(motion.frameCount), rowsThatFit));
+  return motion;
+}
 
-  // Row errors name the row's line and a column in it: the offending value's, or for a row (or
-  // the file) that ends too soon, the column just past its last value.
-  long row = 0;
-  std::string_view lineText;
-  std::size_t pastLastValue = 1;
-  while (in.nextLine(lineText)) {
+// The MOTION rows, fed one line at a time (without its '\n') with its line number, from the
+// whole text or from chunks of the file. Row errors name the row's line and a column in it: the
+// offending value's, or for a row (or the file) that ends too soon, the column just past its last
+// value.
+class RowReader {
+ public:
+  // `lastLine`: the line of the header's last token, named when the file ends before any row.
+  // `limits` holds per channel the largest magnitude a sane file has there.
+  RowReader(Motion& motion, const std::vector<double>& limits, std::vector<std::string>& warnings,
+            std::string_view displayName, int lastLine)
+      : motion_(motion), limits_(limits), warnings_(warnings), displayName_(displayName), line_(lastLine) {}
+
+  // False when the rows are done (a row past Frames:, warned about): read no further.
+  bool line(std::string_view lineText, int lineNumber) {
+    line_ = lineNumber;
+    const int channelCount = static_cast<int>(limits_.size());
     std::size_t pos = 0;
     const auto skip = [&]() {
       while (pos < lineText.size() && (lineText[pos] == ' ' || lineText[pos] == '\t' || lineText[pos] == '\r')) ++pos;
     };
     skip();
     if (pos == lineText.size()) {  // blank lines (the end of the file, mostly)
-      pastLastValue = 1;
-      continue;
+      pastLastValue_ = 1;
+      return true;
     }
-    if (row == motion.frameCount) {
-      warnings.push_back(std::string(displayName) + ":" + std::to_string(in.tokenLocation().line) +
-                         ": rows after the " + std::to_string(motion.frameCount) + " frames of \"Frames:\" ignored");
-      break;
+    if (row_ == motion_.frameCount) {
+      warnings_.push_back(std::string(displayName_) + ":" + std::to_string(lineNumber) + ": rows after the " +
+                          std::to_string(motion_.frameCount) + " frames of \"Frames:\" ignored");
+      return false;
     }
     int count = 0;
     while (pos < lineText.size()) {
@@ -409,35 +427,52 @@ Motion parseMotion(Scanner& in, const std::vector<double>& limits, std::vector<s
       while (pos < lineText.size() && lineText[pos] != ' ' && lineText[pos] != '\t' && lineText[pos] != '\r') ++pos;
       const std::string_view token = lineText.substr(begin, pos - begin);
       const std::size_t column = begin + 1;
-      pastLastValue = pos + 1;
+      pastLastValue_ = pos + 1;
       double value = 0.0;
       if (!Scanner::parseNumber(token, value)) {
-        in.failAt(column, "frame " + std::to_string(row) + ": expected a number, found " + Scanner::describe(token));
+        failAt(column, "frame " + std::to_string(row_) + ": expected a number, found " + Scanner::describe(token));
       }
       if (count == channelCount) {
-        in.failAt(column, "frame " + std::to_string(row) + " has more than the " + std::to_string(channelCount) +
-                              " values the channels need");
+        failAt(column, "frame " + std::to_string(row_) + " has more than the " + std::to_string(channelCount) +
+                           " values the channels need");
       }
-      if (std::abs(value) > limits[static_cast<std::size_t>(count)]) {
-        in.failAt(column, "frame " + std::to_string(row) + ": value " + std::string(token) + " is too large for channel " +
-                              std::to_string(count + 1));
+      if (std::abs(value) > limits_[static_cast<std::size_t>(count)]) {
+        failAt(column, "frame " + std::to_string(row_) + ": value " + std::string(token) + " is too large for channel " +
+                           std::to_string(count + 1));
       }
-      motion.columns[static_cast<std::size_t>(count)].push_back(static_cast<float>(value));
+      motion_.columns[static_cast<std::size_t>(count)].push_back(static_cast<float>(value));
       ++count;
       skip();
     }
     if (count != channelCount) {
-      in.failAt(pastLastValue, "frame " + std::to_string(row) + " has " + std::to_string(count) + " values, expected " +
-                                   std::to_string(channelCount));
+      failAt(pastLastValue_, "frame " + std::to_string(row_) + " has " + std::to_string(count) + " values, expected " +
+                                 std::to_string(channelCount));
     }
-    ++row;
+    ++row_;
+    return true;
   }
-  if (row < motion.frameCount) {
-    in.failAt(pastLastValue,
-              "the file ends after " + std::to_string(row) + " frames; \"Frames:\" says " + std::to_string(motion.frameCount));
+
+  // After the last line: fails when there were fewer rows than Frames: says.
+  void finish() const {
+    if (row_ < motion_.frameCount) {
+      failAt(pastLastValue_, "the file ends after " + std::to_string(row_) + " frames; \"Frames:\" says " +
+                                 std::to_string(motion_.frameCount));
+    }
   }
-  return motion;
-}
+
+ private:
+  [[noreturn]] void failAt(std::size_t column, std::string message) const {
+    throw ParseError{{line_, static_cast<int>(column)}, std::move(message)};
+  }
+
+  Motion& motion_;
+  const std::vector<double>& limits_;
+  std::vector<std::string>& warnings_;
+  std::string_view displayName_;
+  int line_;
+  long row_ = 0;
+  std::size_t pastLastValue_ = 1;
+};
 
 BvhFigure buildAnimation(std::vector<BvhJoint>& joints, Motion& motion,
                   const BvhReadOptions& options, std::string_view displayName) {
@@ -506,9 +541,24 @@ BvhFigure buildAnimation(std::vector<BvhJoint>& joints, Motion& motion,
   return BvhFigure{std::move(skeleton), std::move(animation)};
 }
 
-}  // namespace
+// The channel limits per channel, in file order.
+std::vector<double> channelLimits(const ParsedHierarchy& hierarchy) {
+  std::vector<double> limits;
+  for (const BvhJoint& joint : hierarchy.joints) {
+    for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
+  }
+  return limits;
+}
 
-LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
+// Thrown when the file itself cannot be read on (not a parse error: no line or column).
+struct ReadFailure {
+  std::string message;
+};
+
+// Runs `read` (which fills the warnings and returns the figure) and turns what it throws into the
+// LoadError naming `displayName`.
+template <class Read>
+LoadResult<BvhFigure> guardedRead(std::string_view displayName, const BvhReadOptions& options, Read read) {
   const auto error = [&](Location where, std::string message) {
     return LoadResult<BvhFigure>(LoadError{std::string(displayName), where.line, where.column, {}, std::move(message)});
   };
@@ -516,18 +566,13 @@ LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayNam
     return error({}, "scale must be a finite number above 0, got " + std::to_string(options.scale));
   }
   try {
-    Scanner in(text);
-    ParsedHierarchy hierarchy = parseHierarchy(in);
     std::vector<std::string> warnings;
-    std::vector<double> limits;
-    for (const BvhJoint& joint : hierarchy.joints) {
-      for (const ChannelName& c : joint.channels) limits.push_back(c.rotation ? kMaxDegrees : kMaxLength);
-    }
-    Motion motion = parseMotion(in, limits, warnings, displayName);
-    BvhFigure animation = buildAnimation(hierarchy.joints, motion, options, displayName);
-    return LoadResult<BvhFigure>(std::move(animation), std::move(warnings));
+    BvhFigure figure = read(warnings);
+    return LoadResult<BvhFigure>(std::move(figure), std::move(warnings));
   } catch (const ParseError& e) {
     return error(e.where, e.message);
+  } catch (const ReadFailure& e) {
+    return error({}, e.message);
   } catch (const std::bad_alloc&) {
     return error({}, "not enough memory to load the file");
   } catch (const std::exception& e) {  // a curve or animation refused a value: a bug, not a crash
@@ -535,10 +580,143 @@ LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayNam
   }
 }
 
-LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
-  auto text = readTextFile(path);
-  if (!text) return text.error();
-  return readBvh(text.value(), path.string(), options);
+// Reads up to `count` more bytes of `in` onto the end of `bytes`; returns how many came.
+std::size_t readMore(std::ifstream& in, std::string& bytes, std::size_t count) {
+  const std::size_t had = bytes.size();
+  bytes.resize(had + count);
+  in.read(bytes.data() + had, static_cast<std::streamsize>(count));
+  const std::size_t got = static_cast<std::size_t>(in.gcount());
+  bytes.resize(had + got);
+  if (in.bad()) throw ReadFailure{std::string("cannot read: ") + std::strerror(errno)};
+  return got;
+}
+
+// Opens `path` for reading, with readTextFile's errors.
+std::optional<LoadError> openBvhFile(const std::filesystem::path& path, std::ifstream& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return LoadError{path.string(), 0, 0, "", "cannot read: is a directory"};
+  file.open(path, std::ios::binary);
+  if (!file) return LoadError{path.string(), 0, 0, "", std::string("cannot open: ") + std::strerror(errno)};
+  return std::nullopt;
+}
+
+// Reads the file's head into `head` and runs `parse` (the hierarchy, and MOTION's header) on it;
+// again on a longer head whenever the scan ran into the head's end, since the next bytes might
+// have continued the token or line it stopped at. So the head ends past what `parse` read, and an
+// error it found is the whole file's. Returns the scanner where `parse` left it.
+template <class Parse>
+Scanner parseHead(std::ifstream& file, std::size_t chunkBytes, std::string& head, bool& atEof, Parse parse) {
+  atEof = readMore(file, head, chunkBytes) < chunkBytes;
+  for (;;) {
+    Scanner in(head);
+    try {
+      parse(in);
+      if (!in.reachedEnd() || atEof) return in;
+    } catch (const ParseError&) {
+      if (!in.reachedEnd() || atEof) throw;
+    }
+    const std::size_t more = std::max(chunkBytes, head.size());
+    atEof = readMore(file, head, more) < more;
+  }
+}
+
+}  // namespace
+
+LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayName, const BvhReadOptions& options) {
+  return guardedRead(displayName, options, [&](std::vector<std::string>& warnings) {
+    Scanner in(text);
+    ParsedHierarchy hierarchy = parseHierarchy(in);
+    const std::vector<double> limits = channelLimits(hierarchy);
+    Motion motion = parseMotionHeader(in, static_cast<int>(limits.size()), text.size() - in.position());
+    RowReader rows(motion, limits, warnings, displayName, in.tokenLocation().line);
+    std::string_view lineText;
+    while (in.nextLine(lineText)) {
+      if (!rows.line(lineText, in.tokenLocation().line)) break;
+    }
+    rows.finish();
+    return buildAnimation(hierarchy.joints, motion, options, displayName);
+  });
+}
+
+LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options, std::size_t chunkBytes) {
+  std::ifstream file;
+  if (auto error = openBvhFile(path, file)) return *error;
+  std::error_code ec;
+  const auto fileSize = std::filesystem::file_size(path, ec);
+  const bool sizeKnown = !ec;
+  chunkBytes = std::max<std::size_t>(chunkBytes, 1);
+  const std::string displayName = path.string();
+
+  return guardedRead(displayName, options, [&](std::vector<std::string>& warnings) {
+    std::string head;
+    bool atEof = false;
+    ParsedHierarchy hierarchy;
+    Motion motion;
+    std::vector<double> limits;
+    const Scanner in = parseHead(file, chunkBytes, head, atEof, [&](Scanner& scan) {
+      hierarchy = parseHierarchy(scan);
+      limits = channelLimits(hierarchy);
+      const std::size_t left = sizeKnown && fileSize > scan.position() ? static_cast<std::size_t>(fileSize) - scan.position()
+                                                                       : head.size() - scan.position();
+      motion = parseMotionHeader(scan, static_cast<int>(limits.size()), left);
+    });
+    const std::size_t rowsStart = in.position();
+    int line = in.line();
+    const int headerLine = in.tokenLocation().line;
+
+    // The rows, a chunk at a time: whole lines go straight to the reader from the chunk, a line
+    // split across chunks is carried over.
+    RowReader rows(motion, limits, warnings, displayName, headerLine);
+    const auto buffer = std::make_unique_for_overwrite<char[]>(chunkBytes);  // not zero-filled
+    std::string_view chunk = std::string_view(head).substr(rowsStart);
+    std::string carry;
+    bool done = false;
+    for (;;) {
+      while (!done) {
+        const std::size_t end = chunk.find('\n');
+        if (end == std::string_view::npos) break;
+        if (carry.empty()) {
+          done = !rows.line(chunk.substr(0, end), line++);
+        } else {
+          carry.append(chunk.substr(0, end));
+          done = !rows.line(carry, line++);
+          carry.clear();
+        }
+        chunk.remove_prefix(end + 1);
+      }
+      if (done) break;
+      carry.append(chunk);
+      if (atEof) {
+        if (!carry.empty()) rows.line(carry, line);
+        break;
+      }
+      if (!head.empty()) head = std::string();  // its rows are read: free it
+      file.read(buffer.get(), static_cast<std::streamsize>(chunkBytes));
+      if (file.bad()) throw ReadFailure{std::string("cannot read: ") + std::strerror(errno)};
+      const std::size_t got = static_cast<std::size_t>(file.gcount());
+      atEof = got < chunkBytes;
+      chunk = std::string_view(buffer.get(), got);
+    }
+    rows.finish();
+    return buildAnimation(hierarchy.joints, motion, options, displayName);
+  });
+}
+
+LoadResult<Skeleton> loadBvhSkeleton(const std::filesystem::path& path, const BvhReadOptions& options) {
+  std::ifstream file;
+  if (auto error = openBvhFile(path, file)) return *error;
+  const std::string displayName = path.string();
+  auto figure = guardedRead(displayName, options, [&](std::vector<std::string>&) {
+    std::string head;
+    bool atEof = false;
+    ParsedHierarchy hierarchy;
+    parseHead(file, kBvhReadChunkBytes, head, atEof, [&](Scanner& scan) { hierarchy = parseHierarchy(scan); });
+    Motion none;  // no frames: the skeleton and an empty animation
+    none.frameTime = 1.0;
+    return buildAnimation(hierarchy.joints, none, options, displayName);
+  });
+  if (!figure) return figure.error();
+  return std::move(figure).value().skeleton;
 }
 
 }  // namespace posekit::io

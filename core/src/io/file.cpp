@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
@@ -20,17 +21,16 @@ LoadResult<std::string> readTextFile(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return LoadError{path.string(), 0, 0, "", std::string("cannot open: ") + std::strerror(errno)};
-  // One read into a string of the file's size (a stringstream copies a large file twice); a file
-  // that is not a regular one, or grows meanwhile, is read on to its end in blocks.
+  // Room for the file's size reserved up front and filled by blocks read into a small buffer (a
+  // string resized to the size first would be zero-filled, every page written twice; a
+  // stringstream copies a large file twice). A file that is not a regular one, or grows meanwhile,
+  // is read on to its end the same way.
   std::string bytes;
   const auto size = std::filesystem::file_size(path, ec);
-  if (!ec) bytes.resize(static_cast<std::size_t>(size));
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  if (in) {
-    char block[65536];
-    while (in.read(block, sizeof block) || in.gcount() > 0) bytes.append(block, static_cast<std::size_t>(in.gcount()));
-  }
+  if (!ec) bytes.reserve(static_cast<std::size_t>(size));
+  constexpr std::size_t kBlock = std::size_t{256} << 10;
+  const auto block = std::make_unique_for_overwrite<char[]>(kBlock);
+  while (in.read(block.get(), kBlock) || in.gcount() > 0) bytes.append(block.get(), static_cast<std::size_t>(in.gcount()));
   if (in.bad()) return LoadError{path.string(), 0, 0, "", std::string("cannot read: ") + std::strerror(errno)};
   return bytes;
 }

@@ -29,6 +29,7 @@
 // leaf named `<parent>_end` without rest rotation, which is written back as the End Site it was.
 // Joint names have any whitespace replaced by '_'.
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -62,7 +63,15 @@ struct BvhFigure {
 // errors point at the offending value, or just past a row's last value when values are missing.
 LoadResult<BvhFigure> readBvh(std::string_view text, std::string_view displayName,
                             const BvhReadOptions& options = {});
-LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {});
+// Reads the file as readBvh reads its text, with the same errors and warnings, but never holds
+// the whole text: the MOTION rows come in chunks of `chunkBytes` (tests pass tiny ones), each
+// row parsed straight into the float columns.
+inline constexpr std::size_t kBvhReadChunkBytes = std::size_t{2} << 20;
+LoadResult<BvhFigure> loadBvhFile(const std::filesystem::path& path, const BvhReadOptions& options = {},
+                                  std::size_t chunkBytes = kBvhReadChunkBytes);
+// The figure's skeleton alone, as loadBvhFile would build it, from the HIERARCHY at the file's
+// head (the MOTION rows are not read, nor checked): for sizing a figure before reading it whole.
+LoadResult<Skeleton> loadBvhSkeleton(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 // Every frame from the animation's start to its end, in whole frames (start, start + 1, ...), each
 // clamped to the joint limits as the app plays it.
