@@ -55,6 +55,7 @@ add_library(posekit_io
   src/io/file_format.cpp
   src/io/bvh_reader.cpp
   src/io/import_scale.cpp
+  src/io/export_frames.cpp
   src/io/bvh_writer.cpp
   src/io/interchange.cpp
   src/io/lint.cpp

@@ -2,8 +2,11 @@
 // so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -152,6 +155,16 @@ void writeHierarchy(std::string& out, const Skeleton& skeleton, const std::vecto
   }
 }
 
+// std::nextafter(x, +inf) for a float, inline (every written angle steps through five
+// candidates, and the library call was a tenth of the writer's time). Infinity stays infinity.
+float nextUp(float x) {
+  if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+  if (std::isinf(x) && x > 0.0f) return x;
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  return std::bit_cast<float>(x > 0.0f ? bits + 1 : bits - 1);
+}
+float nextDown(float x) { return -nextUp(-x); }
+
 // The degrees to write for an angle in radians: of the floats near its value in degrees, one that
 // the reader turns back into exactly `radians` (it reads a float and multiplies by pi / 180 in
 // double), the one with the shortest text; so an imported file exports with its own numbers.
@@ -162,8 +175,8 @@ float degreesFor(float radians) {
   std::array<float, 5> passing{};
   std::size_t count = 0;
   float candidate = nearest;
-  for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
-  for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
+  for (int i = 0; i < 2; ++i) candidate = nextDown(candidate);
+  for (int i = 0; i < 5; ++i, candidate = nextUp(candidate)) {
     if (static_cast<float>(degreesToRadians(static_cast<double>(candidate))) == radians) passing[count++] = candidate;
   }
   if (count == 0) return nearest;

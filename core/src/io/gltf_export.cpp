@@ -54,7 +54,8 @@ OrderedJson vec3Json(const glm::vec3& v) { return OrderedJson::array({readable(v
 // In float and not renormalized: Shepperd's method (glm's quat_cast, from the largest of w, x, y,
 // z) on FK's orthonormal rotation gives a unit quaternion within a few ulp, and every animation
 // sample pays for this call.
-glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
+// Inline: the call and its return stalled the per-track loop (the same arithmetic either way).
+[[gnu::always_inline]] inline glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
 
 OrderedJson quatJson(const glm::quat& q) {
   return OrderedJson::array({readable(q.x), readable(q.y), readable(q.z), readable(q.w)});
