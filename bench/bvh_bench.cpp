@@ -6,7 +6,10 @@
 //                   of the same text, and nothing else
 //   Export          writeBvh of the clip: sampling every frame, FK, the decomposition of rotations
 //                   where a rest rotation is baked in, and the text
-//   FormatNumbers   the baseline for Export: std::to_chars of as many floats as Export writes
+//   FormatNumbers   the baseline for Export: std::to_chars of as many floats as Export writes,
+//                   appended to a string that grows by doubling
+//   FormatNumbersReserved  the same into a string reserved at the text's size (the writer
+//                   reserves its rows after the first, so this is the like-for-like floor)
 // bytes_per_second is the BVH text read or written. The clip: the human rig, every DOF keyed every
 // 5 frames (cubic, random values within limits) over 20,000 frames, exported once before timing
 // (about 12.8 MB); the program checks the text reads back with the right frame count first.
@@ -96,7 +99,9 @@ void Export(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(c.text.size()));
 }
 
-void FormatNumbers(benchmark::State& state) {
+// `reserved`: the string gets the text's size up front (FormatNumbersReserved), as the writer
+// reserves its rows' room after the first row; else it grows by doubling (FormatNumbers).
+void formatNumbers(benchmark::State& state, bool reserved) {
   const Clip& c = animation();
   // As many values as the file's frame rows hold, with the spread of real ones.
   std::size_t count = 0;
@@ -107,6 +112,7 @@ void FormatNumbers(benchmark::State& state) {
   for (float& v : values) v = value(rng);
   for (auto _ : state) {
     std::string out;
+    if (reserved) out.reserve(c.text.size());
     char buffer[32];
     for (float v : values) {
       out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
@@ -117,10 +123,14 @@ void FormatNumbers(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(c.text.size()));
 }
 
+void FormatNumbers(benchmark::State& state) { formatNumbers(state, false); }
+void FormatNumbersReserved(benchmark::State& state) { formatNumbers(state, true); }
+
 }  // namespace
 
 BENCHMARK(Parse)->Unit(benchmark::kMillisecond);
 BENCHMARK(ScanNumbers)->Unit(benchmark::kMillisecond);
 BENCHMARK(Export)->Unit(benchmark::kMillisecond);
 BENCHMARK(FormatNumbers)->Unit(benchmark::kMillisecond);
+BENCHMARK(FormatNumbersReserved)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -200,6 +200,8 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
   appendDouble(out, 1.0 / fps);
   out += '\n';
 
+  const long frameCount = detail::exportFrameCount(animation);
+  const std::size_t firstRow = out.size();
   std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));
   detail::forEachExportFrame(skeleton, pose, animation, [&](long f, double, const Pose& frame, const FkBuffers& fk) {
     const std::vector<float>& params = frame.params;
@@ -233,6 +235,13 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
       }
     }
     out += '\n';
+    // Room for every row at once, from the first row's length and 1/8 more for longer ones: the
+    // string then grows in place instead of doubling (each doubling copied the text so far and
+    // faulted in fresh pages for it).
+    if (f == 0) {
+      const std::size_t rowLength = out.size() - firstRow;
+      out.reserve(out.size() + (rowLength + rowLength / 8) * static_cast<std::size_t>(frameCount - 1));
+    }
   });
 }
 
