@@ -307,6 +307,9 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
   detail::forEachExportFrame(skeleton, defaultPose(skeleton), &animation, [&](long frameIndex, double, const Pose&,
                                                                            const FkBuffers& fk) {
     const std::size_t k = static_cast<std::size_t>(frameIndex);
+    // The buffer does not grow here (every output was reserved above): its bytes' address once
+    // per frame, not reloaded around every store.
+    char* const bytes = buffer.bytes().data();
     for (Track& track : tracks) {
       const glm::mat4& local = fk.local[static_cast<std::size_t>(track.joint)];
       if (track.rotation) {
@@ -314,11 +317,11 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
         if (glm::dot(q, track.previous) < 0.0f) q = -q;
         track.previous = q;
         const std::array<float, 4> xyzw = {q.x, q.y, q.z, q.w};
-        buffer.put(track.rotationOffset + k * sizeof xyzw, xyzw.data(), 4);
+        std::memcpy(bytes + track.rotationOffset + k * sizeof xyzw, xyzw.data(), sizeof xyzw);
       }
       if (track.translation) {
         const std::array<float, 3> t = {local[3].x, local[3].y, local[3].z};
-        buffer.put(track.translationOffset + k * sizeof t, t.data(), 3);
+        std::memcpy(bytes + track.translationOffset + k * sizeof t, t.data(), sizeof t);
       }
     }
   });
