@@ -171,13 +171,20 @@ float nextDown(float x) { return -nextUp(-x); }
 float degreesFor(float radians) {
   const float nearest = static_cast<float>(radiansToDegrees(static_cast<double>(radians)));
   if (!std::isfinite(nearest)) return nearest;
+  const auto readsBack = [&](float degrees) {
+    return static_cast<float>(degreesToRadians(static_cast<double>(degrees))) == radians;
+  };
+  // The read-back is monotone in the candidate (a product with a positive constant, then
+  // rounding), so the candidates that read back form one run: when the nearest does and neither
+  // neighbour does, it is the only one (the usual case: three round trips instead of five).
+  if (readsBack(nearest) && !readsBack(nextUp(nearest)) && !readsBack(nextDown(nearest))) return nearest;
   // Usually exactly one candidate reads back right; only a tie needs the texts compared.
   std::array<float, 5> passing{};
   std::size_t count = 0;
   float candidate = nearest;
   for (int i = 0; i < 2; ++i) candidate = nextDown(candidate);
   for (int i = 0; i < 5; ++i, candidate = nextUp(candidate)) {
-    if (static_cast<float>(degreesToRadians(static_cast<double>(candidate))) == radians) passing[count++] = candidate;
+    if (readsBack(candidate)) passing[count++] = candidate;
   }
   if (count == 0) return nearest;
   float best = passing[0];
