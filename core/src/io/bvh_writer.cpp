@@ -2,8 +2,11 @@
 // so what the file says is what we draw; the header comment in bvh.hpp gives the channel rules.
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -152,19 +155,36 @@ void writeHierarchy(std::string& out, const Skeleton& skeleton, const std::vecto
   }
 }
 
+// std::nextafter(x, +inf) for a float, inline (every written angle steps through five
+// candidates, and the library call was a tenth of the writer's time). Infinity stays infinity.
+float nextUp(float x) {
+  if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+  if (std::isinf(x) && x > 0.0f) return x;
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  return std::bit_cast<float>(x > 0.0f ? bits + 1 : bits - 1);
+}
+float nextDown(float x) { return -nextUp(-x); }
+
 // The degrees to write for an angle in radians: of the floats near its value in degrees, one that
 // the reader turns back into exactly `radians` (it reads a float and multiplies by pi / 180 in
 // double), the one with the shortest text; so an imported file exports with its own numbers.
 float degreesFor(float radians) {
   const float nearest = static_cast<float>(radiansToDegrees(static_cast<double>(radians)));
   if (!std::isfinite(nearest)) return nearest;
+  const auto readsBack = [&](float degrees) {
+    return static_cast<float>(degreesToRadians(static_cast<double>(degrees))) == radians;
+  };
+  // The read-back is monotone in the candidate (a product with a positive constant, then
+  // rounding), so the candidates that read back form one run: when the nearest does and neither
+  // neighbour does, it is the only one (the usual case: three round trips instead of five).
+  if (readsBack(nearest) && !readsBack(nextUp(nearest)) && !readsBack(nextDown(nearest))) return nearest;
   // Usually exactly one candidate reads back right; only a tie needs the texts compared.
   std::array<float, 5> passing{};
   std::size_t count = 0;
   float candidate = nearest;
-  for (int i = 0; i < 2; ++i) candidate = std::nextafter(candidate, -INFINITY);
-  for (int i = 0; i < 5; ++i, candidate = std::nextafter(candidate, INFINITY)) {
-    if (static_cast<float>(degreesToRadians(static_cast<double>(candidate))) == radians) passing[count++] = candidate;
+  for (int i = 0; i < 2; ++i) candidate = nextDown(candidate);
+  for (int i = 0; i < 5; ++i, candidate = nextUp(candidate)) {
+    if (readsBack(candidate)) passing[count++] = candidate;
   }
   if (count == 0) return nearest;
   float best = passing[0];
@@ -187,6 +207,8 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
   appendDouble(out, 1.0 / fps);
   out += '\n';
 
+  const long frameCount = detail::exportFrameCount(animation);
+  const std::size_t firstRow = out.size();
   std::vector<glm::vec3> previous(static_cast<std::size_t>(skeleton.jointCount()), glm::vec3(0.0f));
   detail::forEachExportFrame(skeleton, pose, animation, [&](long f, double, const Pose& frame, const FkBuffers& fk) {
     const std::vector<float>& params = frame.params;
@@ -220,6 +242,13 @@ void writeMotion(std::string& out, const Skeleton& skeleton, const std::vector<J
       }
     }
     out += '\n';
+    // Room for every row at once, from the first row's length and 1/8 more for longer ones: the
+    // string then grows in place instead of doubling (each doubling copied the text so far and
+    // faulted in fresh pages for it).
+    if (f == 0) {
+      const std::size_t rowLength = out.size() - firstRow;
+      out.reserve(out.size() + (rowLength + rowLength / 8) * static_cast<std::size_t>(frameCount - 1));
+    }
   });
 }
 

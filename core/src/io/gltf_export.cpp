@@ -54,7 +54,8 @@ OrderedJson vec3Json(const glm::vec3& v) { return OrderedJson::array({readable(v
 // In float and not renormalized: Shepperd's method (glm's quat_cast, from the largest of w, x, y,
 // z) on FK's orthonormal rotation gives a unit quaternion within a few ulp, and every animation
 // sample pays for this call.
-glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
+// Inline: the call and its return stalled the per-track loop (the same arithmetic either way).
+[[gnu::always_inline]] inline glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
 
 OrderedJson quatJson(const glm::quat& q) {
   return OrderedJson::array({readable(q.x), readable(q.y), readable(q.z), readable(q.w)});
@@ -306,6 +307,9 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
   detail::forEachExportFrame(skeleton, defaultPose(skeleton), &animation, [&](long frameIndex, double, const Pose&,
                                                                            const FkBuffers& fk) {
     const std::size_t k = static_cast<std::size_t>(frameIndex);
+    // The buffer does not grow here (every output was reserved above): its bytes' address once
+    // per frame, not reloaded around every store.
+    char* const bytes = buffer.bytes().data();
     for (Track& track : tracks) {
       const glm::mat4& local = fk.local[static_cast<std::size_t>(track.joint)];
       if (track.rotation) {
@@ -313,11 +317,11 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
         if (glm::dot(q, track.previous) < 0.0f) q = -q;
         track.previous = q;
         const std::array<float, 4> xyzw = {q.x, q.y, q.z, q.w};
-        buffer.put(track.rotationOffset + k * sizeof xyzw, xyzw.data(), 4);
+        std::memcpy(bytes + track.rotationOffset + k * sizeof xyzw, xyzw.data(), sizeof xyzw);
       }
       if (track.translation) {
         const std::array<float, 3> t = {local[3].x, local[3].y, local[3].z};
-        buffer.put(track.translationOffset + k * sizeof t, t.data(), 3);
+        std::memcpy(bytes + track.translationOffset + k * sizeof t, t.data(), sizeof t);
       }
     }
   });
