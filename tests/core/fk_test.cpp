@@ -265,6 +265,83 @@ TEST_CASE("fk targets: on every target the batch equals one call per pose, for i
   }
 }
 
+namespace {
+
+// A random tree of `count` joints as bench/fk_bench builds its 1,000-joint one: each joint's
+// parent is the previous joint half the time (long chains) and any earlier joint otherwise;
+// every joint type and Euler order, rest offsets turned by up to pi about each axis.
+Skeleton makeDeepTree(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> typeIndex(0, static_cast<int>(kAllJointTypes.size()) - 1);
+  std::uniform_int_distribution<int> orderIndex(0, static_cast<int>(kAllEulerOrders.size()) - 1);
+  SkeletonBuilder builder("deep");
+  for (int i = 0; i < count; ++i) {
+    std::optional<std::string> parent;
+    if (i > 0) {
+      const int p = std::bernoulli_distribution(0.5)(rng) ? i - 1 : std::uniform_int_distribution<int>(0, i - 1)(rng);
+      parent = "j" + std::to_string(p);
+    }
+    JointSpec s = spec("j" + std::to_string(i), parent, kAllJointTypes[typeIndex(rng)],
+                       {0.3f * unit(rng), 0.3f * unit(rng), 0.3f * unit(rng)});
+    s.offset.rotation = {3.14159f * unit(rng), 3.14159f * unit(rng), 3.14159f * unit(rng)};
+    s.offset.order = kAllEulerOrders[orderIndex(rng)];
+    s.axis = {unit(rng), unit(rng), unit(rng) + 0.05f};
+    s.order = kAllEulerOrders[orderIndex(rng)];
+    builder.addJoint(s);
+  }
+  return builder.build();
+}
+
+}  // namespace
+
+// The batch and the one-pose path are separate code (the batch leaves out the products with
+// an identity rest rotation's zeros and ones, keeps sines and cosines per group, transposes by
+// other shuffles); on a deep tree any difference in rounding would add up along the chains. The
+// requirement is 1e-6 for every path on every target, batch or not, against the scalar one-pose
+// path.
+TEST_CASE("fk targets: on a deep random 1,000-joint tree every target's batch and one-pose results match the scalar path to 1e-6") {
+  std::mt19937 rng(20261221);
+  const Skeleton skeleton = makeDeepTree(1000, rng);
+  int depth = 0;
+  std::vector<int> depthOf(static_cast<std::size_t>(skeleton.jointCount()), 0);
+  for (int i = 0; i < skeleton.jointCount(); ++i) {
+    const JointIndex parent = skeleton.parents()[static_cast<std::size_t>(i)];
+    depthOf[static_cast<std::size_t>(i)] = parent == kNoParent ? 0 : depthOf[static_cast<std::size_t>(parent)] + 1;
+    depth = std::max(depth, depthOf[static_cast<std::size_t>(i)]);
+  }
+  MESSAGE("deep tree: " << skeleton.jointCount() << " joints, deepest chain " << depth);
+  CHECK(depth >= 20);
+  const std::size_t joints = static_cast<std::size_t>(skeleton.jointCount());
+  const std::size_t count = static_cast<std::size_t>(skeleton.paramCount());
+  constexpr std::size_t kPoses = 40;  // two full groups of 16 and a partial one
+  const std::vector<float> params = randomPoses(skeleton, kPoses, rng);
+  const std::vector<FkTarget> targets = supportedFkTargets();
+  TargetReset reset;
+  forceFkTarget(targets.back());
+  FkBuffers buffers(skeleton);
+  std::vector<glm::mat4> expected(kPoses * joints);
+  for (std::size_t k = 0; k < kPoses; ++k) {
+    computeForwardKinematics(skeleton, std::span<const float>(params).subspan(k * count, count), buffers);
+    std::copy(buffers.world.begin(), buffers.world.end(), expected.begin() + static_cast<std::ptrdiff_t>(k * joints));
+  }
+  for (const FkTarget& target : targets) {
+    CAPTURE(std::string(target.name));
+    forceFkTarget(target);
+    std::vector<glm::mat4> batch(kPoses * joints, glm::mat4(0.0f));
+    computeWorldTransformsBatch(skeleton, params, batch, buffers);
+    const float batchWorst = maxDifference(batch, expected);
+    float singleWorst = 0.0f;
+    for (std::size_t k = 0; k < kPoses; ++k) {
+      computeForwardKinematics(skeleton, std::span<const float>(params).subspan(k * count, count), buffers);
+      singleWorst = std::max(singleWorst, maxDifference(buffers.world, std::span<const glm::mat4>(expected).subspan(k * joints, joints)));
+    }
+    MESSAGE(std::string(target.name) << ": batch differs from the scalar one-pose path by at most " << batchWorst
+                        << ", one pose by " << singleWorst);
+    CHECK(batchWorst <= 1e-6f);
+    CHECK(singleWorst <= 1e-6f);
+  }
+}
+
 TEST_CASE("fk: a planar 3-link arm matches the closed-form positions") {
   const Skeleton arm = test::makePlanarArm();
   REQUIRE(arm.paramCount() == 3);
@@ -490,7 +567,7 @@ TEST_CASE("fk: wrong buffer and parameter sizes throw std::invalid_argument nami
   FkBuffers noLanes(arm);
   noLanes.lanes.clear();
   CHECK_THROWS_WITH_AS(computeWorldTransformsBatch(arm, three, world, noLanes),
-                       "computeWorldTransformsBatch: buffers hold 0 batch lane floats; the skeleton needs 832",
+                       "computeWorldTransformsBatch: buffers hold 0 batch lane floats; the skeleton needs 932",
                        std::invalid_argument);
   CHECK_NOTHROW(computeForwardKinematics(arm, three, noLanes));  // one pose does not use them
   // Parameters on a skeleton that has none.

@@ -389,7 +389,10 @@ void ComputePose(const FkJoint* HWY_RESTRICT joints, int jointCount, const float
 // Many poses: one pose per lane (structure of arrays), every matrix entry a vector across poses.
 // Each entry is computed with exactly the operations of the one-pose path, in the same order, so
 // the results are the same; the inputs are gathered and the world matrices transposed back to
-// one glm::mat4 per pose and joint inside the call.
+// one glm::mat4 per pose and joint inside the call. Where a joint's rest rotation is the
+// identity (every joint of human.json) its code path is chosen per joint, and the products with
+// the identity's zeros and ones are left out at compile time: x * 1 = x and x + 0 = x exactly, so
+// the results do not change (up to the sign of a zero).
 
 using DB = hn::CappedTag<float, kMaxBatchLanes>;
 using VB = hn::Vec<DB>;
@@ -409,128 +412,65 @@ HWY_INLINE void TurnSoa(SoaMat& t, VB s, VB c) {
   }
 }
 
-template <int First, int Middle, int Last>
-HWY_INLINE void TurnEulerSoa(SoaMat& t, const VB* s, const VB* c) {
-  TurnSoa<Last>(t, s[Last], c[Last]);
-  TurnSoa<Middle>(t, s[Middle], c[Middle]);
-  TurnSoa<First>(t, s[First], c[First]);
-}
-
-HWY_INLINE void TurnEulerSoa(SoaMat& t, EulerOrder order, const VB* s, const VB* c) {
-  switch (order) {
-    case EulerOrder::XYZ: TurnEulerSoa<0, 1, 2>(t, s, c); break;
-    case EulerOrder::XZY: TurnEulerSoa<0, 2, 1>(t, s, c); break;
-    case EulerOrder::YXZ: TurnEulerSoa<1, 0, 2>(t, s, c); break;
-    case EulerOrder::YZX: TurnEulerSoa<1, 2, 0>(t, s, c); break;
-    case EulerOrder::ZXY: TurnEulerSoa<2, 0, 1>(t, s, c); break;
-    case EulerOrder::ZYX: TurnEulerSoa<2, 1, 0>(t, s, c); break;
-  }
-}
-
-// The joint's `count` parameters for every lane (from `q`, one vector per parameter), and the
-// sines and cosines of those that are angles (from `angleFrom` on). `checked`: some lane of some
-// parameter may be out of SinCos' range, so those lanes are redone with std::sin and std::cos.
-struct JointValues {
-  VB q[kMaxParamsPerJoint];
-  VB s[kMaxParamsPerJoint];
-  VB c[kMaxParamsPerJoint];
-};
-
-HWY_INLINE void GatherJoint(const float* HWY_RESTRICT q, int count, int angleFrom, bool checked, JointValues& v) {
+// parentFromJoint = T0 * M(q) for a turned rest rotation, entry by entry as LocalMatrix computes
+// it, from the joint's parameters, sines and cosines at q, s and c (one vector each).
+template <FkMotion kMotion, int First, int Middle, int Last>
+HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q, const float* HWY_RESTRICT s,
+                           const float* HWY_RESTRICT c) {
   const DB d;
-  VB outOfRange = hn::Zero(d);
-  for (int k = 0; k < count; ++k) {
-    v.q[k] = hn::Load(d, q + k * hn::Lanes(d));
-    if (k < angleFrom) continue;
-    if (HWY_UNLIKELY(checked)) {
-      SinCos<true>(d, v.q[k], v.s[k], v.c[k], outOfRange);
-    } else {
-      SinCos<false>(d, v.q[k], v.s[k], v.c[k], outOfRange);
-    }
-  }
-  if (checked && HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d))))) {
-    HWY_ALIGN float x[kMaxBatchLanes], sv[kMaxBatchLanes], cv[kMaxBatchLanes];
-    for (int k = angleFrom; k < count; ++k) {
-      hn::Store(v.q[k], d, x);
-      hn::Store(v.s[k], d, sv);
-      hn::Store(v.c[k], d, cv);
-      for (std::size_t l = 0; l < hn::Lanes(d); ++l) {
-        if (!(std::abs(x[l]) <= 8192.0f)) {
-          sv[l] = std::sin(x[l]);
-          cv[l] = std::cos(x[l]);
-        }
-      }
-      v.s[k] = hn::Load(d, sv);
-      v.c[k] = hn::Load(d, cv);
-    }
-  }
-}
-
-// parentFromJoint = T0 * M(q), entry by entry as LocalMatrix computes it.
-HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q, bool checked) {
-  const DB d;
+  const std::size_t n = hn::Lanes(d);
   SoaMat t;
   for (int k = 0; k < 4; ++k) {
     for (int r = 0; r < 3; ++r) t.m[k][r] = hn::Set(d, joint.rest[4 * k + r]);
   }
   const VB ax = hn::Set(d, joint.axis[0]), ay = hn::Set(d, joint.axis[1]), az = hn::Set(d, joint.axis[2]);
-  JointValues v;
-  switch (joint.motion) {
-    case FkMotion::Fixed:
-      break;
-    case FkMotion::RevoluteX:
-      GatherJoint(q, 1, 0, checked, v);
-      TurnSoa<0>(t, ax * v.s[0], v.c[0]);
-      break;
-    case FkMotion::RevoluteY:
-      GatherJoint(q, 1, 0, checked, v);
-      TurnSoa<1>(t, ay * v.s[0], v.c[0]);
-      break;
-    case FkMotion::RevoluteZ:
-      GatherJoint(q, 1, 0, checked, v);
-      TurnSoa<2>(t, az * v.s[0], v.c[0]);
-      break;
-    case FkMotion::Revolute: {
-      GatherJoint(q, 1, 0, checked, v);
-      const VB s = v.s[0], c = v.c[0];
-      const VB k = hn::Set(d, 1.0f) - c;
-      const VB coef[3][3] = {
-          {c + k * ax * ax, k * ax * ay + s * az, k * ax * az - s * ay},
-          {k * ax * ay - s * az, c + k * ay * ay, k * ay * az + s * ax},
-          {k * ax * az + s * ay, k * ay * az - s * ax, c + k * az * az},
-      };
-      const SoaMat r = t;
-      for (int col = 0; col < 3; ++col) {
-        for (int row = 0; row < 3; ++row) {
-          t.m[col][row] = r.m[0][row] * coef[col][0] + r.m[1][row] * coef[col][1] + r.m[2][row] * coef[col][2];
-        }
+  if constexpr (kMotion == FkMotion::RevoluteX) {
+    TurnSoa<0>(t, ax * hn::Load(d, s), hn::Load(d, c));
+  } else if constexpr (kMotion == FkMotion::RevoluteY) {
+    TurnSoa<1>(t, ay * hn::Load(d, s), hn::Load(d, c));
+  } else if constexpr (kMotion == FkMotion::RevoluteZ) {
+    TurnSoa<2>(t, az * hn::Load(d, s), hn::Load(d, c));
+  } else if constexpr (kMotion == FkMotion::Revolute) {
+    const VB sv = hn::Load(d, s), cv = hn::Load(d, c);
+    const VB k = hn::Set(d, 1.0f) - cv;
+    const VB coef[3][3] = {
+        {cv + k * ax * ax, k * ax * ay + sv * az, k * ax * az - sv * ay},
+        {k * ax * ay - sv * az, cv + k * ay * ay, k * ay * az + sv * ax},
+        {k * ax * az + sv * ay, k * ay * az - sv * ax, cv + k * az * az},
+    };
+    const SoaMat r = t;
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) {
+        t.m[col][row] = r.m[0][row] * coef[col][0] + r.m[1][row] * coef[col][1] + r.m[2][row] * coef[col][2];
       }
-      break;
     }
-    case FkMotion::Prismatic:
-      GatherJoint(q, 1, 1, checked, v);
-      for (int r = 0; r < 3; ++r) {
-        t.m[3][r] = t.m[3][r] + (t.m[0][r] * ax + t.m[1][r] * ay + t.m[2][r] * az) * v.q[0];
-      }
-      break;
-    case FkMotion::Spherical:
-      GatherJoint(q, 3, 0, checked, v);
-      TurnEulerSoa(t, joint.order, v.s, v.c);
-      break;
-    case FkMotion::Free:
-      GatherJoint(q, 6, 3, checked, v);
-      for (int r = 0; r < 3; ++r) {
-        t.m[3][r] = t.m[3][r] + (t.m[0][r] * v.q[0] + t.m[1][r] * v.q[1] + t.m[2][r] * v.q[2]);
-      }
-      TurnEulerSoa(t, joint.order, v.s + 3, v.c + 3);
-      break;
+  } else if constexpr (kMotion == FkMotion::Prismatic) {
+    const VB v = hn::Load(d, q);
+    for (int r = 0; r < 3; ++r) t.m[3][r] = t.m[3][r] + (t.m[0][r] * ax + t.m[1][r] * ay + t.m[2][r] * az) * v;
+  } else if constexpr (kMotion == FkMotion::Spherical || kMotion == FkMotion::Free) {
+    constexpr std::size_t kAngles = kMotion == FkMotion::Free ? 3 : 0;
+    if constexpr (kMotion == FkMotion::Free) {
+      const VB x = hn::Load(d, q), y = hn::Load(d, q + n), z = hn::Load(d, q + 2 * n);
+      for (int r = 0; r < 3; ++r) t.m[3][r] = t.m[3][r] + (t.m[0][r] * x + t.m[1][r] * y + t.m[2][r] * z);
+    }
+    TurnSoa<Last>(t, hn::Load(d, s + (kAngles + Last) * n), hn::Load(d, c + (kAngles + Last) * n));
+    TurnSoa<Middle>(t, hn::Load(d, s + (kAngles + Middle) * n), hn::Load(d, c + (kAngles + Middle) * n));
+    TurnSoa<First>(t, hn::Load(d, s + (kAngles + First) * n), hn::Load(d, c + (kAngles + First) * n));
   }
+  (void)q;
+  (void)s;
+  (void)c;
+  (void)n;
   return t;
 }
 
 // world = parent * local, as MultiplyAffine sums it: (p0 l0 + p1 l1) + (p2 l2 + p3 l3), where
 // l3 is 0 for the rotation columns (adding p3 * 0 changes nothing) and 1 for the translation.
-HWY_INLINE SoaMat MultiplySoa(const VB* HWY_RESTRICT parent, const SoaMat& l) {
+HWY_INLINE SoaMat MultiplySoa(const float* HWY_RESTRICT parentEntries, const SoaMat& l) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  VB parent[12];
+  for (int e = 0; e < 12; ++e) parent[e] = hn::Load(d, parentEntries + e * n);
   SoaMat w;
   for (int k = 0; k < 3; ++k) {
     for (int r = 0; r < 3; ++r) {
@@ -543,6 +483,206 @@ HWY_INLINE SoaMat MultiplySoa(const VB* HWY_RESTRICT parent, const SoaMat& l) {
   return w;
 }
 
+// ---- An identity rest rotation: which entries of the local rotation are known 0 or 1.
+
+enum class EntryKind : std::uint8_t { Zero, One, Value };
+struct RotationPattern {
+  EntryKind k[3][3];  // [column][row]
+};
+inline constexpr RotationPattern kIdentityPattern = {{{EntryKind::One, EntryKind::Zero, EntryKind::Zero},
+                                                      {EntryKind::Zero, EntryKind::One, EntryKind::Zero},
+                                                      {EntryKind::Zero, EntryKind::Zero, EntryKind::One}}};
+// The pattern after a turn about `axis`: the two turned columns' entries are values unless both
+// inputs of the row were zero.
+constexpr RotationPattern Turned(RotationPattern p, int axis) {
+  const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+  for (int r = 0; r < 3; ++r) {
+    const bool zero = p.k[a][r] == EntryKind::Zero && p.k[b][r] == EntryKind::Zero;
+    p.k[a][r] = p.k[b][r] = zero ? EntryKind::Zero : EntryKind::Value;
+  }
+  return p;
+}
+
+// f * x with x of kind X (not Zero): x * 1 = x.
+template <EntryKind X>
+HWY_INLINE VB Times(VB f, VB x) {
+  if constexpr (X == EntryKind::One) {
+    (void)x;
+    return f;
+  } else {
+    return f * x;
+  }
+}
+
+// c * x + s * y and c * x - s * y as TurnSoa computes them, the terms with a zero entry left out.
+template <EntryKind X, EntryKind Y>
+HWY_INLINE VB TurnPlus(VB c, VB x, VB s, VB y) {
+  if constexpr (X == EntryKind::Zero && Y == EntryKind::Zero) {
+    return x;
+  } else if constexpr (Y == EntryKind::Zero) {
+    return Times<X>(c, x);
+  } else if constexpr (X == EntryKind::Zero) {
+    return Times<Y>(s, y);
+  } else {
+    return Times<X>(c, x) + Times<Y>(s, y);
+  }
+}
+template <EntryKind X, EntryKind Y>
+HWY_INLINE VB TurnMinus(VB c, VB x, VB s, VB y) {
+  if constexpr (X == EntryKind::Zero && Y == EntryKind::Zero) {
+    return x;
+  } else if constexpr (Y == EntryKind::Zero) {
+    return Times<X>(c, x);
+  } else if constexpr (X == EntryKind::Zero) {
+    return hn::Neg(Times<Y>(s, y));  // 0 - s y
+  } else {
+    return Times<X>(c, x) - Times<Y>(s, y);
+  }
+}
+
+template <int Axis, RotationPattern P, int R>
+HWY_INLINE void TurnSparseRow(VB (&m)[3][3], VB s, VB c) {
+  constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;
+  constexpr EntryKind A = P.k[a][R], B = P.k[b][R];
+  const VB colA = m[a][R], colB = m[b][R];
+  m[a][R] = TurnPlus<A, B>(c, colA, s, colB);
+  m[b][R] = TurnMinus<B, A>(c, colB, s, colA);
+}
+
+// m = m * R_axis(s, c) for a rotation m of pattern P (the entries of kind Zero and One hold 0
+// and 1): the same values as TurnSoa.
+template <int Axis, RotationPattern P>
+HWY_INLINE void TurnSparse(VB (&m)[3][3], VB s, VB c) {
+  TurnSparseRow<Axis, P, 0>(m, s, c);
+  TurnSparseRow<Axis, P, 1>(m, s, c);
+  TurnSparseRow<Axis, P, 2>(m, s, c);
+}
+
+// (pa la + pb lb) + pc lc as MultiplySoa sums a rotation entry, the terms with a zero local
+// entry left out.
+template <EntryKind KA, EntryKind KB, EntryKind KC>
+HWY_INLINE VB SparseDot(VB pa, VB la, VB pb, VB lb, VB pc, VB lc) {
+  constexpr bool a = KA != EntryKind::Zero, b = KB != EntryKind::Zero, c = KC != EntryKind::Zero;
+  if constexpr (a && b && c) {
+    return (Times<KA>(pa, la) + Times<KB>(pb, lb)) + Times<KC>(pc, lc);
+  } else if constexpr (a && b) {
+    return Times<KA>(pa, la) + Times<KB>(pb, lb);
+  } else if constexpr (a && c) {
+    return Times<KA>(pa, la) + Times<KC>(pc, lc);
+  } else if constexpr (b && c) {
+    return Times<KB>(pb, lb) + Times<KC>(pc, lc);
+  } else if constexpr (a) {
+    return Times<KA>(pa, la);
+  } else if constexpr (b) {
+    return Times<KB>(pb, lb);
+  } else {
+    static_assert(c, "a rotation column is never zero");
+    return Times<KC>(pc, lc);
+  }
+}
+
+template <RotationPattern P, int K>
+HWY_INLINE void SparseColumn(const VB* parent, const VB (&l)[3][3], SoaMat& w) {
+  for (int r = 0; r < 3; ++r) {
+    w.m[K][r] = SparseDot<P.k[K][0], P.k[K][1], P.k[K][2]>(parent[r], l[K][0], parent[3 + r], l[K][1], parent[6 + r], l[K][2]);
+  }
+}
+
+// The world matrix from the local rotation `l` of pattern P and translation `t`, as MultiplySoa
+// computes it; a root's is the local matrix itself.
+template <RotationPattern P>
+HWY_INLINE void SparseWorld(const float* HWY_RESTRICT parentEntries, const VB (&l)[3][3], const VB (&t)[3], SoaMat& w) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  if (parentEntries == nullptr) {
+    for (int k = 0; k < 3; ++k) {
+      for (int r = 0; r < 3; ++r) w.m[k][r] = l[k][r];
+    }
+    for (int r = 0; r < 3; ++r) w.m[3][r] = t[r];
+    return;
+  }
+  VB parent[12];
+  for (int e = 0; e < 12; ++e) parent[e] = hn::Load(d, parentEntries + e * n);
+  SparseColumn<P, 0>(parent, l, w);
+  SparseColumn<P, 1>(parent, l, w);
+  SparseColumn<P, 2>(parent, l, w);
+  for (int r = 0; r < 3; ++r) w.m[3][r] = (parent[r] * t[0] + parent[3 + r] * t[1]) + (parent[6 + r] * t[2] + parent[9 + r]);
+}
+
+// worldFromJoint for a joint whose rest rotation is the identity: the local rotation from the
+// identity by the motion's turns, tracking its zeros and ones; the translation is T0's, moved
+// as LocalSoa moves it (with T0's rotation the identity, (1 x + 0 y) + 0 z is x).
+template <FkMotion kMotion, int First, int Middle, int Last>
+HWY_INLINE void IdentityRestWorld(const FkJoint& joint, const float* HWY_RESTRICT parentEntries,
+                                  const float* HWY_RESTRICT q, const float* HWY_RESTRICT s,
+                                  const float* HWY_RESTRICT c, SoaMat& w) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  const VB one = hn::Set(d, 1.0f), zero = hn::Zero(d);
+  VB l[3][3] = {{one, zero, zero}, {zero, one, zero}, {zero, zero, one}};
+  VB t[3] = {hn::Set(d, joint.rest[12]), hn::Set(d, joint.rest[13]), hn::Set(d, joint.rest[14])};
+  const VB ax = hn::Set(d, joint.axis[0]), ay = hn::Set(d, joint.axis[1]), az = hn::Set(d, joint.axis[2]);
+  (void)ax;
+  (void)ay;
+  (void)az;
+  (void)n;
+  if constexpr (kMotion == FkMotion::Fixed) {
+    SparseWorld<kIdentityPattern>(parentEntries, l, t, w);
+  } else if constexpr (kMotion == FkMotion::RevoluteX || kMotion == FkMotion::RevoluteY ||
+                       kMotion == FkMotion::RevoluteZ) {
+    constexpr int kAxis = kMotion == FkMotion::RevoluteX ? 0 : kMotion == FkMotion::RevoluteY ? 1 : 2;
+    const VB sign = kAxis == 0 ? ax : kAxis == 1 ? ay : az;
+    TurnSparse<kAxis, kIdentityPattern>(l, sign * hn::Load(d, s), hn::Load(d, c));
+    SparseWorld<Turned(kIdentityPattern, kAxis)>(parentEntries, l, t, w);
+  } else if constexpr (kMotion == FkMotion::Revolute) {
+    // (1 coef0 + 0 coef1) + 0 coef2 = coef0: the rotation is the coefficients themselves.
+    const VB sv = hn::Load(d, s), cv = hn::Load(d, c);
+    const VB k = hn::Set(d, 1.0f) - cv;
+    const VB coef[3][3] = {
+        {cv + k * ax * ax, k * ax * ay + sv * az, k * ax * az - sv * ay},
+        {k * ax * ay - sv * az, cv + k * ay * ay, k * ay * az + sv * ax},
+        {k * ax * az + sv * ay, k * ay * az - sv * ax, cv + k * az * az},
+    };
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) l[col][row] = coef[col][row];
+    }
+    constexpr RotationPattern kDense = {{{EntryKind::Value, EntryKind::Value, EntryKind::Value},
+                                         {EntryKind::Value, EntryKind::Value, EntryKind::Value},
+                                         {EntryKind::Value, EntryKind::Value, EntryKind::Value}}};
+    SparseWorld<kDense>(parentEntries, l, t, w);
+  } else if constexpr (kMotion == FkMotion::Prismatic) {
+    const VB v = hn::Load(d, q);
+    t[0] = t[0] + ax * v;
+    t[1] = t[1] + ay * v;
+    t[2] = t[2] + az * v;
+    SparseWorld<kIdentityPattern>(parentEntries, l, t, w);
+  } else {
+    constexpr std::size_t kAngles = kMotion == FkMotion::Free ? 3 : 0;
+    if constexpr (kMotion == FkMotion::Free) {
+      t[0] = t[0] + hn::Load(d, q);
+      t[1] = t[1] + hn::Load(d, q + n);
+      t[2] = t[2] + hn::Load(d, q + 2 * n);
+    }
+    constexpr RotationPattern kP1 = Turned(kIdentityPattern, Last);
+    constexpr RotationPattern kP2 = Turned(kP1, Middle);
+    constexpr RotationPattern kP3 = Turned(kP2, First);
+    TurnSparse<Last, kIdentityPattern>(l, hn::Load(d, s + (kAngles + Last) * n), hn::Load(d, c + (kAngles + Last) * n));
+    TurnSparse<Middle, kP1>(l, hn::Load(d, s + (kAngles + Middle) * n), hn::Load(d, c + (kAngles + Middle) * n));
+    TurnSparse<First, kP2>(l, hn::Load(d, s + (kAngles + First) * n), hn::Load(d, c + (kAngles + First) * n));
+    SparseWorld<kP3>(parentEntries, l, t, w);
+  }
+  (void)q;
+  (void)s;
+  (void)c;
+}
+
+// Whether the rest offset's rotation is exactly the identity (zeros of either sign).
+HWY_INLINE bool RestRotationIsIdentity(const FkJoint& joint) {
+  const float* m = joint.rest;
+  return m[0] == 1.0f && m[1] == 0.0f && m[2] == 0.0f && m[4] == 0.0f && m[5] == 1.0f && m[6] == 0.0f &&
+         m[8] == 0.0f && m[9] == 0.0f && m[10] == 1.0f;
+}
+
 // Writes lane l's matrix (with its last row 0 0 0 1) to out + l * stride floats, for l < valid.
 HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
   const DB d;
@@ -553,6 +693,47 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
     out[4 * k + 3] = k == 3 ? 1.0f : 0.0f;
   }
   (void)stride;
+  (void)d;
+#elif HWY_TARGET <= HWY_AVX3
+  // AVX-512, in two steps of shuffles. Per column: u[k] with block b = (x, y, z, last row) of
+  // the column for lane 4b + k, by an in-block unpack of x and y and a two-source in-block
+  // shuffle with z whose fourth entry is zeroed by mask (6 shuffles); the translation column
+  // takes z interleaved with ones instead (8). Then per k a 4x4 transpose of the 128-bit blocks
+  // of the four columns' u[k] with two-source block shuffles (vshuff32x4, 8): 58 in all, against
+  // 80 for the concatenations, swaps and blends this replaced.
+  __m512 u[4][4];  // [k][column]
+  constexpr __mmask16 kRows = 0x7777;  // entries 0-2 of every block
+  for (int col = 0; col < 3; ++col) {
+    const __m512 a = w.m[col][0].raw, b = w.m[col][1].raw, c = w.m[col][2].raw;
+    const __m512 even = _mm512_unpacklo_ps(a, b), odd = _mm512_unpackhi_ps(a, b);
+    u[0][col] = _mm512_maskz_shuffle_ps(kRows, even, c, _MM_SHUFFLE(0, 0, 1, 0));
+    u[1][col] = _mm512_maskz_shuffle_ps(kRows, even, c, _MM_SHUFFLE(1, 1, 3, 2));
+    u[2][col] = _mm512_maskz_shuffle_ps(kRows, odd, c, _MM_SHUFFLE(2, 2, 1, 0));
+    u[3][col] = _mm512_maskz_shuffle_ps(kRows, odd, c, _MM_SHUFFLE(3, 3, 3, 2));
+  }
+  {
+    const __m512 a = w.m[3][0].raw, b = w.m[3][1].raw, c = w.m[3][2].raw, one = _mm512_set1_ps(1.0f);
+    const __m512 even = _mm512_unpacklo_ps(a, b), odd = _mm512_unpackhi_ps(a, b);
+    const __m512 cEven = _mm512_unpacklo_ps(c, one), cOdd = _mm512_unpackhi_ps(c, one);
+    u[0][3] = _mm512_shuffle_ps(even, cEven, _MM_SHUFFLE(1, 0, 1, 0));
+    u[1][3] = _mm512_shuffle_ps(even, cEven, _MM_SHUFFLE(3, 2, 3, 2));
+    u[2][3] = _mm512_shuffle_ps(odd, cOdd, _MM_SHUFFLE(1, 0, 1, 0));
+    u[3][3] = _mm512_shuffle_ps(odd, cOdd, _MM_SHUFFLE(3, 2, 3, 2));
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    const __m512* v = u[k];
+    const __m512 x0 = _mm512_shuffle_f32x4(v[0], v[1], _MM_SHUFFLE(2, 0, 2, 0));
+    const __m512 x1 = _mm512_shuffle_f32x4(v[0], v[1], _MM_SHUFFLE(3, 1, 3, 1));
+    const __m512 x2 = _mm512_shuffle_f32x4(v[2], v[3], _MM_SHUFFLE(2, 0, 2, 0));
+    const __m512 x3 = _mm512_shuffle_f32x4(v[2], v[3], _MM_SHUFFLE(3, 1, 3, 1));
+    const __m512 lanes[4] = {_mm512_shuffle_f32x4(x0, x2, _MM_SHUFFLE(2, 0, 2, 0)),
+                             _mm512_shuffle_f32x4(x1, x3, _MM_SHUFFLE(2, 0, 2, 0)),
+                             _mm512_shuffle_f32x4(x0, x2, _MM_SHUFFLE(3, 1, 3, 1)),
+                             _mm512_shuffle_f32x4(x1, x3, _MM_SHUFFLE(3, 1, 3, 1))};
+    for (std::size_t b = 0; b < 4; ++b) {
+      if (4 * b + k < valid) _mm512_storeu_ps(out + (4 * b + k) * stride, lanes[b]);
+    }
+  }
   (void)d;
 #else
   const hn::Repartition<std::uint64_t, DB> d64;
@@ -571,15 +752,7 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
   }
   for (std::size_t k = 0; k < 4; ++k) {
     const VB* v = t[k];
-#if HWY_TARGET <= HWY_AVX3
-    const VB t0 = hn::ConcatLowerLower(d, v[2], v[0]), t1 = hn::ConcatLowerLower(d, v[3], v[1]);
-    const VB t2 = hn::ConcatUpperUpper(d, v[2], v[0]), t3 = hn::ConcatUpperUpper(d, v[3], v[1]);
-    const VB lanes[4] = {hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t1), t0), hn::OddEvenBlocks(t1, hn::SwapAdjacentBlocks(t0)),
-                         hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t3), t2), hn::OddEvenBlocks(t3, hn::SwapAdjacentBlocks(t2))};
-    for (std::size_t b = 0; b < 4; ++b) {
-      if (4 * b + k < valid) hn::StoreU(lanes[b], d, out + (4 * b + k) * stride);
-    }
-#elif HWY_TARGET == HWY_AVX2
+#if HWY_TARGET == HWY_AVX2
     if (k < valid) {
       hn::StoreU(hn::ConcatLowerLower(d, v[1], v[0]), d, out + k * stride);
       hn::StoreU(hn::ConcatLowerLower(d, v[3], v[2]), d, out + k * stride + 8);
@@ -595,6 +768,121 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
 #endif
   }
 #endif
+}
+
+// Which of a joint's parameters are angles: [first, end) of its own.
+HWY_INLINE void AngleParams(FkMotion motion, int& first, int& end) {
+  first = 0;
+  end = 0;
+  switch (motion) {
+    case FkMotion::Fixed:
+    case FkMotion::Prismatic:
+      break;
+    case FkMotion::RevoluteX:
+    case FkMotion::RevoluteY:
+    case FkMotion::RevoluteZ:
+    case FkMotion::Revolute:
+      end = 1;
+      break;
+    case FkMotion::Spherical:
+      end = 3;
+      break;
+    case FkMotion::Free:
+      first = 3;
+      end = 6;
+      break;
+  }
+}
+
+// The sines and cosines of the group's angles (q: one vector per parameter) into s and c at the
+// same offsets, a full vector at a time; lanes out of SinCos' range (or NaN) are redone with
+// std::sin and std::cos. The joint pass then only loads them, so it makes no calls.
+HWY_INLINE void SinCosGroup(const FkJoint* HWY_RESTRICT joints, int jointCount, const float* HWY_RESTRICT q,
+                            std::size_t count, float* HWY_RESTRICT s, float* HWY_RESTRICT c) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  VB outOfRange = hn::Zero(d);
+  for (int i = 0; i < jointCount; ++i) {
+    int first, end;
+    AngleParams(joints[i].motion, first, end);
+    for (int k = first; k < end; ++k) {
+      const std::size_t at = static_cast<std::size_t>(joints[i].firstParam + k) * n;
+      VB sv, cv;
+      SinCos(d, hn::Load(d, q + at), sv, cv, outOfRange);
+      hn::Store(sv, d, s + at);
+      hn::Store(cv, d, c + at);
+    }
+  }
+  if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d))))) {
+    // Also rewrites the unused slots of lengths beyond the range; nothing reads those.
+    for (std::size_t k = 0; k < count * n; ++k) {
+      if (!(std::abs(q[k]) <= 8192.0f)) {
+        s[k] = std::sin(q[k]);
+        c[k] = std::cos(q[k]);
+      }
+    }
+  }
+}
+
+// One joint for every lane: worldFromJoint = worldFromParent * (T0 * M(q)), with the joint's
+// parameters and their sines and cosines at q, s and c (one vector each); `parent` is the
+// parent's 12 entry vectors, null for a root. Stores the 12 entry vectors at `entries` (for the
+// children; null for a joint without any) and the lanes' matrices at out + lane * stride. The
+// motion, the Euler order and whether the rest rotation is the identity are template arguments,
+// so nothing is switched on inside and the identity's zeros and ones are known at compile time.
+template <bool kIdentityRest, FkMotion kMotion, int First = 0, int Middle = 1, int Last = 2>
+HWY_INLINE void JointSoa(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
+                         const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
+                         float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+  const DB d;
+  const std::size_t n = hn::Lanes(d);
+  SoaMat w;
+  if constexpr (kIdentityRest) {
+    IdentityRestWorld<kMotion, First, Middle, Last>(joint, parent, q, s, c, w);
+  } else {
+    const SoaMat local = LocalSoa<kMotion, First, Middle, Last>(joint, q, s, c);
+    if (parent == nullptr) {
+      w = local;
+    } else {
+      w = MultiplySoa(parent, local);
+    }
+  }
+  if (entries != nullptr) {
+    for (int k = 0; k < 4; ++k) {
+      for (int r = 0; r < 3; ++r) hn::Store(w.m[k][r], d, entries + (3 * k + r) * n);
+    }
+  }
+  StoreTransposed(w, out, stride, valid);
+}
+
+template <bool kIdentityRest, FkMotion kMotion>
+HWY_INLINE void JointSoaOrder(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
+                              const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
+                              float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+  switch (joint.order) {
+    case EulerOrder::XYZ: JointSoa<kIdentityRest, kMotion, 0, 1, 2>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::XZY: JointSoa<kIdentityRest, kMotion, 0, 2, 1>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::YXZ: JointSoa<kIdentityRest, kMotion, 1, 0, 2>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::YZX: JointSoa<kIdentityRest, kMotion, 1, 2, 0>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::ZXY: JointSoa<kIdentityRest, kMotion, 2, 0, 1>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::ZYX: JointSoa<kIdentityRest, kMotion, 2, 1, 0>(joint, parent, q, s, c, entries, out, stride, valid); break;
+  }
+}
+
+template <bool kIdentityRest>
+HWY_INLINE void JointSoaAny(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
+                            const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
+                            float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+  switch (joint.motion) {
+    case FkMotion::Fixed: JointSoa<kIdentityRest, FkMotion::Fixed>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::RevoluteX: JointSoa<kIdentityRest, FkMotion::RevoluteX>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::RevoluteY: JointSoa<kIdentityRest, FkMotion::RevoluteY>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::RevoluteZ: JointSoa<kIdentityRest, FkMotion::RevoluteZ>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::Revolute: JointSoa<kIdentityRest, FkMotion::Revolute>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::Prismatic: JointSoa<kIdentityRest, FkMotion::Prismatic>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::Spherical: JointSoaOrder<kIdentityRest, FkMotion::Spherical>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::Free: JointSoaOrder<kIdentityRest, FkMotion::Free>(joint, parent, q, s, c, entries, out, stride, valid); break;
+  }
 }
 
 // q[p * n + l] = parameter p of pose l (of `valid` poses from `base`, `count` parameters each),
@@ -630,20 +918,11 @@ HWY_INLINE void TransposeParams(const float* HWY_RESTRICT base, std::size_t coun
   }
 }
 
-// Whether all `count` parameter vectors at `q` are within SinCos' range, none NaN.
-HWY_INLINE bool AllInRange(const float* HWY_RESTRICT q, std::size_t count) {
-  const DB d;
-  const VB limit = hn::Set(d, 8192.0f), one = hn::Set(d, 1.0f);
-  VB outOfRange = hn::Zero(d);
-  for (std::size_t p = 0; p < count; ++p) {
-    outOfRange = hn::Or(outOfRange, hn::AndNot(hn::VecFromMask(d, hn::Abs(hn::Load(d, q + p * hn::Lanes(d))) <= limit), one));
-  }
-  return hn::AllTrue(d, hn::Eq(outOfRange, hn::Zero(d)));
-}
-
-// `lanes` holds (jointCount * 12 + paramCount) * kMaxBatchLanes floats, aligned for the widest
-// vector: every joint's world matrix for the poses in flight, 12 vectors per joint (entry
-// 3 * column + row), then their parameters, one vector per parameter.
+// `lanes` holds (jointCount * 12 + 3 * paramCount) * kMaxBatchLanes + jointCount floats, aligned
+// for the widest vector: every joint's world matrix for the poses in flight, 12 vectors per joint
+// (entry 3 * column + row), then their parameters, one vector per parameter, then the
+// parameters' sines and their cosines likewise, then per joint 1 if it has children, else 0
+// (a joint without children does not keep its world matrix for them).
 void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const float* HWY_RESTRICT params,
                   int paramCount, std::size_t poses, float* HWY_RESTRICT world, float* HWY_RESTRICT lanes) {
   const DB d;
@@ -651,32 +930,34 @@ void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const floa
   const std::size_t stride = 16 * static_cast<std::size_t>(jointCount);
   const std::size_t count = static_cast<std::size_t>(paramCount);
   float* HWY_RESTRICT q = lanes + static_cast<std::size_t>(jointCount) * 12 * n;
+  float* HWY_RESTRICT s = q + count * n;
+  float* HWY_RESTRICT c = s + count * n;
+  float* HWY_RESTRICT hasChildren = c + count * n;
+  for (int i = 0; i < jointCount; ++i) hasChildren[i] = 0.0f;
+  for (int i = 0; i < jointCount; ++i) {
+    if (joints[i].parent != kNoParent) hasChildren[joints[i].parent] = 1.0f;
+  }
   for (std::size_t first = 0; first < poses; first += n) {
     const std::size_t valid = poses - first < n ? poses - first : n;
     // The poses' parameters, transposed: lanes past the last pose repeat it.
     TransposeParams(params + first * count, count, valid, n, q);
+    SinCosGroup(joints, jointCount, q, count, s, c);
     float* out = world + first * stride;
-    // Every parameter within SinCos' range (and none NaN), the common case: no checks per angle.
-    const bool inRange = AllInRange(q, count);
     for (int i = 0; i < jointCount; ++i) {
       const FkJoint& joint = joints[i];
-      const SoaMat local = LocalSoa(joint, q + static_cast<std::size_t>(joint.firstParam) * n, !inRange);
-      float* entries = lanes + static_cast<std::size_t>(i) * 12 * n;
-      SoaMat w;
-      if (joint.parent == kNoParent) {
-        w = local;
+      const std::size_t at = static_cast<std::size_t>(joint.firstParam) * n;
+      const float* parent =
+          joint.parent == kNoParent ? nullptr : lanes + static_cast<std::size_t>(joint.parent) * 12 * n;
+      float* entries = hasChildren[i] != 0.0f ? lanes + static_cast<std::size_t>(i) * 12 * n : nullptr;
+      float* jointOut = out + 16 * static_cast<std::size_t>(i);
+      if (RestRotationIsIdentity(joint)) {
+        JointSoaAny<true>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid);
       } else {
-        VB parent[12];
-        const float* p = lanes + static_cast<std::size_t>(joint.parent) * 12 * n;
-        for (int e = 0; e < 12; ++e) parent[e] = hn::Load(d, p + e * n);
-        w = MultiplySoa(parent, local);
+        JointSoaAny<false>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid);
       }
-      for (int k = 0; k < 4; ++k) {
-        for (int r = 0; r < 3; ++r) hn::Store(w.m[k][r], d, entries + (3 * k + r) * n);
-      }
-      StoreTransposed(w, out + 16 * static_cast<std::size_t>(i), stride, valid);
     }
   }
+  (void)d;
 }
 
 // The target this copy of the kernels was compiled for (a HWY_* bit).
@@ -716,11 +997,12 @@ void checkScratch(const char* function, const Skeleton& skeleton, const FkBuffer
   }
 }
 
-// The batch scratch: 12 floats per joint and lane, one per parameter and lane, and room to align
-// it to 64 bytes.
+// The batch scratch: 12 floats per joint and lane, three per parameter and lane (the value, its
+// sine and its cosine), one per joint, and room to align it to 64 bytes.
 std::size_t batchLaneFloats(const Skeleton& skeleton) {
-  return (static_cast<std::size_t>(skeleton.jointCount()) * 12 + static_cast<std::size_t>(skeleton.paramCount())) *
-             fk_kernels::kMaxBatchLanes + 16;
+  return (static_cast<std::size_t>(skeleton.jointCount()) * 12 + 3 * static_cast<std::size_t>(skeleton.paramCount())) *
+             fk_kernels::kMaxBatchLanes +
+         static_cast<std::size_t>(skeleton.jointCount()) + 16;
 }
 
 void computePose(const Skeleton& skeleton, const float* params, FkBuffers& buffers, glm::mat4* world) {
