@@ -402,6 +402,21 @@ struct SoaMat {
   VB m[4][3];
 };
 
+// The rotation by an angle (its sine and cosine) about the unit axis (ax, ay, az), Rodrigues'
+// formula, as coef[column][row].
+HWY_INLINE void AxisAngleSoa(VB sv, VB cv, VB one, VB ax, VB ay, VB az, VB (&coef)[3][3]) {
+  const VB k = one - cv;
+  coef[0][0] = cv + k * ax * ax;
+  coef[0][1] = k * ax * ay + sv * az;
+  coef[0][2] = k * ax * az - sv * ay;
+  coef[1][0] = k * ax * ay - sv * az;
+  coef[1][1] = cv + k * ay * ay;
+  coef[1][2] = k * ay * az + sv * ax;
+  coef[2][0] = k * ax * az + sv * ay;
+  coef[2][1] = k * ay * az - sv * ax;
+  coef[2][2] = cv + k * az * az;
+}
+
 template <int Axis>
 HWY_INLINE void TurnSoa(SoaMat& t, VB s, VB c) {
   constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;
@@ -431,13 +446,8 @@ HWY_INLINE SoaMat LocalSoa(const FkJoint& joint, const float* HWY_RESTRICT q, co
   } else if constexpr (kMotion == FkMotion::RevoluteZ) {
     TurnSoa<2>(t, az * hn::Load(d, s), hn::Load(d, c));
   } else if constexpr (kMotion == FkMotion::Revolute) {
-    const VB sv = hn::Load(d, s), cv = hn::Load(d, c);
-    const VB k = hn::Set(d, 1.0f) - cv;
-    const VB coef[3][3] = {
-        {cv + k * ax * ax, k * ax * ay + sv * az, k * ax * az - sv * ay},
-        {k * ax * ay - sv * az, cv + k * ay * ay, k * ay * az + sv * ax},
-        {k * ax * az + sv * ay, k * ay * az - sv * ax, cv + k * az * az},
-    };
+    VB coef[3][3];
+    AxisAngleSoa(hn::Load(d, s), hn::Load(d, c), hn::Set(d, 1.0f), ax, ay, az, coef);
     const SoaMat r = t;
     for (int col = 0; col < 3; ++col) {
       for (int row = 0; row < 3; ++row) {
@@ -636,13 +646,8 @@ HWY_INLINE void IdentityRestWorld(const FkJoint& joint, const float* HWY_RESTRIC
     SparseWorld<Turned(kIdentityPattern, kAxis)>(parentEntries, l, t, w);
   } else if constexpr (kMotion == FkMotion::Revolute) {
     // (1 coef0 + 0 coef1) + 0 coef2 = coef0: the rotation is the coefficients themselves.
-    const VB sv = hn::Load(d, s), cv = hn::Load(d, c);
-    const VB k = hn::Set(d, 1.0f) - cv;
-    const VB coef[3][3] = {
-        {cv + k * ax * ax, k * ax * ay + sv * az, k * ax * az - sv * ay},
-        {k * ax * ay - sv * az, cv + k * ay * ay, k * ay * az + sv * ax},
-        {k * ax * az + sv * ay, k * ay * az - sv * ax, cv + k * az * az},
-    };
+    VB coef[3][3];
+    AxisAngleSoa(hn::Load(d, s), hn::Load(d, c), hn::Set(d, 1.0f), ax, ay, az, coef);
     for (int col = 0; col < 3; ++col) {
       for (int row = 0; row < 3; ++row) l[col][row] = coef[col][row];
     }
