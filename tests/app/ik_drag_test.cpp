@@ -472,3 +472,33 @@ TEST_CASE("ik drag: a slow sweep moves the arm smoothly, without jumps between f
   CHECK(largest < 0.15f);
   drag.cancel(editor);
 }
+
+// The e2e pin case once failed in CI with the foot 56 mm off its pin and the knee straight: the
+// mouse's moves reached the window in a few large steps, and from some step sequences the
+// solver stalled at the straight knee (a singular limb: no turn shortens it to first order).
+// Here the same drag as 1 to 12 equal steps (3 and 10 of them stalled before the fix).
+TEST_CASE("ik drag: a pinned foot holds however many steps the hips' drag comes in (no stall at the straight knee)") {
+  for (int steps = 1; steps <= 12; ++steps) {
+    CAPTURE(steps);
+    Session session = humanSession();
+    editor::Editor& editor = session.editor();
+    const Skeleton& skeleton = session.skeleton();
+    const JointIndex hips = jointNamed(session, "hips");
+    const JointIndex ankle = jointNamed(session, "ankle_l");
+    const JointIndex knee = jointNamed(session, "knee_l");
+    editor.setPinned(ankle, true);
+    const Pose start = editor.pose();
+    REQUIRE(start.params[skeleton.joint(knee).firstParam] == skeleton.paramLimit(skeleton.joint(knee).firstParam).min);
+    const glm::vec3 ankleBefore = worldPoint(skeleton, start, ankle);
+    // Grabbed 10 cm in front of the hips' origin, moved as the CI run moved it: right, down, back.
+    const glm::vec3 grabbed = worldPoint(skeleton, start, hips) + glm::vec3(0.0f, 0.0f, 0.1f);
+    const glm::vec3 offset(0.1119f, -0.0651f, -0.0358f);
+    IkDrag& drag = session.ikDrag();
+    drag.begin(editor, hips, glm::vec3(0.0f, 0.0f, 0.1f));
+    for (int i = 1; i <= steps; ++i) drag.moveTo(editor, grabbed + offset * (static_cast<float>(i) / static_cast<float>(steps)));
+    CHECK(drag.reached());
+    CHECK(glm::length(worldPoint(skeleton, editor.pose(), ankle) - ankleBefore) < 1e-4f);
+    CHECK(editor.pose().params[skeleton.joint(knee).firstParam] > 0.1f);  // the leg bent to keep it
+    drag.commit(editor);
+  }
+}
