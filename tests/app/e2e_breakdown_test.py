@@ -69,7 +69,10 @@ def run(posekit, rig, display, work):
         y = slider["y"] + slider["height"] / 2
         middle = (slider["x"] + slider["width"] / 2, y)
         win.drag(middle, (slider["x"] + slider["width"] + 40, y), prefix="a-")
+        # The save-anim after a sync runs a frame after its pose file: wait for it before the next key.
+        wait_for(f"{work}/keyed.json", win.process, "the animation after the drag")
         win.key("ctrl-z", "ctrl", "z")
+        wait_for(f"{work}/undone.json", win.process, "the animation after ctrl+z")
         quarter = (slider["x"] + slider["width"] * 0.375, y)  # 25 % of -50 .. 150
         win.drag(quarter, (slider["x"] + slider["width"] * 0.875, y), prefix="e-",
                  before_release=lambda: win.key("escape", "Escape"))

@@ -948,9 +948,14 @@ def curves_case(posekit, rig, display, work):
         win.drag((round(x), round(y)), (round(x + axis_x(axis, 15.3) - axis_x(axis, 12)), round(y)),
                  before_release=lambda: win.screenshot("curves-drag"))
         win.screenshot("curves-moved")
+        # Each save-anim line runs a frame after its sync's pose file appears: wait for the file
+        # before the next key, or the key can land before the save (it did under ASan).
+        wait_for(f"{work}/moved.anim.json", win.process, "the animation after the move")
         win.key("deleted", "Delete")  # the three moved keys are still selected, the mouse over the curves
         win.screenshot("curves-deleted")
+        wait_for(f"{work}/deleted.anim.json", win.process, "the animation after Delete")
         win.key("undeleted", "ctrl", "z")
+        wait_for(f"{work}/undeleted.anim.json", win.process, "the animation after the first ctrl+z")
         win.key("undone", "ctrl", "z")
         win.finish()
     finally:
