@@ -38,7 +38,13 @@ pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 target_link_libraries(posekit_core PUBLIC glm::glm PRIVATE PkgConfig::HWY posekit_warnings)
 # No fused multiply-adds in FK, where the compiler could otherwise contract on the FMA targets only:
 # every target then computes the same roundings and gives the same results.
-set_source_files_properties(src/fk/forward_kinematics.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set(fk_options -ffp-contract=off)
+if(POSEKIT_FUZZ)
+  # The fuzzers never call FK, and its templates (per motion, Euler order and rest rotation, for
+  # every Highway target) took clang 14 minutes and 5.6 GB under -O2 -g with the sanitizers.
+  list(APPEND fk_options -O0 -g0)
+endif()
+set_source_files_properties(src/fk/forward_kinematics.cpp PROPERTIES COMPILE_OPTIONS "${fk_options}")
 
 # posekit_io: the file formats, on top of core. nlohmann-json and urdfdom (with the TinyXML and
 # console_bridge it is built on) stay private to it.

@@ -98,11 +98,14 @@ def touch(path):
 
 
 class Display:
-    """An Xvfb of our own on a free display number (Xvfb picks it: -displayfd)."""
+    """An Xvfb of our own on a free display number (Xvfb picks it: -displayfd). -noreset: an X
+    server resets when its last client disconnects and refuses connections meanwhile, so an
+    xdotool call just after posekit quit failed with "Can't open display" (seen in CI)."""
 
     def __init__(self):
         read_end, write_end = os.pipe()
-        self.process = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", SCREEN, "-nolisten", "tcp"],
+        self.process = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", SCREEN, "-nolisten", "tcp",
+                                         "-noreset"],
                                         pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         os.close(write_end)
         number = b""
@@ -141,7 +144,12 @@ class Window:
         self.window_id = None
 
     def xdotool(self, *args):
-        run = subprocess.run(["xdotool", *map(str, args)], env=self.env, capture_output=True, text=True, timeout=30)
+        for attempt in range(3):
+            run = subprocess.run(["xdotool", *map(str, args)], env=self.env, capture_output=True, text=True, timeout=30)
+            # A refused connection (an X server busy or resetting) is the display's failure, not posekit's.
+            if run.returncode == 0 or "Can't open display" not in run.stderr:
+                break
+            time.sleep(0.5)
         if run.returncode != 0:
             raise Fail(f"xdotool {' '.join(map(str, args))} exited {run.returncode}: {run.stderr}")
         return run.stdout
