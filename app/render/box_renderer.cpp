@@ -14,6 +14,12 @@
 namespace posekit::render {
 namespace {
 
+// The ghosts' depth offset (glPolygonOffset): the slope factor lets a ghost face seen at a
+// grazing angle lose to a figure face it crosses at a shallow angle; the units are steps of the
+// 24-bit depth buffer, a few millimetres at the figure's distance.
+constexpr float kGhostOffsetFactor = 2.0f;
+constexpr float kGhostOffsetUnits = 16.0f;
+
 struct CubeVertex {
   glm::vec3 position;
   glm::vec3 normal;
@@ -257,6 +263,8 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
   // stands), but writing no depth, so every ghost blends over the ones before it. Back faces are
   // culled so a box shows one layer of its tint, not two. Lit per vertex (box_flat.vert: the
   // same light, a flat colour per face), which on llvmpipe costs a third less than box.frag.
+  // Pushed back in depth a little (polygon offset): a ghost face all but coplanar with the
+  // figure's (a spine that barely moves) would otherwise z-fight it, a stipple over the chest.
   if (!list.ghosts.boxes().empty()) {
     glUseProgram(gl.ghostProgram.id());
     glUniformMatrix4fv(gl.ghostProgram.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
@@ -268,7 +276,10 @@ void BoxRenderer::draw(const scene::DrawList& list, const scene::OrbitCamera& ca
     glDepthMask(GL_FALSE);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kGhostOffsetFactor, kGhostOffsetUnits);
     gl.drawBoxes(Gl::kGhostStream, list.ghosts.boxes());
+    glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
   }

@@ -38,9 +38,10 @@ std::string outputFile(const std::string& name) {
   return path.string();
 }
 
-scene::Image renderCli(const std::vector<std::string>& extra, const std::string& name) {
+scene::Image renderCli(const std::vector<std::string>& extra, const std::string& name,
+                       const std::string& camera = "front") {
   const std::string out = outputFile(name);
-  std::vector<std::string> args = {"render", kHuman, "--anim", kWave, "--frame", "8", "--camera", "front",
+  std::vector<std::string> args = {"render", kHuman, "--anim", kWave, "--frame", "8", "--camera", camera,
                                    "--size", "256x256", "--out", out};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = test::runCli(args);
@@ -106,6 +107,30 @@ TEST_CASE("onion skin: the ghosts show warm and cool around the arm, and only th
   CHECK(k.warm > 30);
   CHECK(k.cool > 30);
   CHECK(keys != ghosted);
+}
+
+TEST_CASE("onion skin: a ghost all but coplanar with the live chest does not show through it") {
+  // Seen three-quarter, the spine's ghosts (it turns 4 degrees over the clip) lie within a
+  // hair of the live chest's faces. Without the ghosts' depth offset they z-fought it: 691 of
+  // this rectangle's pixels changed, a stipple over the chest's front and side.
+  const scene::Image plain = renderCli({}, "three-quarter-plain.png", "three-quarter");
+  const scene::Image ghosted = renderCli({"--ghosts", "3", "--ghost-step", "2"}, "three-quarter-ghosted.png",
+                                         "three-quarter");
+  REQUIRE(plain.width == 256);
+  // The chest below the shoulders in the 256x256 three-quarter frame, clear of the arm's ghosts.
+  const int x0 = 92, x1 = 128, y0 = 70, y1 = 126;
+  int changed = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t* g = ghosted.pixel(x, y);
+      const std::uint8_t* p = plain.pixel(x, y);
+      if (std::abs(g[0] - p[0]) + std::abs(g[1] - p[1]) + std::abs(g[2] - p[2]) >= 24) ++changed;
+    }
+  }
+  MESSAGE(changed, " of ", (x1 - x0) * (y1 - y0), " chest pixels changed by the ghosts");
+  CHECK(changed < 40);
+  // And the arm's ghosts still show beside it.
+  CHECK(tintsChanged(ghosted, plain, x1 + 4, ghosted.width).warm > 30);
 }
 
 TEST_CASE("onion skin: the ID pass never shows the ghosts") {
