@@ -15,8 +15,6 @@ namespace {
 
 // How far each solve's start is pulled from the last solution back to the drag's start pose.
 constexpr float kPullToStart = 0.2f;
-// How far (radians or metres) a retry moves a joint off the limit it sits on (IkDrag::solve).
-constexpr float kLimitNudge = 0.1f;
 
 // The chain root is the world, `joint` itself or one of its ancestors.
 bool isUnder(const Skeleton& skeleton, JointIndex root, JointIndex joint) {
@@ -52,7 +50,6 @@ void IkDrag::begin(Editor& editor, JointIndex joint, const glm::vec3& localPoint
   start_ = editor.pose();
   solution_ = start_;
   trial_ = start_;
-  retry_ = start_;
   distance_ = 0.0f;
   reached_ = true;
   effectors_.clear();
@@ -144,49 +141,12 @@ void IkDrag::solve(Editor& editor) {
   for (std::size_t p = 0; p < trial_.params.size(); ++p) {
     trial_.params[p] = solution_.params[p] + kPullToStart * (start_.params[p] - solution_.params[p]);
   }
-  std::copy(trial_.params.begin(), trial_.params.end(), retry_.params.begin());
-  IkResult result = solveIk(*skeleton_, effectors_, trial_.params, *workspace_, settings);
+  // (A start with a limb held straight by its limit gets solveIk's retry off the limit.)
+  const IkResult result = solveIk(*skeleton_, effectors_, trial_.params, *workspace_, settings);
   distance_ = result.residuals[0].distance;
   reached_ = result.converged;
-  // A limb held straight by its limit (a knee at 0) is singular: no joint turn shortens it to
-  // first order, so the solver can stall there with a pinned foot pulled off its pin. Once more
-  // from the same start with the moving joints that sit on a limit nudged inside it; the closer
-  // of the two wins (so a target out of reach keeps the first, straight-armed answer).
-  if (!result.converged && nudgeOffLimits(retry_)) {
-    float first = 0.0f;
-    for (const IkResidual& r : result.residuals) first += r.distance + r.angle;
-    const IkResult second = solveIk(*skeleton_, effectors_, retry_.params, *workspace_, settings);
-    float total = 0.0f;
-    for (const IkResidual& r : second.residuals) total += r.distance + r.angle;
-    if (total < first - kIkDragTolerance) {
-      std::swap(trial_, retry_);
-      distance_ = second.residuals[0].distance;
-      reached_ = second.converged;
-    }
-  }
   std::copy(trial_.params.begin(), trial_.params.end(), solution_.params.begin());
   editor.dragPose(trial_);
-}
-
-bool IkDrag::nudgeOffLimits(Pose& pose) const {
-  const Skeleton& skeleton = *skeleton_;
-  bool nudged = false;
-  for (const IkEffector& effector : effectors_) {
-    for (JointIndex j = effector.joint; j != kNoParent && j != effector.chainRoot; j = skeleton.parents()[j]) {
-      const JointDesc& joint = skeleton.joint(j);
-      for (int p = joint.firstParam; p < joint.firstParam + joint.paramCount(); ++p) {
-        if (!locked_.empty() && locked_[static_cast<std::size_t>(p)] != 0) continue;
-        const ParamLimit& limit = skeleton.paramLimit(p);
-        const float range = limit.max - limit.min;
-        if (!std::isfinite(range) || range <= 0.0f) continue;
-        const float step = std::min(kLimitNudge, 0.25f * range);
-        float& value = pose.params[static_cast<std::size_t>(p)];
-        if (value <= limit.min) value = limit.min + step, nudged = true;
-        else if (value >= limit.max) value = limit.max - step, nudged = true;
-      }
-    }
-  }
-  return nudged;
 }
 
 bool IkDrag::lengthen(Editor& editor) {

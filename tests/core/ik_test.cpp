@@ -483,6 +483,40 @@ TEST_CASE("ik: pinned feet stay planted to 1e-5 m while the hips are dragged") {
   CHECK(inLimits(human, params));
 }
 
+TEST_CASE("ik: from straight legs on their knee limits, pinned feet hold while the hips are pulled down") {
+  // Knees at 0, their limit: each leg is straight and singular (no joint turn shortens it to
+  // first order), and the solve from there stalled with the feet pulled off their pins. solveIk
+  // retries from the same start with the joints on a limit nudged inside.
+  const Skeleton human = loadHumanRig();
+  const JointIndex hips = jointNamed(human, "hips");
+  const JointIndex ankleL = jointNamed(human, "ankle_l"), ankleR = jointNamed(human, "ankle_r");
+  const JointIndex kneeL = jointNamed(human, "knee_l");
+  REQUIRE(human.paramLimit(human.joint(kneeL).firstParam).min == 0.0f);
+  for (const float down : {0.02f, 0.05f, 0.1f}) {
+    CAPTURE(down);
+    std::vector<float> params = defaultPose(human).params;
+    REQUIRE(params[human.joint(kneeL).firstParam] == 0.0f);
+    const auto startWorld = referenceWorld(human, params);
+    IkWorkspace workspace(human);
+    computeForwardKinematics(human, params, workspace.fk);
+    const IkEffector effectors[] = {
+        reach(hips, position(startWorld[hips]) - glm::vec3(0.0f, down, 0.0f)),
+        pinEffector(workspace.fk.world, ankleL, true),
+        pinEffector(workspace.fk.world, ankleR, true),
+    };
+    IkSettings settings;
+    settings.maxIterations = 300;
+    const IkResult result = solveIk(human, effectors, params, workspace, settings);
+    CHECK(result.converged);
+    const auto world = referenceWorld(human, params);
+    CHECK(glm::length(position(world[hips]) - effectors[0].targetPosition) < 1e-3f);
+    CHECK(glm::length(position(world[ankleL]) - position(startWorld[ankleL])) < 1e-3f);
+    CHECK(glm::length(position(world[ankleR]) - position(startWorld[ankleR])) < 1e-3f);
+    CHECK(params[human.joint(kneeL).firstParam] > 0.0f);  // the knees bend
+    CHECK(inLimits(human, params));
+  }
+}
+
 TEST_CASE("ik: a pin whose chain root is itself holds the pinned joint by stopping the others") {
   // Dragging the hand with the chest in its chain while the other hand is pinned with chain root
   // = itself: the chest may turn only in ways that keep the pinned hand where it is.

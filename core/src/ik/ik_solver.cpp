@@ -35,6 +35,7 @@ constexpr double kMaxDamping = 1e12;   // beyond this no step lowers the cost: a
 constexpr double kMinDamping = 1e-12;
 constexpr double kStall = 1e-2;       // a step gaining less than this fraction of the cost...
 constexpr double kStallStep = 1e-5;   // ...moving no parameter more than this (rad, m) stalls
+constexpr float kLimitNudge = 0.1f;    // rad or m: a start off a limit, at most a quarter of the range
 
 // The rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix, through its
 // quaternion, which stays accurate near 0 and near pi where acos of the trace does not.
@@ -516,6 +517,24 @@ struct IkSolveAccess {
     project(ws.current_);
   }
 
+  // ws.current_ = `start` clamped, with every moving parameter that sits on a limit moved
+  // kLimitNudge inside it. False when none does.
+  bool nudgedStart(std::span<const float> start) {
+    std::copy(start.begin(), start.end(), ws.current_.begin());
+    project(ws.current_);
+    bool nudged = false;
+    for (int v = 0; v < columns; ++v) {
+      const float lo = ws.lower_[v], hi = ws.upper_[v];
+      if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) continue;
+      const float step = std::min(kLimitNudge, 0.25f * (hi - lo));
+      float& value = ws.current_[ws.paramOfColumn_[v]];
+      if (value <= lo) value = lo + step, nudged = true;
+      else if (value >= hi) value = hi - step, nudged = true;
+    }
+    if (nudged) project(ws.current_);
+    return nudged;
+  }
+
   IkResult solve(std::span<float> params) {
     setup();
     const auto startTime = std::chrono::steady_clock::now();
@@ -529,10 +548,22 @@ struct IkSolveAccess {
     double bestCost = std::numeric_limits<double>::infinity();
     for (int attempt = 0;; ++attempt) {
       if (attempt > 0) randomStart(random, params);  // params still holds the start
-      const Evaluation outcome = this->attempt(result.iterations, attempt < settings.maxRestarts);
+      Evaluation outcome = this->attempt(result.iterations, attempt < settings.maxRestarts);
       if (outcome.cost < bestCost || attempt == 0) {
         bestCost = outcome.cost;
         std::copy(ws.current_.begin(), ws.current_.end(), ws.best_.begin());
+      }
+      // A limb held straight by its limit (a knee at 0) is singular: no joint turns it shorter
+      // to first order, and from such a start the solver can stall with the target short of the
+      // reach (a pinned foot pulled off its pin). Once more from the same start with the moving
+      // joints that sit on a limit nudged inside it; the closer answer wins, so a target out of
+      // reach keeps its straight-limbed one. Not a restart: it runs whatever maxRestarts says.
+      if (attempt == 0 && !outcome.reached && nudgedStart(params)) {
+        outcome = this->attempt(result.iterations, settings.maxRestarts > 0);
+        if (outcome.cost < bestCost) {
+          bestCost = outcome.cost;
+          std::copy(ws.current_.begin(), ws.current_.end(), ws.best_.begin());
+        }
       }
       if (outcome.reached) break;
       if (attempt >= settings.maxRestarts) break;

@@ -74,9 +74,6 @@ class IkDrag {
  private:
   void setChainRoot(JointIndex root);
   void solve(Editor& editor);
-  // Moves each DOF the effectors' chains move that sits on one of its limits a little inside it;
-  // false when none does.
-  bool nudgeOffLimits(Pose& pose) const;
 
   bool active_ = false;
   std::shared_ptr<const Skeleton> skeleton_;   // the rig the workspace is sized for
@@ -97,7 +94,6 @@ class IkDrag {
   Pose start_;                                 // the pose the drag began from
   Pose solution_;                              // the last solve's
   Pose trial_;                                 // the solve's scratch pose
-  Pose retry_;                                 // the same start nudged off the limits (solve)
   float distance_ = 0.0f;
   bool reached_ = true;
 };

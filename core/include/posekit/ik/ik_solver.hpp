@@ -5,7 +5,9 @@
 // and mimic couplings are respected; each effector's chain root says which joints may move for it.
 // Pins are effectors whose targets are their current transforms (pinEffector). The result is
 // always a pose within the limits of every parameter the solver moved, never NaN; an unreachable
-// target gives the closest reach the solver found and its residual.
+// target gives the closest reach the solver found and its residual. A solve that falls short
+// runs once more from the same start with the moving parameters that sit on a limit nudged
+// inside it (a limb held straight by its limit is singular, and the first run can stall there).
 //
 // Which parameters move: the union over effectors of the joints from the effector's joint up to,
 // not including, its chain root (the chain's fixed base), minus locked parameters and mimic
