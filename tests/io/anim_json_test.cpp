@@ -142,7 +142,7 @@ TEST_CASE("io: anim write then read gives equal keys bit for bit, and the same t
 
   const std::string text = io::writeAnimation(human(), animation);
   const auto result = io::readAnimation(text, "written.json", human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   const Animation& back = result.value();
   CHECK(back.fps() == animation.fps());
   CHECK(back.start() == animation.start());
@@ -174,7 +174,7 @@ TEST_CASE("io: anim files save and load; a missing one is an error naming it") {
   REQUIRE_FALSE(io::saveAnimationFile(path, human(), animation).has_value());
   const auto loaded = io::loadAnimationFile(path, human());
   fs::remove(path);
-  REQUIRE_MESSAGE(loaded.ok(), loaded.error().toString());
+  REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().toString()));
   CHECK(loaded.value() == animation);
   const auto missing = io::loadAnimationFile(path, human());
   REQUIRE_FALSE(missing.ok());
@@ -190,7 +190,7 @@ TEST_CASE("io: anim warnings: another rig's name, quaternion joints whose angles
     {"joint": "spine", "dof": "rx", "keys": [{"frame": 0, "value": 0}, {"frame": 10, "value": 5}]},
     {"joint": "spine", "dof": "ry", "keys": [{"frame": 10, "value": 1}, {"frame": 0, "value": 3}]}
   ]})", "anim.json", human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   REQUIRE(result.warnings().size() == 2);
   CHECK(result.warnings()[0] == "anim.json:1:49: rig: animation is for rig \"robot\", applied to rig \"human\"");
   CHECK(result.warnings()[1] == "anim.json:2:30: rotation_interpolation.neck: rx, ry and rz keys are on different "

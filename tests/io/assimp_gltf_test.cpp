@@ -30,7 +30,7 @@ const std::string kAssets = std::string(POSEKIT_SOURCE_DIR) + "/assets";
 
 Skeleton loadRig(const std::string& name) {
   auto rig = io::loadRigFile(kAssets + "/rigs/" + name + ".json");
-  REQUIRE_MESSAGE(rig.ok(), rig.error().toString());
+  REQUIRE_MESSAGE(rig.ok(), (rig.ok() ? std::string() : rig.error().toString()));
   return std::move(rig).value();
 }
 

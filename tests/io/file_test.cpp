@@ -41,7 +41,7 @@ TEST_CASE("io: readTextFile gives the bytes exactly") {
   const std::string bytes = std::string("line one\r\nline two\n\0binary\xff tail", 30);
   spit(dir / "data.bin", bytes);
   const auto result = io::readTextFile(dir / "data.bin");
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   CHECK(result.value() == bytes);
 
   spit(dir / "empty.json", "");
@@ -116,7 +116,7 @@ TEST_CASE("io: saveRigFile and savePoseFile read back through loadRigFile and lo
   REQUIRE(rig.ok());
   CHECK_FALSE(io::saveRigFile(dir / "saved.json", rig.value()).has_value());
   const auto loaded = io::loadRigFile(dir / "saved.json");
-  REQUIRE_MESSAGE(loaded.ok(), loaded.error().toString());
+  REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().toString()));
   CHECK(loaded.value().name() == "saved");
   CHECK(loaded.value().joint(0).limits[0] == rig.value().joint(0).limits[0]);
 
@@ -124,7 +124,7 @@ TEST_CASE("io: saveRigFile and savePoseFile read back through loadRigFile and lo
   pose.params[0] = 0.5f;
   CHECK_FALSE(io::savePoseFile(dir / "pose.json", rig.value(), pose).has_value());
   const auto loadedPose = io::loadPoseFile(dir / "pose.json", loaded.value());
-  REQUIRE_MESSAGE(loadedPose.ok(), loadedPose.error().toString());
+  REQUIRE_MESSAGE(loadedPose.ok(), (loadedPose.ok() ? std::string() : loadedPose.error().toString()));
   CHECK(loadedPose.value() == pose);
   CHECK(dir.entries() == std::vector<std::string>{"pose.json", "saved.json"});
 }

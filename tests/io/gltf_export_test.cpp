@@ -44,19 +44,19 @@ const std::string kAssets = std::string(POSEKIT_SOURCE_DIR) + "/assets";
 
 Skeleton loadRig(const std::string& name) {
   auto rig = io::loadRigFile(kAssets + "/rigs/" + name + ".json");
-  REQUIRE_MESSAGE(rig.ok(), rig.error().toString());
+  REQUIRE_MESSAGE(rig.ok(), (rig.ok() ? std::string() : rig.error().toString()));
   return std::move(rig).value();
 }
 
 Pose loadPose(const Skeleton& skeleton, const std::string& name) {
   auto pose = io::loadPoseFile(kAssets + "/poses/" + name + ".json", skeleton);
-  REQUIRE_MESSAGE(pose.ok(), pose.error().toString());
+  REQUIRE_MESSAGE(pose.ok(), (pose.ok() ? std::string() : pose.error().toString()));
   return std::move(pose).value();
 }
 
 Animation loadWave(const Skeleton& skeleton) {
   auto animation = io::loadAnimationFile(kAssets + "/anims/wave.json", skeleton);
-  REQUIRE_MESSAGE(animation.ok(), animation.error().toString());
+  REQUIRE_MESSAGE(animation.ok(), (animation.ok() ? std::string() : animation.error().toString()));
   return std::move(animation).value();
 }
 

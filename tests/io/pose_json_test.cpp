@@ -63,7 +63,7 @@ TEST_CASE("io: pose values are read by joint and DOF name, in degrees and metres
     "elbow_l": {"angle": 33.3},
     "jaw": {"tz": 0.005}
   }})", "pose.json", human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   CHECK(result.warnings().empty());
   const Pose& pose = result.value();
   REQUIRE(static_cast<int>(pose.params.size()) == human().paramCount());
@@ -96,7 +96,7 @@ TEST_CASE("io: pose DOFs not in the file take the rig's defaults") {
                            R"({"format": "posekit-pose", "version": 1, "rig": "d", "values": {"root": {"ry": 12}}})"}) {
     CAPTURE(text);
     const auto result = io::readPose(text, "pose.json", rig);
-    REQUIRE_MESSAGE(result.ok(), result.error().toString());
+    REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
     CHECK(result.warnings().empty());
     const Pose& pose = result.value();
     REQUIRE(pose.params.size() == 4u);
@@ -113,7 +113,7 @@ TEST_CASE("io: pose DOFs not in the file take the rig's defaults") {
 TEST_CASE("io: a bundled pose file loads against the human rig") {
   const std::string path = std::string(POSEKIT_SOURCE_DIR) + "/assets/poses/reaching.json";
   const auto result = io::loadPoseFile(path, human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   CHECK(result.warnings().empty());
   // "upper_arm_r": { "rx": 10, "ry": 33, "rz": -55 }, "elbow_r": { "angle": 8 }
   const Pose& pose = result.value();
@@ -131,7 +131,7 @@ TEST_CASE("io: pose values outside the limits are clamped with a warning naming 
                                    "  \"hips\": {\"ty\": 7, \"tx\": -5}\n"
                                    "}}\n",
                                    "pose.json", human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   const Pose& pose = result.value();
   // human.json: elbow_l angle 0..150, knee_r angle 0..150, hips ty -2..3, hips tx -5..5.
   CHECK(pose.params[param(human(), "elbow_l", "angle")] == deg(150));
@@ -154,7 +154,7 @@ TEST_CASE("io: a pose for another rig name is a warning, not an error") {
   const auto result = io::readPose(
       R"({"format": "posekit-pose", "version": 1, "rig": "robot", "values": {"elbow_l": {"angle": 45}}})",
       "pose.json", human());
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   REQUIRE(result.warnings().size() == 1);
   CHECK(result.warnings()[0] == "pose.json:1:49: rig: pose is for rig \"robot\", applied to rig \"human\"");
   CHECK(result.value().params[param(human(), "elbow_l", "angle")] == deg(45));
@@ -245,7 +245,7 @@ TEST_CASE("io: pose round trip gives identical floats") {
   CHECK(written.find(R"("ty": 1e-07,)") != std::string::npos);
 
   const auto reread = io::readPose(written, "written.json", rig);
-  REQUIRE_MESSAGE(reread.ok(), reread.error().toString());
+  REQUIRE_MESSAGE(reread.ok(), (reread.ok() ? std::string() : reread.error().toString()));
   CHECK(reread.warnings().empty());
   REQUIRE(reread.value().params.size() == pose.params.size());
   for (int p = 0; p < rig.paramCount(); ++p) {
@@ -274,7 +274,7 @@ TEST_CASE("io: pose round trip is exact for unlimited DOFs with extreme floats")
   REQUIRE(pose.params.size() == values.size());
   pose.params = values;
   const auto reread = io::readPose(io::writePose(rig, pose), "written.json", rig);
-  REQUIRE_MESSAGE(reread.ok(), reread.error().toString());
+  REQUIRE_MESSAGE(reread.ok(), (reread.ok() ? std::string() : reread.error().toString()));
   for (std::size_t p = 0; p < values.size(); ++p) {
     CAPTURE(p);
     CHECK(reread.value().params[p] == values[p]);

@@ -83,7 +83,7 @@ void checkSameSkeleton(const Skeleton& a, const Skeleton& b) {
 // writeRig of the rig in a file.
 std::string writtenFromFile(const std::string& path) {
   const auto rig = io::loadRigFile(path);
-  REQUIRE_MESSAGE(rig.ok(), rig.error().toString());
+  REQUIRE_MESSAGE(rig.ok(), (rig.ok() ? std::string() : rig.error().toString()));
   return io::writeRig(rig.value());
 }
 
@@ -573,7 +573,7 @@ TEST_CASE("io: garbage nested 100000 deep in a comment is skipped without recurs
   const std::string text = rigWithJoint(R"({"name": "a", "parent": "root", "type": "fixed", "comment": )" +
                                         std::string(100000, '[') + std::string(100000, ']') + "}");
   const auto result = io::readRig(text, "rig.json");
-  REQUIRE_MESSAGE(result.ok(), result.error().toString());
+  REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().toString()));
   CHECK(result.value().jointCount() == 2);
 }
 
@@ -581,10 +581,10 @@ TEST_CASE("io: rig round trip keeps every field of human.json and robot_arm.json
   for (const std::string& path : {kHumanRig, kRobotArmRig}) {
     CAPTURE(path);
     const auto loaded = io::loadRigFile(path);
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error().toString());
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().toString()));
     const std::string written = io::writeRig(loaded.value());
     const auto reread = io::readRig(written, "written.json");
-    REQUIRE_MESSAGE(reread.ok(), reread.error().toString());
+    REQUIRE_MESSAGE(reread.ok(), (reread.ok() ? std::string() : reread.error().toString()));
     checkSameSkeleton(loaded.value(), reread.value());
   }
 }

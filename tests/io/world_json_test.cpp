@@ -83,7 +83,7 @@ TEST_CASE("io: writeWorldTransforms prints the rows of each matrix, escaped name
     {"name": "say \"hi\"", "parent": "hips", "type": "fixed"},
     {"name": "back\\slash", "parent": "say \"hi\"", "type": "fixed"}
   ]})", "rig.json");
-  REQUIRE_MESSAGE(rig.ok(), rig.error().toString());
+  REQUIRE_MESSAGE(rig.ok(), (rig.ok() ? std::string() : rig.error().toString()));
   REQUIRE(rig.value().joint(1).name == "say \"hi\"");
   REQUIRE(rig.value().joint(2).name == "back\\slash");
 
