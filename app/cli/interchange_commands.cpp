@@ -8,6 +8,7 @@
 #include "cli/cli_support.hpp"
 #include "posekit/io/parse_number.hpp"
 #include "posekit/io/anim_json.hpp"
+#include "posekit/io/bvh.hpp"
 #include "posekit/io/import_scale.hpp"
 #include "posekit/io/interchange.hpp"
 #include "posekit/io/rig_json.hpp"
@@ -154,17 +155,19 @@ int runImport(std::span<const std::string_view> args, std::ostream& out, std::os
   }
   if (*format == io::ImportFormat::Bvh && urdfOption) throw UsageError{"--keep-z-up applies to URDF files", kImportUsage};
 
-  auto imported = io::importFigure(*inPath, options);
-  if (imported && autoScale) {  // measured at scale 1, then read again at the scale chosen
-    const double height = io::restHeight(imported.value().skeleton);
-    const double scale = io::chooseImportScale(height);
-    out << "scale " << formatForMessage(scale) << ": rest height " << formatForMessage(height) << " in the file, "
-        << formatForMessage(height * scale) << " m imported\n";
-    if (scale != 1.0) {
+  if (autoScale && *format == io::ImportFormat::Bvh) {
+    // Measured at scale 1 from the hierarchy alone, then the file is read once at the scale
+    // chosen. A hierarchy that does not load gets its error from the import below.
+    options.bvh.scale = 1.0;
+    if (const auto rig = io::loadBvhSkeleton(*inPath, options.bvh)) {
+      const double height = io::restHeight(rig.value());
+      const double scale = io::chooseImportScale(height);
+      out << "scale " << formatForMessage(scale) << ": rest height " << formatForMessage(height) << " in the file, "
+          << formatForMessage(height * scale) << " m imported\n";
       options.bvh.scale = scale;
-      imported = io::importFigure(*inPath, options);
     }
   }
+  const auto imported = io::importFigure(*inPath, options);
   if (!imported) {
     err << imported.error().toString() << '\n';
     return kExitBadFile;
