@@ -328,15 +328,9 @@ void Editor::poseAt(double frame, std::span<float> params) const {
   const Animation& animation = *document_.animation;
   std::copy(document_.pose.params.begin(), document_.pose.params.end(), params.begin());
   if (animation.channels().empty() || !std::isfinite(frame)) return;
-  sampleAnimation(skeleton(), animation, frame, params);
-  // Unanimated DOFs keep their values: sampling gave them defaults. (The angles of a slerped
-  // joint all come from the slerp.)
-  for (int p = 0; p < skeleton().paramCount(); ++p) {
-    if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) params[p] = document_.pose.params[p];
-  }
   // As an edit: the sampled values are clamped (unless limits are ignored), and a DOF the curves
   // leave alone keeps its value even when Ignore limits left it outside its limits.
-  limitEdited(document_.pose.params, params);
+  samplePlayheadPose(skeleton(), animation, frame, document_.pose.params, params, ignoreLimits_);
 }
 
 void Editor::setFrame(double frame) {

@@ -126,13 +126,7 @@ void OnionSkin::build(const Skeleton& skeleton, const Animation& animation, doub
                                 " parameters, skeleton has " + std::to_string(params));
   }
   const GhostSampler sample = [&](double frame, std::span<float> into) {
-    sampleAnimation(skeleton, animation, frame, into);
-    // As the playhead would make it there: DOFs no curve drives keep the current pose's values,
-    // and only what the curves changed is clamped.
-    for (int p = 0; p < params; ++p) {
-      if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) into[p] = pose.params[p];
-    }
-    clampEdited(skeleton, pose.params, into, !clampLimits);
+    samplePlayheadPose(skeleton, animation, frame, pose.params, into, !clampLimits);
   };
   build(skeleton, animation, playhead, settings, palette, sample, out, figureWorld);
 }

@@ -110,6 +110,31 @@ TEST_CASE("clip: sampling writes curves where animated and defaults everywhere e
   CHECK(pose.params[9] == 0.25f);
 }
 
+TEST_CASE("clip: the playhead's pose samples the curves over the current pose, clamping only what they change") {
+  const Skeleton rig = makeRig();
+  Animation animation(rig, 30, 0, 20);
+  animation.setCurve(2, Curve({key(0, 0), key(10, 0.5f)}));         // root tz, unlimited
+  animation.setCurve(kBallRx, Curve({key(0, 0), key(10, 4.0f)}));    // ball rx, limits [-3, 3]
+  std::vector<float> current = defaultPose(rig).params;
+  current[0] = 5.0f;  // root tx, outside its [-1, 1]: left there while limits were ignored
+  current[1] = 0.7f;  // root ty, no curve
+  current[kBallRx + 1] = 0.3f;
+  std::vector<float> into(current.size(), 99.0f);
+  samplePlayheadPose(rig, animation, 10, current, into);
+  CHECK(into[0] == 5.0f);  // no curve: the current value, even outside the limits
+  CHECK(into[1] == 0.7f);
+  CHECK(into[2] == 0.5f);
+  CHECK(into[kBallRx] == 3.0f);  // the curve's 4 rad, clamped
+  CHECK(into[kBallRx + 1] == 0.3f);
+  CHECK(into[9] == current[9]);
+  samplePlayheadPose(rig, animation, 10, current, into, true);  // limits ignored
+  CHECK(into[kBallRx] == 4.0f);
+  CHECK(into[0] == 5.0f);
+  CHECK(invalidArgument([&] {
+          samplePlayheadPose(rig, animation, 0, current, std::span<float>(into).first(3));
+        }) == "samplePlayheadPose: current has 10 values, into 3");
+}
+
 TEST_CASE("clip: channels stay in param order as curves are set, replaced and removed") {
   const Skeleton rig = makeRig();
   Animation animation(rig, 30, 0, 20);

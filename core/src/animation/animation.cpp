@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "posekit/math/euler.hpp"
+#include "posekit/pose/pose.hpp"
 #include "posekit/text/number_text.hpp"
 #include "math/batch_trig.hpp"
 
@@ -461,6 +462,21 @@ Pose samplePose(const Skeleton& skeleton, const Animation& animation, double fra
   pose.params.resize(static_cast<std::size_t>(skeleton.paramCount()));
   sampleAnimation(skeleton, animation, frame, pose.params);
   return pose;
+}
+
+void samplePlayheadPose(const Skeleton& skeleton, const Animation& animation, double frame,
+                        std::span<const float> current, std::span<float> into, bool ignoreLimits) {
+  if (current.size() != into.size()) {
+    throw std::invalid_argument("samplePlayheadPose: current has " + std::to_string(current.size()) +
+                                " values, into " + std::to_string(into.size()));
+  }
+  sampleAnimation(skeleton, animation, frame, into);
+  // Unanimated DOFs keep their values: sampling gave them defaults. (The angles of a slerped
+  // joint all come from the slerp.)
+  for (int p = 0; p < skeleton.paramCount(); ++p) {
+    if (animation.channelOf(p) < 0 && !animation.viaQuaternion(p)) into[p] = current[p];
+  }
+  clampEdited(skeleton, current, into, ignoreLimits);
 }
 
 }  // namespace posekit

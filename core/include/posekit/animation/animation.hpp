@@ -160,4 +160,12 @@ void sampleAnimation(const Skeleton& skeleton, const Animation& animation, doubl
 // The pose at `frame`, allocating it; for tools and tests rather than playback.
 Pose samplePose(const Skeleton& skeleton, const Animation& animation, double frame);
 
+// The pose the playhead makes at `frame` over `current`, the pose being edited (both whole poses'
+// values, `into` not overlapping `current`): the animated DOFs sampled, every DOF no curve drives
+// keeping its current value, and what that changed clamped to the limits as an edit
+// (clampEdited, nothing clamped with `ignoreLimits`). What the window shows when scrubbed there,
+// and what its onion-skin ghosts and motion trails show. Never allocates.
+void samplePlayheadPose(const Skeleton& skeleton, const Animation& animation, double frame,
+                        std::span<const float> current, std::span<float> into, bool ignoreLimits = false);
+
 }  // namespace posekit
