@@ -22,13 +22,8 @@ std::vector<double> nearestKeyFrames(const Animation& animation, double playhead
     // Key frames by index, so a sampled curve (a key every frame) reads like a keyed one.
     const Curve& curve = channel.curve;
     const std::size_t keyCount = curve.keyCount();
-    std::size_t first = 0, last = keyCount;  // first key at or after (after: past) the playhead
-    while (first < last) {
-      const std::size_t mid = first + (last - first) / 2;
-      const double f = curve.keyFrame(mid);
-      if (after ? !(playhead + kFrameTolerance < f) : f < playhead - kFrameTolerance) first = mid + 1;
-      else last = mid;
-    }
+    // After: up from the first key past the playhead; before: down from the last key before it.
+    const std::size_t first = after ? curve.keysThrough(playhead) : curve.keysBefore(playhead);
     // Each curve gives at most `count` candidates: its own nearest keys on that side.
     if (after) {
       for (std::size_t i = first, taken = 0; i < keyCount && taken < static_cast<std::size_t>(count); ++i) {

@@ -238,6 +238,30 @@ TEST_CASE("curve: a hint changes nothing but speed, whatever order frames come i
   CHECK(curve.keyAtOrBefore(1000, hint) == 49);
 }
 
+TEST_CASE("curve: keys before and through a frame, keyed and sampled, a key within the tolerance counting as at it") {
+  const Curve keyed({key(0, 0), key(5, 1), key(12, 2)});
+  CHECK(keyed.keysBefore(-1) == 0);
+  CHECK(keyed.keysThrough(-1) == 0);
+  CHECK(keyed.keysBefore(5) == 1);
+  CHECK(keyed.keysThrough(5) == 2);
+  CHECK(keyed.keysBefore(5 + 0.5 * kFrameTolerance) == 1);  // still at the key
+  CHECK(keyed.keysThrough(5 - 0.5 * kFrameTolerance) == 2);
+  CHECK(keyed.keysBefore(5 + 2 * kFrameTolerance) == 2);    // past it
+  CHECK(keyed.keysThrough(5 - 2 * kFrameTolerance) == 1);
+  CHECK(keyed.keysBefore(8) == 2);
+  CHECK(keyed.keysThrough(8) == 2);
+  CHECK(keyed.keysBefore(100) == 3);
+  CHECK(keyed.keysThrough(12) == 3);
+  const Curve sampled = Curve::sampled(10, std::vector<float>(100, 0.0f));  // keys at frames 10 to 109
+  CHECK(sampled.keysBefore(10) == 0);
+  CHECK(sampled.keysThrough(10) == 1);
+  CHECK(sampled.keysBefore(42.5) == 33);
+  CHECK(sampled.keysThrough(42.5) == 33);
+  CHECK(sampled.keysBefore(42) == 32);
+  CHECK(sampled.keysThrough(42) == 33);
+  CHECK(sampled.keysThrough(500) == 100);
+}
+
 TEST_CASE("curve: key lists that are empty, unsorted, doubled or not finite are refused") {
   CHECK(invalidArgumentMessage({}) == "Curve: no keys; a curve needs at least one");
   CHECK(invalidArgumentMessage({key(0, 0), key(5, 1), key(3, 2)}) ==

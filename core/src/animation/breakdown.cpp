@@ -25,23 +25,10 @@ std::optional<BreakdownKeys> breakdownKeys(const Skeleton& skeleton, const Anima
   for (int p = desc.firstParam; p < desc.firstParam + desc.paramCount(); ++p) {
     const Curve* curve = animation.curve(p);
     if (!curve) continue;
-    // Binary searches in the sorted key frames (a sampled curve has one every frame): the UI asks
-    // every frame, of long imported clips too.
-    const std::size_t count = curve->keyCount();
-    std::size_t lo = 0, hi = count;  // the first key at or after frame - tolerance
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (curve->keyFrame(mid) < frame - kFrameTolerance) lo = mid + 1;
-      else hi = mid;
-    }
-    if (lo > 0 && (!previous || curve->keyFrame(lo - 1) > *previous)) previous = curve->keyFrame(lo - 1);
-    hi = count;  // the first key after frame + tolerance
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (!(frame + kFrameTolerance < curve->keyFrame(mid))) lo = mid + 1;
-      else hi = mid;
-    }
-    if (lo < count && (!next || curve->keyFrame(lo) < *next)) next = curve->keyFrame(lo);
+    // Binary searches (a sampled curve has a key every frame): the UI asks every frame.
+    const std::size_t before = curve->keysBefore(frame), through = curve->keysThrough(frame);
+    if (before > 0 && (!previous || curve->keyFrame(before - 1) > *previous)) previous = curve->keyFrame(before - 1);
+    if (through < curve->keyCount() && (!next || curve->keyFrame(through) < *next)) next = curve->keyFrame(through);
   }
   if (!previous || !next) return std::nullopt;
   return BreakdownKeys{*previous, *next};

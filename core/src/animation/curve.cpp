@@ -182,6 +182,26 @@ std::size_t sampleAtOrBefore(double first, std::size_t n, double frame) {
 }
 }  // namespace
 
+std::size_t Curve::keysBefore(double frame) const {
+  std::size_t lo = 0, hi = keyCount();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (keyFrame(mid) < frame - kFrameTolerance) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+std::size_t Curve::keysThrough(double frame) const {
+  std::size_t lo = 0, hi = keyCount();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (!(frame + kFrameTolerance < keyFrame(mid))) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
 int Curve::keyAtOrBefore(double frame, int& hint) const {
   if (samples_) {
     if (!(frame >= sampleStart_)) {  // also NaN

@@ -135,6 +135,12 @@ class Curve {
   // `hint` as above.
   int keyAtOrBefore(double frame, int& hint) const;
 
+  // How many keys lie before `frame` by more than kFrameTolerance: the index of the first key at
+  // or after it. keysThrough: how many lie before it or at it (within the tolerance), the index of
+  // the first key after it. Binary searches: a sampled curve has a key every frame.
+  std::size_t keysBefore(double frame) const;
+  std::size_t keysThrough(double frame) const;
+
   // The cubic tangent at key i, in value units per frame (0 for a sampled curve).
   float autoSlope(int i) const { return samples_ ? 0.0f : slopes_[i]; }
 
