@@ -1,6 +1,7 @@
 #include "posekit/io/lint.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -321,7 +322,6 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
   };
 
   Pose pose = defaultPose(skeleton);
-  std::vector<float> coneScratch;
   AnimationCursor cursor(animation);
   FkBuffers fk(skeleton);
   for (const double frame : frames) {
@@ -345,13 +345,13 @@ void appendAnimationChecks(std::vector<LintProblem>& problems, const Skeleton& s
     for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
       const JointDesc& desc = skeleton.joint(j);
       if (desc.swingTwist) {  // as pose lint checks it, every frame: worst where the cone moves the angles most
-        std::vector<float>& clamped = coneScratch;
-        clamped.assign(pose.params.begin(), pose.params.end());
-        if (clampSwingTwist(desc, clamped)) {
+        // Clamped in place and put back: the joint's three angles are all the clamp writes.
+        float* angles = pose.params.data() + desc.firstParam;
+        const std::array<float, 3> sampled = {angles[0], angles[1], angles[2]};
+        if (clampSwingTwist(desc, pose.params)) {
           float moved = 0.0f;
-          for (int p = desc.firstParam; p < desc.firstParam + desc.paramCount(); ++p) {
-            moved = std::max(moved, std::abs(clamped[static_cast<std::size_t>(p)] - pose.params[static_cast<std::size_t>(p)]));
-          }
+          for (int a = 0; a < 3; ++a) moved = std::max(moved, std::abs(angles[a] - sampled[a]));
+          std::copy(sampled.begin(), sampled.end(), angles);
           extend(coneRuns[static_cast<std::size_t>(j)], frame, moved, {}, false);
         } else {
           closeCone(j);
