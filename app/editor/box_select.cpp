@@ -22,7 +22,9 @@ std::vector<JointIndex> jointsInViewportBox(std::span<const glm::mat4> world, co
 
 void applyBoxSelect(Editor& editor, std::span<const JointIndex> inside, bool adding) {
   std::vector<JointIndex> joints;
-  if (adding) joints.assign(editor.selection().begin(), editor.selection().end());
+  // The click order carried over, so taking the active joint out later hands over to the one
+  // selected before it, not to the highest index.
+  if (adding) joints.assign(editor.clickOrder().begin(), editor.clickOrder().end());
   joints.insert(joints.end(), inside.begin(), inside.end());
   const auto selected = [&](JointIndex joint) { return std::find(joints.begin(), joints.end(), joint) != joints.end(); };
   const auto poseable = [&](JointIndex joint) { return editor.skeleton().joint(joint).paramCount() > 0; };

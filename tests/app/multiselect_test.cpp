@@ -272,6 +272,21 @@ TEST_CASE("multiselect: a box keeps a poseable active joint; a fixed joint it ca
   REQUIRE(editor.selected());
   CHECK(rig.joint(*editor.selected()).name == "elbow_l");
 
+  // The click order survives a box: with the knee, the clavicle and the elbow clicked in that
+  // order (not the joints' index order), a box adding the hand keeps the elbow active, and
+  // ctrl+clicking joints off hands the active role back through the order they were selected in:
+  // the hand's, then the clavicle, clicked after the knee.
+  editor.select(joint(rig, "knee_r"));
+  editor.toggleSelect(joint(rig, "clavicle_l"));
+  editor.toggleSelect(joint(rig, "elbow_l"));
+  editor::applyBoxSelect(editor, hand, true);
+  REQUIRE(editor.selected());
+  CHECK(rig.joint(*editor.selected()).name == "elbow_l");
+  for (const char* off : {"elbow_l", "hand_tip_l", "wrist_l"}) editor.toggleSelect(joint(rig, off));
+  CHECK(names(rig, editor.selection()) == Names{"clavicle_l", "knee_r"});
+  REQUIRE(editor.selected());
+  CHECK(rig.joint(*editor.selected()).name == "clavicle_l");
+
   // Adding while a fixed joint is active: the last joint inside with DOFs takes over.
   editor.select(joint(rig, "hand_tip_r"));
   editor::applyBoxSelect(editor, hand, true);

@@ -168,6 +168,8 @@ class Editor {
   std::optional<JointIndex> selected() const { return selected_; }
   // Every selected joint, ascending by index (the active one included); empty when none.
   std::span<const JointIndex> selection() const { return selection_; }
+  // The same joints in the order they were selected, oldest first, the active one last.
+  std::span<const JointIndex> clickOrder() const { return clickOrder_; }
   bool isSelected(JointIndex joint) const;
   // Replaces the selection by `joint` alone (it becomes active), or clears it with nullopt.
   void select(std::optional<JointIndex> joint);
