@@ -65,9 +65,13 @@ add_library(posekit_io
   src/io/bvh_writer.cpp
   src/io/interchange.cpp
   src/io/lint.cpp
+  src/io/local_tracks.cpp
   src/io/gltf_export.cpp
   src/io/urdf_import.cpp
 )
 add_library(posekit::io ALIAS posekit_io)
 target_include_directories(posekit_io PUBLIC include PRIVATE src)
 target_link_libraries(posekit_io PUBLIC posekit_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::URDFDOM posekit_warnings)
+# The glTF export's local translations repeat FK's operations to give its results bit for bit, so
+# without fused multiply-adds as FK is.
+set_source_files_properties(src/io/local_tracks.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

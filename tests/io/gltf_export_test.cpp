@@ -327,6 +327,88 @@ void checkAnimation(const Skeleton& skeleton, const Animation& animation, const 
   }
 }
 
+// Every joint type and motion the export samples: a free root and a free joint mid-chain,
+// spherical joints in all six Euler orders, revolute joints about +x, -y, z and an oblique axis,
+// a prismatic joint along an oblique axis, a fixed joint, a swing-twist cone and, with `mimic`,
+// a revolute and a prismatic joint following others. Most rest rotations are not the identity
+// (in several rest orders); one revolute and every other ball joint keep the identity.
+Skeleton makeEveryMotionRig(bool mimic) {
+  std::vector<JointSpec> specs;
+  const auto add = [&](JointSpec s, glm::vec3 restRotation, EulerOrder restOrder = EulerOrder::XYZ) {
+    s.offset.rotation = restRotation;
+    s.offset.order = restOrder;
+    specs.push_back(std::move(s));
+    return specs.back().name;
+  };
+  JointSpec root = test::spec("root", std::nullopt, JointType::Free, {0.1f, 1.0f, -0.2f});
+  root.order = EulerOrder::ZXY;
+  std::string parent = add(root, {0.3f, -0.2f, 0.5f});
+  for (const EulerOrder order : kAllEulerOrders) {
+    const int index = static_cast<int>(order);
+    JointSpec ball = test::spec("ball_" + std::string(toString(order)), parent, JointType::Spherical, {0.0f, 0.2f, 0.05f});
+    ball.order = order;
+    const glm::vec3 rest = index % 2 == 1 ? glm::vec3(0.4f, 0.1f, -0.7f) * static_cast<float>(index) : glm::vec3(0.0f);
+    parent = add(ball, rest, kAllEulerOrders[static_cast<std::size_t>(5 - index)]);
+  }
+  JointSpec floating = test::spec("float", parent, JointType::Free, {0.0f, 0.1f, 0.0f});
+  floating.order = EulerOrder::YZX;
+  parent = add(floating, {-1.2f, 0.4f, 2.0f}, EulerOrder::ZYX);
+  const std::string hingeX =
+      add(test::withLimit(test::withAxis(test::spec("hinge_x", parent, JointType::Revolute, {0.1f, 0, 0}), {1, 0, 0}), 0,
+                          -1.0f, 1.0f),
+          {0.0f, 0.6f, 0.0f});
+  const std::string hingeY =
+      add(test::withAxis(test::spec("hinge_ny", hingeX, JointType::Revolute, {0.1f, 0, 0}), {0, -1, 0}), {0.2f, 0.0f, -0.3f});
+  const std::string hingeZ = add(test::spec("hinge_z", hingeY, JointType::Revolute, {0.1f, 0, 0}), {0.0f, 0.0f, 0.0f});
+  const std::string oblique = add(
+      test::withAxis(test::spec("hinge_oblique", hingeZ, JointType::Revolute, {0.1f, 0, 0}), {1, 2, -0.5f}), {1.0f, -2.0f, 0.5f},
+      EulerOrder::YXZ);
+  const std::string slide = add(
+      test::withAxis(test::spec("slide", oblique, JointType::Prismatic, {0.0f, 0.1f, 0.0f}), {0.3f, -1, 0.2f}), {0.5f, 0.5f, -0.5f});
+  add(test::spec("tip", slide, JointType::Fixed, {0.0f, 0.1f, 0.0f}), {0.1f, 0.2f, 0.3f});
+  JointSpec cone = test::spec("cone", "float", JointType::Spherical, {0.0f, 0.0f, 0.1f});
+  cone.swingTwist = SwingTwistSpec{glm::vec3(0, 0, 1), {0.6f, 0.5f, 0.4f, 0.7f}, -0.5f, 0.4f};
+  add(cone, {0.0f, 0.3f, 0.0f});
+  if (mimic) {
+    JointSpec follower = test::withAxis(test::spec("follower", "float", JointType::Revolute, {0.05f, 0, 0}), {0, 1, 1});
+    follower.mimic = MimicSpec{"hinge_oblique", -1.5f, 0.2f};
+    add(follower, {0.0f, -0.4f, 0.9f});
+    JointSpec slider = test::withAxis(test::spec("slider", "float", JointType::Prismatic, {0, 0, 0.05f}), {1, 0, 0});
+    slider.mimic = MimicSpec{"slide", 2.0f, -0.1f};
+    add(slider, {0.7f, 0.0f, 0.0f});
+  }
+  return test::build(specs, mimic ? "every_motion_mimic" : "every_motion");
+}
+
+// Frames 2 .. 93.5 at 30 fps: every DOF keyed every 5 frames (cubic) within +-3 rad or +-0.5 m
+// (the limited hinge past its limits), hinge_z spinning 0.6 rad a frame through nine turns, the
+// ball joints of odd orders and the floating joint slerped.
+Animation makeEveryMotionAnimation(const Skeleton& skeleton) {
+  std::mt19937 rng(4321);
+  Animation animation(skeleton, 30.0, 2.0, 93.5);
+  for (JointIndex j = 0; j < skeleton.jointCount(); ++j) {
+    const JointDesc& joint = skeleton.joint(j);
+    if (joint.mimic) continue;
+    for (int p = 0; p < joint.paramCount(); ++p) {
+      const bool angle = joint.paramKind(p) == ParamKind::Angle;
+      std::vector<Key> keys;
+      if (joint.name == "hinge_z") {
+        keys = {Key{2.0, -3.0f, Interpolation::Linear, {}, {}}, Key{97.0, -3.0f + 0.6f * 95.0f, Interpolation::Linear, {}, {}}};
+      } else {
+        const float range = joint.name == "hinge_x" ? 1.5f : angle ? 3.0f : 0.5f;
+        for (double frame = 2.0; frame <= 98.0; frame += 5.0) {
+          keys.push_back(Key{frame, std::uniform_real_distribution<float>(-range, range)(rng), Interpolation::Cubic, {}, {}});
+        }
+      }
+      animation.setCurve(joint.firstParam + p, Curve(std::move(keys)));
+    }
+    const bool slerped = joint.name == "float" || (joint.type == JointType::Spherical && joint.name != "cone" &&
+                                                   static_cast<int>(joint.order) % 2 == 1);
+    if (slerped) animation.setRotationInterpolation(j, RotationInterpolation::Quaternion);
+  }
+  return animation;
+}
+
 std::uint32_t u32At(const std::string& bytes, std::size_t offset) {
   std::uint32_t value = 0;
   std::memcpy(&value, bytes.data() + offset, 4);
@@ -566,6 +648,85 @@ TEST_CASE("gltf: sampled frames are clamped to the limits, as the editor shows t
       glm::quat_cast(glm::mat3(nodeWorlds(model, last)[static_cast<std::size_t>(elbow)]));
   CHECK(std::abs(glm::dot(exported, expected)) == doctest::Approx(1.0f).epsilon(1e-6));
   CHECK(std::abs(glm::dot(exported, unclamped)) < 0.99f);
+}
+
+TEST_CASE("gltf: each sampled rotation is FK's local rotation through quat_cast, in one hemisphere; translations exact") {
+  // The samples are written from the pose's values without FK's matrices (LocalTracks); here
+  // they are compared, frame by frame and component by component, with glm::quat_cast of
+  // computeForwardKinematics's local matrix of the same sampled, clamped pose, its sign chosen as
+  // glTF players read a LINEAR rotation track: the first sample with w >= 0 (nearest the
+  // identity), each next one in the hemisphere of the one before. 1e-6: both are float
+  // computations of the same unit quaternion (a few 1e-7 apart); the sign must be the same.
+  for (const bool mimic : {false, true}) {
+    CAPTURE(mimic);
+    const Skeleton skeleton = makeEveryMotionRig(mimic);
+    const Animation animation = makeEveryMotionAnimation(skeleton);
+    const test::TempDir dir;
+    REQUIRE_FALSE(io::saveGltfFile(dir / "clip.gltf", skeleton, defaultPose(skeleton), &animation).has_value());
+    for (const bool glb : {true, false}) {
+      CAPTURE(glb);
+      const tinygltf::Model model =
+          glb ? readGlb(io::writeGlb(skeleton, defaultPose(skeleton), &animation)) : readGltfFile((dir / "clip.gltf").string());
+      REQUIRE(model.animations.size() == 1);
+      const tinygltf::Animation& clip = model.animations.front();
+      const std::size_t frameCount = 92;  // frames 2 .. 93
+      // channel -> its samples
+      std::map<std::pair<int, std::string>, std::vector<float>> outputs;
+      for (const tinygltf::AnimationChannel& channel : clip.channels) {
+        outputs[{channel.target_node, channel.target_path}] =
+            readAccessor(model, clip.samplers[static_cast<std::size_t>(channel.sampler)].output);
+      }
+      // Every moving joint's channels (mimic joints follow moving leaders), and no others.
+      std::size_t expectedChannels = 0;
+      for (const JointDesc& joint : skeleton.joints()) {
+        const bool turns = joint.type == JointType::Revolute || joint.type == JointType::Spherical || joint.type == JointType::Free;
+        const bool slides = joint.type == JointType::Prismatic || joint.type == JointType::Free;
+        const int node = *skeleton.findJoint(joint.name);
+        CAPTURE(joint.name);
+        CHECK(outputs.count({node, "rotation"}) == (turns ? 1u : 0u));
+        CHECK(outputs.count({node, "translation"}) == (slides ? 1u : 0u));
+        expectedChannels += (turns ? 1 : 0) + (slides ? 1 : 0);
+      }
+      CHECK(clip.channels.size() == expectedChannels);
+      for (const auto& [key, samples] : outputs) {
+        CHECK(samples.size() == frameCount * (key.second == "rotation" ? 4u : 3u));
+      }
+
+      std::map<int, glm::quat> previous;
+      float worst = 0.0f;
+      FkBuffers fk(skeleton);
+      for (std::size_t k = 0; k < frameCount; ++k) {
+        const Pose pose = sampledPose(skeleton, animation, 2.0 + static_cast<double>(k));
+        computeForwardKinematics(skeleton, pose, fk);
+        for (const auto& [key, samples] : outputs) {
+          const auto [node, path] = key;
+          const glm::mat4& local = fk.local[static_cast<std::size_t>(node)];
+          CAPTURE(skeleton.joint(node).name);
+          CAPTURE(k);
+          if (path == "translation") {
+            const glm::vec3 written(samples[3 * k], samples[3 * k + 1], samples[3 * k + 2]);
+            CHECK(written.x == local[3].x);
+            CHECK(written.y == local[3].y);
+            CHECK(written.z == local[3].z);
+            continue;
+          }
+          glm::quat expected = glm::quat_cast(glm::mat3(local));
+          const glm::quat before = previous.count(node) != 0 ? previous[node] : glm::quat(1, 0, 0, 0);
+          // The clip never turns a joint by about 180 degrees between frames, where rounding could
+          // pick either sign.
+          REQUIRE(std::abs(glm::dot(expected, before)) > 1e-3f);
+          if (glm::dot(expected, before) < 0.0f) expected = -expected;
+          previous[node] = expected;
+          const glm::quat written(samples[4 * k + 3], samples[4 * k], samples[4 * k + 1], samples[4 * k + 2]);
+          const float difference = std::max({std::abs(written.x - expected.x), std::abs(written.y - expected.y),
+                                             std::abs(written.z - expected.z), std::abs(written.w - expected.w)});
+          worst = std::max(worst, difference);
+          CHECK(difference <= 1e-6f);
+        }
+      }
+      MESSAGE("largest rotation component difference: " << worst);
+    }
+  }
 }
 
 TEST_CASE("gltf: more than 256 joints bind with unsigned short joint indices") {

@@ -54,6 +54,22 @@ class ExportClamp {
   std::vector<Cone> cones_;
 };
 
+// Calls visit(index, frame, pose) for every frame of `animation`, sampled and clamped to the
+// limits as the app plays it; no FK (for exports that compute only what they write).
+template <typename Visit>
+void forEachExportPose(const Skeleton& skeleton, const Animation& animation, Visit&& visit) {
+  Pose sampled = defaultPose(skeleton);
+  AnimationCursor cursor(animation);
+  const ExportClamp clamp(skeleton, animation);
+  const long frames = exportFrameCount(&animation);
+  for (long i = 0; i < frames; ++i) {
+    const double frame = animation.start() + static_cast<double>(i);
+    sampleAnimation(skeleton, animation, frame, sampled.params, cursor);
+    clamp.apply(sampled);  // as the app plays it: clampToLimits
+    visit(i, frame, static_cast<const Pose&>(sampled));
+  }
+}
+
 // Calls visit(index, frame, pose, fk) for every frame, fk holding that pose's local and world
 // transforms. Without an animation: `pose` itself (as given, not clamped) at frame 0.
 template <typename Visit>
@@ -64,17 +80,10 @@ void forEachExportFrame(const Skeleton& skeleton, const Pose& pose, const Animat
     visit(0L, 0.0, pose, static_cast<const FkBuffers&>(fk));
     return;
   }
-  Pose sampled = defaultPose(skeleton);
-  AnimationCursor cursor(*animation);
-  const ExportClamp clamp(skeleton, *animation);
-  const long frames = exportFrameCount(animation);
-  for (long i = 0; i < frames; ++i) {
-    const double frame = animation->start() + static_cast<double>(i);
-    sampleAnimation(skeleton, *animation, frame, sampled.params, cursor);
-    clamp.apply(sampled);  // as the app plays it: clampToLimits
+  forEachExportPose(skeleton, *animation, [&](long i, double frame, const Pose& sampled) {
     computeForwardKinematics(skeleton, sampled, fk);
-    visit(i, frame, static_cast<const Pose&>(sampled), static_cast<const FkBuffers&>(fk));
-  }
+    visit(i, frame, sampled, static_cast<const FkBuffers&>(fk));
+  });
 }
 
 }  // namespace posekit::io::detail

@@ -16,6 +16,7 @@
 
 #include "export_frames.hpp"
 #include "json_support.hpp"
+#include "local_tracks.hpp"
 #include "posekit/fk/forward_kinematics.hpp"
 #include "posekit/io/file.hpp"
 
@@ -49,13 +50,10 @@ double exact(float value) { return static_cast<double>(value); }
 
 OrderedJson vec3Json(const glm::vec3& v) { return OrderedJson::array({readable(v.x), readable(v.y), readable(v.z)}); }
 
-// The rotation of a rigid 4x4 as a unit quaternion, worked in double so it is unit to float
-// precision however the matrix was rounded.
-// In float and not renormalized: Shepperd's method (glm's quat_cast, from the largest of w, x, y,
-// z) on FK's orthonormal rotation gives a unit quaternion within a few ulp, and every animation
-// sample pays for this call.
-// Inline: the call and its return stalled the per-track loop (the same arithmetic either way).
-[[gnu::always_inline]] inline glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
+// The rotation of a rigid 4x4 as a unit quaternion (the nodes' static TRS): Shepperd's method
+// (glm's quat_cast, from the largest of w, x, y, z) on FK's orthonormal rotation, in float, unit
+// within a few ulp. The animation's samples come from LocalTracks (local_tracks.hpp) instead.
+glm::quat rotationOf(const glm::mat4& m) { return glm::quat_cast(glm::mat3(m)); }
 
 OrderedJson quatJson(const glm::quat& q) {
   return OrderedJson::array({readable(q.x), readable(q.y), readable(q.z), readable(q.w)});
@@ -304,24 +302,32 @@ OrderedJson addAnimation(const Skeleton& skeleton, const Animation& animation, B
     }
   }
 
-  detail::forEachExportFrame(skeleton, defaultPose(skeleton), &animation, [&](long frameIndex, double, const Pose&,
-                                                                           const FkBuffers& fk) {
+  // Each track's local rotation and translation straight from the sampled pose: the tracks read
+  // nothing else of FK (no world transforms, no matrices).
+  std::vector<JointIndex> trackJoints;
+  for (const Track& track : tracks) trackJoints.push_back(track.joint);
+  detail::LocalTracks local(skeleton, trackJoints);
+  detail::forEachExportPose(skeleton, animation, [&](long frameIndex, double, const Pose& pose) {
     const std::size_t k = static_cast<std::size_t>(frameIndex);
+    local.compute(pose.params);
+    const glm::quat* const rotations = local.rotations().data();
+    const glm::vec3* const translations = local.translations().data();
     // The buffer does not grow here (every output was reserved above): its bytes' address once
     // per frame, not reloaded around every store.
     char* const bytes = buffer.bytes().data();
-    for (Track& track : tracks) {
-      const glm::mat4& local = fk.local[static_cast<std::size_t>(track.joint)];
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      Track& track = tracks[t];
       if (track.rotation) {
-        glm::quat q = rotationOf(local);
+        glm::quat q = rotations[t];
         if (glm::dot(q, track.previous) < 0.0f) q = -q;
         track.previous = q;
         const std::array<float, 4> xyzw = {q.x, q.y, q.z, q.w};
         std::memcpy(bytes + track.rotationOffset + k * sizeof xyzw, xyzw.data(), sizeof xyzw);
       }
       if (track.translation) {
-        const std::array<float, 3> t = {local[3].x, local[3].y, local[3].z};
-        std::memcpy(bytes + track.translationOffset + k * sizeof t, t.data(), sizeof t);
+        const glm::vec3& translation = translations[t];
+        const std::array<float, 3> xyz = {translation.x, translation.y, translation.z};
+        std::memcpy(bytes + track.translationOffset + k * sizeof xyz, xyz.data(), sizeof xyz);
       }
     }
   });

@@ -1,0 +1,64 @@
+#pragma once
+// The local transforms of chosen joints, L = T0 * M(q), as an animation export writes them: the
+// rotation as a unit quaternion and the translation, straight from a pose's parameters. No
+// matrices and no world transforms: what the glTF export's tracks read of FK, and nothing more.
+// - rotations: the rest rotation's quaternion (once, at construction) times the motion's, built
+//   from half-angle sines and cosines (all of a pose's in one batch, batch_trig.hpp) and sparse
+//   quaternion products: an axis quaternion for a revolute joint, the three axis quaternions of
+//   the Euler order (R = Rz * Ry * Rx for "XYZ") for spherical and free ones. They agree with
+//   glm::quat_cast of computeForwardKinematics's local matrix to float rounding (a few 1e-7), up
+//   to the sign (q and -q are one rotation; the caller picks the hemisphere);
+// - translations: FK's own operations in its order (this file is compiled without fused
+//   multiply-adds, as forward_kinematics.cpp is), so they are FK's local translations bit for bit.
+
+#include <span>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "posekit/skeleton/skeleton.hpp"
+
+namespace posekit::io::detail {
+
+class LocalTracks {
+ public:
+  // For `joints` (any joints of `skeleton`, in any order; the results keep that order).
+  LocalTracks(const Skeleton& skeleton, std::span<const JointIndex> joints);
+
+  // The local rotations and translations of the joints for `params` (a whole pose,
+  // skeleton.paramCount() values, radians and metres). Never allocates.
+  void compute(std::span<const float> params);
+
+  // joints[i]'s parentFromJoint after the last compute(): rotation (unit, either sign) and
+  // translation. Before any compute(), the rest transform's.
+  std::span<const glm::quat> rotations() const { return rotations_; }
+  std::span<const glm::vec3> translations() const { return translations_; }
+
+ private:
+  struct Entry {
+    JointType type;
+    bool restRotated;   // the rest rotation is not the identity: q = rest * motion
+    EulerOrder order;   // spherical and free
+    int firstParam;     // in the pose
+    int firstAngle;     // in halfAngles_: the joint's angles' half angles, in parameter order
+    glm::quat rest;     // T0's rotation
+    glm::vec3 axis;     // revolute: the unit axis
+    float restColumns[4][3];  // T0's columns as FK reads them (FkJoint::rest), for the translation
+    float slide[3];     // prismatic: FK's axis
+  };
+  std::vector<Entry> entries_;
+  // Consecutive parameters with consecutive places in halfAngles_.
+  struct AngleRun {
+    int firstParam;
+    int firstAngle;
+    int count;
+  };
+  std::vector<int> angleParams_;   // the pose parameters whose half angles the rotations need
+  std::vector<AngleRun> angleRuns_;  // the same, as runs
+  std::vector<float> halfAngles_;  // per compute: h, then h + pi/2, then their sines (sin h, cos h)
+  std::vector<glm::quat> rotations_;
+  std::vector<glm::vec3> translations_;
+};
+
+}  // namespace posekit::io::detail
