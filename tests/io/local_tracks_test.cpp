@@ -28,10 +28,12 @@ float differenceUpToSign(const glm::quat& q, const glm::quat& reference) {
   return std::max({std::abs(q.x - r.x), std::abs(q.y - r.y), std::abs(q.z - r.z), std::abs(q.w - r.w)});
 }
 
-// Angles from 0 through several turns to the batch's limit and past it (|angle| / 2 above 8192
-// takes std::sin and std::cos), with the distances as a free joint's translation values.
-constexpr std::array<float, 14> kValues = {0.0f,  1e-4f,  0.3f,    -1.2f,   3.14159265f, -3.14159265f, 4.0f,
-                                           -6.0f, 25.0f,  -100.0f, 8000.0f, 9000.0f,     17000.0f,     -30000.0f};
+// Angles from 0 through several turns to the batch's limit and past it: |angle| / 2 up to 6 goes
+// to the batched sine as it is, up to 8192 reduced by whole turns first, beyond that takes
+// std::sin and std::cos. The same values serve as a free joint's translations.
+constexpr std::array<float, 17> kValues = {0.0f,   1e-4f,  0.3f,   -1.2f,   3.14159265f, -3.14159265f,
+                                           4.0f,   -6.0f,  11.99f, -11.9f,  12.5f,       25.0f,
+                                           -100.0f, 8000.0f, 9000.0f, 17000.0f, -30000.0f};
 
 }  // namespace
 

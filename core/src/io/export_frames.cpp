@@ -8,7 +8,10 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "local_tracks.hpp"
+#include "math/batch_trig.hpp"
 #include "posekit/joint/swing_twist.hpp"
+#include "posekit/math/conventions.hpp"
 #include "posekit/math/euler.hpp"
 
 namespace posekit::io::detail {
@@ -43,15 +46,13 @@ bool staysWithin(const Curve& curve, const ParamLimit& limit) {
 // far below any joint's limits.
 constexpr float kConeMargin = 1e-4f;
 
-// Whether the rotation of Euler `angles` lies inside the cone and twist range with kConeMargin to
+// Whether rotation `q` (of the joint's Euler angles) lies inside the cone and twist range with kConeMargin to
 // spare, from bounds that take no arc tangent: clampSwingTwist's decomposition (q with w >= 0,
 // the twist 2 atan2(along, w), the swing's rotation vector sv * 2 atan2(|sv|, sw) / |sv|) has
 // every angle 2 atan(x / w) at most 2 x / w. False whenever that bound cannot tell (then the real
 // test runs), so it only skips rotations clampSwingTwist would keep as they are.
-bool clearlyInside(const SwingTwistLimit& limit, const std::array<glm::vec3, 2>& axes, EulerOrder order,
-                   const glm::vec3& angles) {
+bool clearlyInside(const SwingTwistLimit& limit, const std::array<glm::vec3, 2>& axes, glm::quat q) {
   if (!(limit.twistMin <= -kConeMargin && limit.twistMax >= kConeMargin)) return false;
-  glm::quat q = eulerToQuat(order, angles);
   if (q.w < 0.0f) q = -q;
   if (!(q.w >= 0.5f)) return false;  // turned by more than 120 degrees: the bounds are loose there
   const glm::vec3 t = limit.twistAxis;
@@ -90,7 +91,7 @@ ExportClamp::ExportClamp(const Skeleton& skeleton, const Animation& animation) :
     const bool inside = animation.viaQuaternion(p) ? false
                         : curve != nullptr         ? staysWithin(*curve, limit)
                                                    : limit.defaultValue >= limit.min && limit.defaultValue <= limit.max;
-    if (!inside) clamped_.push_back(p);
+    if (!inside) clamped_.push_back({p, limit});
   }
   for (const JointDesc& joint : skeleton.joints()) {
     if (!joint.swingTwist) continue;
@@ -99,6 +100,8 @@ ExportClamp::ExportClamp(const Skeleton& skeleton, const Animation& animation) :
     for (const float half : cone.halfAngles) bound = std::min(bound, half);
     cones_.push_back({&joint, joint.eulerParam(), bound, swingAxes(cone.twistAxis)});
   }
+  coneHalves_.resize(6 * cones_.size());
+  pendingCones_.resize(cones_.size());
 }
 
 void ExportClamp::apply(Pose& pose) const {
@@ -108,18 +111,37 @@ void ExportClamp::apply(Pose& pose) const {
   }
   std::vector<float>& params = pose.params;
   // As clampToLimits: a NaN becomes the default, the rest is clamped; then the cones.
-  for (const int p : clamped_) {
-    const ParamLimit& limit = skeleton_.paramLimit(p);
+  for (const auto& [p, limit] : clamped_) {
     float& value = params[static_cast<std::size_t>(p)];
     if (std::isnan(value)) value = limit.defaultValue;
     else value = std::clamp(value, limit.min, limit.max);
   }
-  for (const Cone& cone : cones_) {
-    const std::size_t first = static_cast<std::size_t>(cone.firstAngle);
+  // The cones the sum cannot tell, their half angles' sines and cosines in one batch (as
+  // LocalTracks does: sin(h) and sin(h + pi/2)): three sines, then three shifted, per cone. Each
+  // cone reads and clamps only its own angles, so gathering them all first changes nothing.
+  std::size_t pending = 0;
+  for (std::size_t c = 0; c < cones_.size(); ++c) {
+    const std::size_t first = static_cast<std::size_t>(cones_[c].firstAngle);
     const float sum = std::abs(params[first]) + std::abs(params[first + 1]) + std::abs(params[first + 2]);
-    if (sum <= cone.bound) continue;  // inside (see the header); false for a NaN
+    if (sum <= cones_[c].bound) continue;  // inside (see the header); false for a NaN
+    float* const half = coneHalves_.data() + 6 * pending;
+    for (std::size_t a = 0; a < 3; ++a) {
+      half[a] = 0.5f * params[first + a];
+      half[3 + a] = half[a] + 0.5f * kPiF;
+    }
+    pendingCones_[pending++] = c;
+  }
+  if (pending == 0) return;
+  trig::sinBatch(coneHalves_.data(), coneHalves_.data(), static_cast<int>(6 * pending));
+  for (std::size_t n = 0; n < pending; ++n) {
+    const Cone& cone = cones_[pendingCones_[n]];
+    const std::size_t first = static_cast<std::size_t>(cone.firstAngle);
     const glm::vec3 angles(params[first], params[first + 1], params[first + 2]);
-    if (clearlyInside(*cone.joint->swingTwist, cone.axes, cone.joint->order, angles)) continue;
+    // Past 12 rad (or NaN) h + pi/2's rounding would eat into kConeMargin: eulerToQuat's own sines.
+    const float* const half = coneHalves_.data() + 6 * n;
+    const bool direct = std::abs(angles.x) <= 12.0f && std::abs(angles.y) <= 12.0f && std::abs(angles.z) <= 12.0f;
+    const glm::quat q = direct ? halfAngleEulerQuat(cone.joint->order, half, half + 3) : eulerToQuat(cone.joint->order, angles);
+    if (clearlyInside(*cone.joint->swingTwist, cone.axes, q)) continue;
     clampSwingTwist(*cone.joint, params);
   }
 }

@@ -50,8 +50,15 @@ class ExportClamp {
   };
   const Skeleton& skeleton_;
   bool whole_ = false;       // mimic joints: clampToLimits as it is
-  std::vector<int> clamped_;  // the DOFs clamped every frame
+  struct Clamped {
+    int param;
+    ParamLimit limit;
+  };
+  std::vector<Clamped> clamped_;  // the DOFs clamped every frame, with their limits
   std::vector<Cone> cones_;
+  // apply()'s scratch: the cones it tests exactly on a frame, their half angles' sines and cosines.
+  mutable std::vector<std::size_t> pendingCones_;
+  mutable std::vector<float> coneHalves_;
 };
 
 // Calls visit(index, frame, pose) for every frame of `animation`, sampled and clamped to the

@@ -19,6 +19,8 @@ namespace {
 // Half angles beyond this (a joint turned a thousand times, or NaN) take std::sin and std::cos
 // instead of the batch.
 constexpr float kBatchRange = 8192.0f;
+// Half angles up to this (joint angles up to 12 rad) go to the batch as they are.
+constexpr float kDirect = 6.0f;
 
 // A rest rotation (an orthonormal float matrix) as a unit quaternion, worked in double.
 glm::quat restQuaternion(const float (&columns)[4][3]) {
@@ -33,46 +35,6 @@ bool isIdentity(const float (&columns)[4][3]) {
     for (int r = 0; r < 3; ++r)
       if (columns[c][r] != (c == r ? 1.0f : 0.0f)) return false;
   return true;
-}
-
-// R_K * R_J * R_I as a quaternion from the three half angles' sines and cosines (indexed by
-// axis), (I, J, K) the order's axes first-acting first: the product of the axis quaternions
-// q_a = (cos, sin e_a), with e_J x e_I = -e_K for a cyclic order and +e_K otherwise. The axes are
-// template arguments so the components stay in registers, and inline: a returned quaternion
-// crossed the stack in two halves and stalled the loads after the call.
-template <int I, int J, int K>
-[[gnu::always_inline]] inline glm::quat eulerQuat(const float* s, const float* c) {
-  constexpr bool kEven = (J == (I + 1) % 3);
-  // p = q_J * q_I
-  float p[3];
-  const float pw = c[J] * c[I];
-  p[I] = c[J] * s[I];
-  p[J] = s[J] * c[I];
-  p[K] = kEven ? -(s[J] * s[I]) : s[J] * s[I];
-  // q = q_K * p: w = c p_w - s p_K, v = c p + s p_w e_K + s (e_K x p)
-  float q[3];
-  const float qw = c[K] * pw - s[K] * p[K];
-  q[K] = c[K] * p[K] + s[K] * pw;
-  if constexpr (kEven) {
-    q[I] = c[K] * p[I] - s[K] * p[J];
-    q[J] = c[K] * p[J] + s[K] * p[I];
-  } else {
-    q[I] = c[K] * p[I] + s[K] * p[J];
-    q[J] = c[K] * p[J] - s[K] * p[I];
-  }
-  return glm::quat(qw, q[0], q[1], q[2]);
-}
-
-[[gnu::always_inline]] inline glm::quat eulerQuat(EulerOrder order, const float* s, const float* c) {
-  switch (order) {
-    case EulerOrder::XYZ: return eulerQuat<0, 1, 2>(s, c);
-    case EulerOrder::XZY: return eulerQuat<0, 2, 1>(s, c);
-    case EulerOrder::YXZ: return eulerQuat<1, 0, 2>(s, c);
-    case EulerOrder::YZX: return eulerQuat<1, 2, 0>(s, c);
-    case EulerOrder::ZXY: return eulerQuat<2, 0, 1>(s, c);
-    case EulerOrder::ZYX: return eulerQuat<2, 1, 0>(s, c);
-  }
-  return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);  // unreachable: every order is handled above
 }
 
 }  // namespace
@@ -126,10 +88,10 @@ void LocalTracks::compute(std::span<const float> params) {
   const std::size_t angles = angleParams_.size();
   float* const half = halfAngles_.data();
   // sin(h) and sin(h + pi/2) = cos(h) of every half angle in one batch, in place. Rounding h +
-  // pi/2 to float moves the cosine by at most |sin h| * ulp(h + pi/2) / 2: 1.2e-7 for |h| <= 2.
-  // Larger half angles are first reduced to [-pi, pi] in double (exactly but for 2 pi's rounding,
-  // 1e-13 at 8192), the cosine's argument too, and beyond kBatchRange (or NaN) they take std::sin
-  // and std::cos of the half angle itself.
+  // pi/2 to float moves the cosine by at most |sin h| * ulp(h + pi/2) / 2: 2.4e-7 for |h| <=
+  // kDirect (|h + pi/2| < 8). Larger half angles are first reduced to [-pi, pi] in double (exactly
+  // but for 2 pi's rounding, 1e-13 at 8192), the cosine's argument too, and beyond kBatchRange (or
+  // NaN) they take std::sin and std::cos of the half angle itself.
   // The runs are contiguous in the pose and in half[], so this loop vectorizes; |h|'s bits as an
   // integer order like |h| and put NaN above every number.
   std::uint32_t largest = 0;
@@ -144,12 +106,12 @@ void LocalTracks::compute(std::span<const float> params) {
       largest = std::max(largest, std::bit_cast<std::uint32_t>(h) & 0x7fffffffu);
     }
   }
-  const bool large = largest > std::bit_cast<std::uint32_t>(2.0f);
+  const bool large = largest > std::bit_cast<std::uint32_t>(kDirect);
   bool outOfRange = false;
   if (large) {
     for (std::size_t n = 0; n < angles; ++n) {
       const float h = half[n];
-      if (std::abs(h) <= 2.0f) continue;
+      if (std::abs(h) <= kDirect) continue;
       if (!(std::abs(h) <= kBatchRange)) {
         outOfRange = true;
         continue;
@@ -193,7 +155,7 @@ void LocalTracks::compute(std::span<const float> params) {
         motion = glm::quat(c[0], s[0] * e.axis.x, s[0] * e.axis.y, s[0] * e.axis.z);
         break;
       case JointType::Spherical:
-        motion = eulerQuat(e.order, s, c);
+        motion = halfAngleEulerQuat(e.order, s, c);
         break;
       case JointType::Free: {
         // FK: column 3 + (column 0 * tx + column 1 * ty + column 2 * tz), before the turns
@@ -202,7 +164,7 @@ void LocalTracks::compute(std::span<const float> params) {
           out[r] = e.restColumns[3][r] +
                    (e.restColumns[0][r] * q[0] + e.restColumns[1][r] * q[1] + e.restColumns[2][r] * q[2]);
         }
-        motion = eulerQuat(e.order, s, c);
+        motion = halfAngleEulerQuat(e.order, s, c);
         break;
       }
     }

@@ -17,9 +17,50 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "posekit/math/euler.hpp"
 #include "posekit/skeleton/skeleton.hpp"
 
 namespace posekit::io::detail {
+
+// R_K * R_J * R_I (eulerToQuat's rotation) as a quaternion from the three half angles' sines and
+// cosines (indexed by axis: x, y, z), (I, J, K) the order's axes first-acting first: the product
+// of the axis quaternions q_a = (cos, sin e_a), with e_J x e_I = -e_K for a cyclic order and +e_K
+// otherwise. The axes are template arguments so the components stay in registers, and inline: a
+// returned quaternion crossed the stack in two halves and stalled the loads after the call.
+template <int I, int J, int K>
+[[gnu::always_inline]] inline glm::quat halfAngleEulerQuat(const float* s, const float* c) {
+  constexpr bool kEven = (J == (I + 1) % 3);
+  // p = q_J * q_I
+  float p[3];
+  const float pw = c[J] * c[I];
+  p[I] = c[J] * s[I];
+  p[J] = s[J] * c[I];
+  p[K] = kEven ? -(s[J] * s[I]) : s[J] * s[I];
+  // q = q_K * p: w = c p_w - s p_K, v = c p + s p_w e_K + s (e_K x p)
+  float q[3];
+  const float qw = c[K] * pw - s[K] * p[K];
+  q[K] = c[K] * p[K] + s[K] * pw;
+  if constexpr (kEven) {
+    q[I] = c[K] * p[I] - s[K] * p[J];
+    q[J] = c[K] * p[J] + s[K] * p[I];
+  } else {
+    q[I] = c[K] * p[I] + s[K] * p[J];
+    q[J] = c[K] * p[J] - s[K] * p[I];
+  }
+  return glm::quat(qw, q[0], q[1], q[2]);
+}
+
+[[gnu::always_inline]] inline glm::quat halfAngleEulerQuat(EulerOrder order, const float* s, const float* c) {
+  switch (order) {
+    case EulerOrder::XYZ: return halfAngleEulerQuat<0, 1, 2>(s, c);
+    case EulerOrder::XZY: return halfAngleEulerQuat<0, 2, 1>(s, c);
+    case EulerOrder::YXZ: return halfAngleEulerQuat<1, 0, 2>(s, c);
+    case EulerOrder::YZX: return halfAngleEulerQuat<1, 2, 0>(s, c);
+    case EulerOrder::ZXY: return halfAngleEulerQuat<2, 0, 1>(s, c);
+    case EulerOrder::ZYX: return halfAngleEulerQuat<2, 1, 0>(s, c);
+  }
+  return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);  // unreachable: every order is handled above
+}
 
 class LocalTracks {
  public:
