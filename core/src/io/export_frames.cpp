@@ -100,7 +100,7 @@ ExportClamp::ExportClamp(const Skeleton& skeleton, const Animation& animation) :
     for (const float half : cone.halfAngles) bound = std::min(bound, half);
     cones_.push_back({&joint, joint.eulerParam(), bound, swingAxes(cone.twistAxis)});
   }
-  coneHalves_.resize(6 * cones_.size());
+  coneHalves_.resize(paddedForBatch(6 * cones_.size()));
   pendingCones_.resize(cones_.size());
 }
 
@@ -132,7 +132,7 @@ void ExportClamp::apply(Pose& pose) const {
     pendingCones_[pending++] = c;
   }
   if (pending == 0) return;
-  trig::sinBatch(coneHalves_.data(), coneHalves_.data(), static_cast<int>(6 * pending));
+  trig::sinBatch(coneHalves_.data(), coneHalves_.data(), static_cast<int>(paddedForBatch(6 * pending)));
   for (std::size_t n = 0; n < pending; ++n) {
     const Cone& cone = cones_[pendingCones_[n]];
     const std::size_t first = static_cast<std::size_t>(cone.firstAngle);

@@ -1,7 +1,6 @@
 #include "local_tracks.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstddef>
@@ -72,7 +71,7 @@ LocalTracks::LocalTracks(const Skeleton& skeleton, std::span<const JointIndex> j
     rotations_.push_back(e.rest);
     translations_.emplace_back(e.restColumns[3][0], e.restColumns[3][1], e.restColumns[3][2]);
   }
-  halfAngles_.resize(2 * angleParams_.size());
+  halfAngles_.resize(paddedForBatch(2 * angleParams_.size()));
   for (std::size_t n = 0; n < angleParams_.size(); ++n) {
     const int p = angleParams_[n];
     if (!angleRuns_.empty() && angleRuns_.back().firstParam + angleRuns_.back().count == p &&
@@ -92,9 +91,9 @@ void LocalTracks::compute(std::span<const float> params) {
   // kDirect (|h + pi/2| < 8). Larger half angles are first reduced to [-pi, pi] in double (exactly
   // but for 2 pi's rounding, 1e-13 at 8192), the cosine's argument too, and beyond kBatchRange (or
   // NaN) they take std::sin and std::cos of the half angle itself.
-  // The runs are contiguous in the pose and in half[], so this loop vectorizes; |h|'s bits as an
-  // integer order like |h| and put NaN above every number.
-  std::uint32_t largest = 0;
+  // The runs are contiguous in the pose and in half[], so this loop vectorizes (the test an OR of
+  // comparisons, true for NaN too).
+  std::uint32_t large = 0;
   for (const AngleRun& run : angleRuns_) {
     const float* const from = params.data() + run.firstParam;
     float* const sine = half + run.firstAngle;
@@ -103,12 +102,11 @@ void LocalTracks::compute(std::span<const float> params) {
       const float h = 0.5f * from[a];
       sine[a] = h;
       cosine[a] = h + 0.5f * kPiF;
-      largest = std::max(largest, std::bit_cast<std::uint32_t>(h) & 0x7fffffffu);
+      large |= static_cast<std::uint32_t>(!(std::abs(h) <= kDirect));
     }
   }
-  const bool large = largest > std::bit_cast<std::uint32_t>(kDirect);
   bool outOfRange = false;
-  if (large) {
+  if (large != 0) {
     for (std::size_t n = 0; n < angles; ++n) {
       const float h = half[n];
       if (std::abs(h) <= kDirect) continue;
@@ -121,7 +119,7 @@ void LocalTracks::compute(std::span<const float> params) {
       half[angles + n] = static_cast<float>(std::remainder(static_cast<double>(h) + 0.5 * kPi, turn));
     }
   }
-  trig::sinBatch(half, half, static_cast<int>(2 * angles));
+  trig::sinBatch(half, half, static_cast<int>(halfAngles_.size()));  // the padding too: no tail
   if (outOfRange) {
     for (std::size_t n = 0; n < angles; ++n) {
       const float h = 0.5f * params[static_cast<std::size_t>(angleParams_[n])];

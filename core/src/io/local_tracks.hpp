@@ -11,6 +11,7 @@
 // - translations: FK's own operations in its order (this file is compiled without fused
 //   multiply-adds, as forward_kinematics.cpp is), so they are FK's local translations bit for bit.
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -62,6 +63,10 @@ template <int I, int J, int K>
   return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);  // unreachable: every order is handled above
 }
 
+// `count` rounded up to whole vectors of the widest target (16 floats), so trig::sinBatch over a
+// buffer of that size has no partial vector to copy in and out.
+constexpr std::size_t paddedForBatch(std::size_t count) { return (count + 15) & ~std::size_t{15}; }
+
 class LocalTracks {
  public:
   // For `joints` (any joints of `skeleton`, in any order; the results keep that order).
@@ -97,7 +102,7 @@ class LocalTracks {
   };
   std::vector<int> angleParams_;   // the pose parameters whose half angles the rotations need
   std::vector<AngleRun> angleRuns_;  // the same, as runs
-  std::vector<float> halfAngles_;  // per compute: h, then h + pi/2, then their sines (sin h, cos h)
+  std::vector<float> halfAngles_;  // per compute: h, then h + pi/2, then their sines (sin h, cos h); padded
   std::vector<glm::quat> rotations_;
   std::vector<glm::vec3> translations_;
 };
