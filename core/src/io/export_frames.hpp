@@ -34,7 +34,8 @@ inline long exportFrameCount(const Animation* animation) {
 //   past that, nor on a frame whose swing and twist bounds without arc tangents (2 atan(x) <= 2x)
 //   put it inside with 1e-4 rad to spare; only the rest get clampSwingTwist's exact test.
 // Quaternion-mode joints' DOFs are always clamped; a skeleton with mimic joints runs
-// clampToLimits itself.
+// clampToLimits itself. The cones a frame tests get their quaternions from one batch of
+// half-angle sines (apply() keeps that scratch, so one ExportClamp serves one thread).
 class ExportClamp {
  public:
   ExportClamp(const Skeleton& skeleton, const Animation& animation);
