@@ -34,7 +34,8 @@ inline long exportFrameCount(const Animation* animation) {
 //   past that, nor on a frame whose swing and twist bounds without arc tangents (2 atan(x) <= 2x)
 //   put it inside with 1e-4 rad to spare; only the rest get clampSwingTwist's exact test.
 // Quaternion-mode joints' DOFs are always clamped; a skeleton with mimic joints runs
-// clampToLimits itself.
+// clampToLimits itself. The cones a frame tests get their quaternions from one batch of
+// half-angle sines (apply() keeps that scratch, so one ExportClamp serves one thread).
 class ExportClamp {
  public:
   ExportClamp(const Skeleton& skeleton, const Animation& animation);
@@ -50,9 +51,32 @@ class ExportClamp {
   };
   const Skeleton& skeleton_;
   bool whole_ = false;       // mimic joints: clampToLimits as it is
-  std::vector<int> clamped_;  // the DOFs clamped every frame
+  struct Clamped {
+    int param;
+    ParamLimit limit;
+  };
+  std::vector<Clamped> clamped_;  // the DOFs clamped every frame, with their limits
   std::vector<Cone> cones_;
+  // apply()'s scratch: the cones it tests exactly on a frame, their half angles' sines and cosines.
+  mutable std::vector<std::size_t> pendingCones_;
+  mutable std::vector<float> coneHalves_;
 };
+
+// Calls visit(index, frame, pose) for every frame of `animation`, sampled and clamped to the
+// limits as the app plays it; no FK (for exports that compute only what they write).
+template <typename Visit>
+void forEachExportPose(const Skeleton& skeleton, const Animation& animation, Visit&& visit) {
+  Pose sampled = defaultPose(skeleton);
+  AnimationCursor cursor(animation);
+  const ExportClamp clamp(skeleton, animation);
+  const long frames = exportFrameCount(&animation);
+  for (long i = 0; i < frames; ++i) {
+    const double frame = animation.start() + static_cast<double>(i);
+    sampleAnimation(skeleton, animation, frame, sampled.params, cursor);
+    clamp.apply(sampled);  // as the app plays it: clampToLimits
+    visit(i, frame, static_cast<const Pose&>(sampled));
+  }
+}
 
 // Calls visit(index, frame, pose, fk) for every frame, fk holding that pose's local and world
 // transforms. Without an animation: `pose` itself (as given, not clamped) at frame 0.
@@ -64,17 +88,10 @@ void forEachExportFrame(const Skeleton& skeleton, const Pose& pose, const Animat
     visit(0L, 0.0, pose, static_cast<const FkBuffers&>(fk));
     return;
   }
-  Pose sampled = defaultPose(skeleton);
-  AnimationCursor cursor(*animation);
-  const ExportClamp clamp(skeleton, *animation);
-  const long frames = exportFrameCount(animation);
-  for (long i = 0; i < frames; ++i) {
-    const double frame = animation->start() + static_cast<double>(i);
-    sampleAnimation(skeleton, *animation, frame, sampled.params, cursor);
-    clamp.apply(sampled);  // as the app plays it: clampToLimits
+  forEachExportPose(skeleton, *animation, [&](long i, double frame, const Pose& sampled) {
     computeForwardKinematics(skeleton, sampled, fk);
-    visit(i, frame, static_cast<const Pose&>(sampled), static_cast<const FkBuffers&>(fk));
-  }
+    visit(i, frame, sampled, static_cast<const FkBuffers&>(fk));
+  });
 }
 
 }  // namespace posekit::io::detail
