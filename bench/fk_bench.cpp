@@ -6,7 +6,11 @@
 // portable fallback), then naive, then KDL:
 //   HumanPose    the human rig (assets/rigs/human.json), one random pose within limits
 //   Tree1000     a random 1,000-joint tree of every joint type and Euler order
-//   HumanBatch   1,000 random human poses through computeWorldTransformsBatch
+//   HumanBatch   1,000 random human poses through computeWorldTransformsBatch, into a
+//                std::vector<glm::mat4> (16-byte aligned: its address mod 64, whatever malloc
+//                gave, is the output_mod64 column)
+//   HumanBatchAligned64   the same into a buffer at a 64-byte boundary (one cache line per matrix)
+//   HumanBatchOffset16    the same 16 bytes past a 64-byte boundary (every matrix on two lines)
 // The ns_per_joint column is CPU time per joint (per pose-joint for the batch), printed with its
 // unit; the Time column is per call (per 1,000 poses for the batch).
 // Before anything is timed, each input is run through every implementation and target once and
@@ -18,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -214,9 +219,31 @@ void runKdl(benchmark::State& state, const Input& input) {
   report(state, input);
 }
 
-void runPosekitBatch(benchmark::State& state, const Input& input) {
+// `total` matrices `offset` bytes (a multiple of 16) past a 64-byte boundary.
+class OffsetOutput {
+ public:
+  OffsetOutput(std::size_t total, std::size_t offset) : lines_(total + 1) {
+    auto* bytes = reinterpret_cast<unsigned char*>(lines_.data()) + offset;
+    matrices_ = std::span<glm::mat4>(
+        std::uninitialized_fill_n(reinterpret_cast<glm::mat4*>(bytes), total, glm::mat4(0.0f)) - total, total);
+  }
+  std::span<glm::mat4> matrices() const { return matrices_; }
+
+ private:
+  struct alignas(64) Line { float f[16]; };
+  std::vector<Line> lines_;
+  std::span<glm::mat4> matrices_;
+};
+
+// The output: a std::vector<glm::mat4> as callers hold it (offset < 0), or `offset` bytes past a
+// 64-byte boundary.
+void runPosekitBatch(benchmark::State& state, const Input& input, int offset) {
   FkBuffers scratch(input.skeleton);
-  std::vector<glm::mat4> world(static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount());
+  const std::size_t total = static_cast<std::size_t>(input.poseCount) * input.skeleton.jointCount();
+  std::vector<glm::mat4> plain(offset < 0 ? total : 0);
+  const OffsetOutput placed(offset < 0 ? 0 : total, offset < 0 ? 0 : static_cast<std::size_t>(offset));
+  const std::span<glm::mat4> world = offset < 0 ? std::span<glm::mat4>(plain) : placed.matrices();
+  state.counters["output_mod64"] = static_cast<double>(reinterpret_cast<std::uintptr_t>(world.data()) % 64);
   const std::span<const float> params(input.params);
   for (auto _ : state) {
     benchmark::DoNotOptimize(params.data());
@@ -254,6 +281,14 @@ void checkAll(const char* name, const Input& input) {
     } else {
       FkBuffers scratch(input.skeleton);
       computeWorldTransformsBatch(input.skeleton, input.params, world, scratch);
+      // And at each 16-byte offset from a cache line (large batches stream to some of them).
+      for (int offset : {0, 16, 32, 48}) {
+        const OffsetOutput placed(total, static_cast<std::size_t>(offset));
+        computeWorldTransformsBatch(input.skeleton, input.params, placed.matrices(), scratch);
+        checkSame((std::string(name) + " posekit/" + target.name + " at 64n+" + std::to_string(offset)).c_str(),
+                  std::vector<glm::mat4>(placed.matrices().begin(), placed.matrices().end()), naive,
+                  input.skeleton.jointCount());
+      }
     }
     checkSame((std::string(name) + " posekit/" + target.name).c_str(), world, naive, input.skeleton.jointCount());
   }
@@ -267,20 +302,25 @@ void checkAll(const char* name, const Input& input) {
 // Per input: posekit on every target, widest first, then naive, then KDL.
 void registerAll() {
   const struct { const char* name; const Input& (*input)(); bool batch; } kInputs[] = {
-      {"HumanPose", humanPose, false}, {"Tree1000", tree1000, false}, {"HumanBatch", humanBatch, true}};
+      {"HumanPose", humanPose, false}, {"Tree1000", tree1000, false}, {"HumanBatch", humanBatch, true},
+      {"HumanBatchAligned64", humanBatch, true}, {"HumanBatchOffset16", humanBatch, true}};
   const std::vector<FkTarget> targets = supportedFkTargets();
   for (const auto& row : kInputs) {
-    checkAll(row.name, row.input());
+    const std::string name = row.name;
+    const int offset = name == "HumanBatchAligned64" ? 0 : name == "HumanBatchOffset16" ? 16 : -1;
+    const bool placed = offset >= 0;
+    if (!placed) checkAll(row.name, row.input());
     for (const FkTarget& target : targets) {
       const auto input = row.input;
       const bool batch = row.batch;
       benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_posekit/" + target.name).c_str(),
-                                   [input, batch, target](benchmark::State& state) {
+                                   [input, batch, offset, target](benchmark::State& state) {
                                      forceFkTarget(target);
-                                     if (batch) runPosekitBatch(state, input()); else runPosekitSingle(state, input());
+                                     if (batch) runPosekitBatch(state, input(), offset); else runPosekitSingle(state, input());
                                      resetFkTarget();
                                    });
     }
+    if (placed) continue;  // the baselines are HumanBatch's
     const auto input = row.input;
     if (row.batch) {
       benchmark::RegisterBenchmark((std::string("BM_") + row.name + "_naive").c_str(),

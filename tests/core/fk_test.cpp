@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -339,6 +341,53 @@ TEST_CASE("fk targets: on a deep random 1,000-joint tree every target's batch an
                         << ", one pose by " << singleWorst);
     CHECK(batchWorst <= 1e-6f);
     CHECK(singleWorst <= 1e-6f);
+  }
+}
+
+// Outputs larger than the L2 cache (1 MB) that are aligned for the target's vectors (64 bytes on
+// AVX-512, 32 on AVX2, 16 on the 128-bit targets) are written with non-temporal stores, the
+// others with ordinary ones: every target, at every 16-byte offset from a cache line, gives the
+// scalar path's values and writes nothing outside the caller's span.
+TEST_CASE("fk targets: large batches at every 16-byte offset from a cache line match the scalar path and stay inside the span") {
+  std::mt19937 rng(20261222);
+  auto human = io::loadRigFile(std::string(POSEKIT_SOURCE_DIR) + "/assets/rigs/human.json");
+  REQUIRE(human.ok());
+  const Skeleton humanRig = std::move(human).value();
+  const Skeleton deepTree = makeDeepTree(1000, rng);
+  const struct { const char* name; const Skeleton& skeleton; std::size_t poses; } kRigs[] = {
+      {"human.json, 1,000 poses (1.7 MB of output)", humanRig, 1000},
+      {"deep 1,000-joint tree, 40 poses (2.6 MB)", deepTree, 40},
+      {"human.json, 33 poses (57 KB, below the streaming size)", humanRig, 33},
+  };
+  const std::vector<FkTarget> targets = supportedFkTargets();
+  TargetReset reset;
+  for (const auto& rig : kRigs) {
+    CAPTURE(std::string(rig.name));
+    const std::size_t total = rig.poses * static_cast<std::size_t>(rig.skeleton.jointCount());
+    const std::vector<float> params = randomPoses(rig.skeleton, rig.poses, rng);
+    FkBuffers buffers(rig.skeleton);
+    forceFkTarget(targets.back());
+    std::vector<glm::mat4> expected(total);
+    computeWorldTransformsBatch(rig.skeleton, params, expected, buffers);
+    // A cache-line-aligned block with room for one sentinel matrix before and after the span.
+    const glm::mat4 sentinel(-7.0f);
+    struct alignas(64) Line { float f[16]; };
+    std::vector<Line> block(total + 3);
+    for (const FkTarget& target : targets) {
+      CAPTURE(std::string(target.name));
+      forceFkTarget(target);
+      for (std::size_t offset : {std::size_t{0}, std::size_t{16}, std::size_t{32}, std::size_t{48}}) {
+        CAPTURE(offset);
+        auto* bytes = reinterpret_cast<unsigned char*>(block.data()) + offset;
+        glm::mat4* all = std::uninitialized_fill_n(reinterpret_cast<glm::mat4*>(bytes), total + 2, sentinel) - (total + 2);
+        REQUIRE(reinterpret_cast<std::uintptr_t>(all + 1) % 64 == offset);
+        const std::span<glm::mat4> world(all + 1, total);
+        computeWorldTransformsBatch(rig.skeleton, params, world, buffers);
+        CHECK(maxDifference(world, expected) <= 1e-6f);
+        CHECK(all[0] == sentinel);
+        CHECK(all[total + 1] == sentinel);
+      }
+    }
   }
 }
 

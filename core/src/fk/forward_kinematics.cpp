@@ -10,6 +10,7 @@
 #define HWY_TARGET_INCLUDE "fk/forward_kinematics.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <hwy/cache_control.h>
 #include <hwy/highway.h>
 
 #include <cmath>
@@ -24,6 +25,8 @@
 namespace posekit::fk_kernels {
 // The batch call's structure-of-arrays scratch is sized for this many lanes (AVX-512: 16 floats).
 inline constexpr std::size_t kMaxBatchLanes = 16;
+// A batch whose output is larger than this is written with non-temporal stores when aligned.
+inline constexpr std::size_t kStreamOutputBytes = std::size_t{1} << 20;
 }  // namespace posekit::fk_kernels
 #endif
 
@@ -688,8 +691,10 @@ HWY_INLINE bool RestRotationIsIdentity(const FkJoint& joint) {
          m[8] == 0.0f && m[9] == 0.0f && m[10] == 1.0f;
 }
 
-// Writes lane l's matrix (with its last row 0 0 0 1) to out + l * stride floats, for l < valid.
-HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+// Writes lane l's matrix (with its last row 0 0 0 1) to out + l * stride floats, for l < valid;
+// with `stream`, by non-temporal stores (out + l * stride is then 64-byte aligned on AVX-512,
+// 32 on AVX2, 16 on the 128-bit targets), whole 64-byte lines each.
+HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::size_t stride, std::size_t valid, bool stream) {
   const DB d;
 #if HWY_TARGET == HWY_SCALAR
   (void)valid;
@@ -698,6 +703,7 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
     out[4 * k + 3] = k == 3 ? 1.0f : 0.0f;
   }
   (void)stride;
+  (void)stream;
   (void)d;
 #elif HWY_TARGET <= HWY_AVX3
   // AVX-512, in two steps of shuffles. Per column: u[k] with block b = (x, y, z, last row) of
@@ -736,7 +742,13 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
                              _mm512_shuffle_f32x4(x0, x2, _MM_SHUFFLE(3, 1, 3, 1)),
                              _mm512_shuffle_f32x4(x1, x3, _MM_SHUFFLE(3, 1, 3, 1))};
     for (std::size_t b = 0; b < 4; ++b) {
-      if (4 * b + k < valid) _mm512_storeu_ps(out + (4 * b + k) * stride, lanes[b]);
+      if (4 * b + k < valid) {
+        if (stream) {
+          _mm512_stream_ps(out + (4 * b + k) * stride, lanes[b]);
+        } else {
+          _mm512_storeu_ps(out + (4 * b + k) * stride, lanes[b]);
+        }
+      }
     }
   }
   (void)d;
@@ -758,17 +770,28 @@ HWY_INLINE void StoreTransposed(const SoaMat& w, float* HWY_RESTRICT out, std::s
   for (std::size_t k = 0; k < 4; ++k) {
     const VB* v = t[k];
 #if HWY_TARGET == HWY_AVX2
-    if (k < valid) {
-      hn::StoreU(hn::ConcatLowerLower(d, v[1], v[0]), d, out + k * stride);
-      hn::StoreU(hn::ConcatLowerLower(d, v[3], v[2]), d, out + k * stride + 8);
-    }
-    if (4 + k < valid) {
-      hn::StoreU(hn::ConcatUpperUpper(d, v[1], v[0]), d, out + (4 + k) * stride);
-      hn::StoreU(hn::ConcatUpperUpper(d, v[3], v[2]), d, out + (4 + k) * stride + 8);
+    const VB halves[4] = {hn::ConcatLowerLower(d, v[1], v[0]), hn::ConcatLowerLower(d, v[3], v[2]),
+                          hn::ConcatUpperUpper(d, v[1], v[0]), hn::ConcatUpperUpper(d, v[3], v[2])};
+    for (std::size_t h = 0; h < 2; ++h) {
+      if (4 * h + k >= valid) continue;
+      float* to = out + (4 * h + k) * stride;
+      if (stream) {
+        hn::Stream(halves[2 * h], d, to);
+        hn::Stream(halves[2 * h + 1], d, to + 8);
+      } else {
+        hn::StoreU(halves[2 * h], d, to);
+        hn::StoreU(halves[2 * h + 1], d, to + 8);
+      }
     }
 #else
     if (k < valid) {
-      for (int col = 0; col < 4; ++col) hn::StoreU(v[col], d, out + k * stride + 4 * col);
+      for (int col = 0; col < 4; ++col) {
+        if (stream) {
+          hn::Stream(v[col], d, out + k * stride + 4 * col);
+        } else {
+          hn::StoreU(v[col], d, out + k * stride + 4 * col);
+        }
+      }
     }
 #endif
   }
@@ -838,7 +861,7 @@ HWY_INLINE void SinCosGroup(const FkJoint* HWY_RESTRICT joints, int jointCount, 
 template <bool kIdentityRest, FkMotion kMotion, int First = 0, int Middle = 1, int Last = 2>
 HWY_INLINE void JointSoa(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
                          const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
-                         float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+                         float* HWY_RESTRICT out, std::size_t stride, std::size_t valid, bool stream) {
   const DB d;
   const std::size_t n = hn::Lanes(d);
   SoaMat w;
@@ -857,36 +880,36 @@ HWY_INLINE void JointSoa(const FkJoint& joint, const float* HWY_RESTRICT parent,
       for (int r = 0; r < 3; ++r) hn::Store(w.m[k][r], d, entries + (3 * k + r) * n);
     }
   }
-  StoreTransposed(w, out, stride, valid);
+  StoreTransposed(w, out, stride, valid, stream);
 }
 
 template <bool kIdentityRest, FkMotion kMotion>
 HWY_INLINE void JointSoaOrder(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
                               const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
-                              float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+                              float* HWY_RESTRICT out, std::size_t stride, std::size_t valid, bool stream) {
   switch (joint.order) {
-    case EulerOrder::XYZ: JointSoa<kIdentityRest, kMotion, 0, 1, 2>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case EulerOrder::XZY: JointSoa<kIdentityRest, kMotion, 0, 2, 1>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case EulerOrder::YXZ: JointSoa<kIdentityRest, kMotion, 1, 0, 2>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case EulerOrder::YZX: JointSoa<kIdentityRest, kMotion, 1, 2, 0>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case EulerOrder::ZXY: JointSoa<kIdentityRest, kMotion, 2, 0, 1>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case EulerOrder::ZYX: JointSoa<kIdentityRest, kMotion, 2, 1, 0>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case EulerOrder::XYZ: JointSoa<kIdentityRest, kMotion, 0, 1, 2>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case EulerOrder::XZY: JointSoa<kIdentityRest, kMotion, 0, 2, 1>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case EulerOrder::YXZ: JointSoa<kIdentityRest, kMotion, 1, 0, 2>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case EulerOrder::YZX: JointSoa<kIdentityRest, kMotion, 1, 2, 0>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case EulerOrder::ZXY: JointSoa<kIdentityRest, kMotion, 2, 0, 1>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case EulerOrder::ZYX: JointSoa<kIdentityRest, kMotion, 2, 1, 0>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
   }
 }
 
 template <bool kIdentityRest>
 HWY_INLINE void JointSoaAny(const FkJoint& joint, const float* HWY_RESTRICT parent, const float* HWY_RESTRICT q,
                             const float* HWY_RESTRICT s, const float* HWY_RESTRICT c, float* HWY_RESTRICT entries,
-                            float* HWY_RESTRICT out, std::size_t stride, std::size_t valid) {
+                            float* HWY_RESTRICT out, std::size_t stride, std::size_t valid, bool stream) {
   switch (joint.motion) {
-    case FkMotion::Fixed: JointSoa<kIdentityRest, FkMotion::Fixed>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::RevoluteX: JointSoa<kIdentityRest, FkMotion::RevoluteX>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::RevoluteY: JointSoa<kIdentityRest, FkMotion::RevoluteY>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::RevoluteZ: JointSoa<kIdentityRest, FkMotion::RevoluteZ>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::Revolute: JointSoa<kIdentityRest, FkMotion::Revolute>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::Prismatic: JointSoa<kIdentityRest, FkMotion::Prismatic>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::Spherical: JointSoaOrder<kIdentityRest, FkMotion::Spherical>(joint, parent, q, s, c, entries, out, stride, valid); break;
-    case FkMotion::Free: JointSoaOrder<kIdentityRest, FkMotion::Free>(joint, parent, q, s, c, entries, out, stride, valid); break;
+    case FkMotion::Fixed: JointSoa<kIdentityRest, FkMotion::Fixed>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::RevoluteX: JointSoa<kIdentityRest, FkMotion::RevoluteX>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::RevoluteY: JointSoa<kIdentityRest, FkMotion::RevoluteY>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::RevoluteZ: JointSoa<kIdentityRest, FkMotion::RevoluteZ>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::Revolute: JointSoa<kIdentityRest, FkMotion::Revolute>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::Prismatic: JointSoa<kIdentityRest, FkMotion::Prismatic>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::Spherical: JointSoaOrder<kIdentityRest, FkMotion::Spherical>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
+    case FkMotion::Free: JointSoaOrder<kIdentityRest, FkMotion::Free>(joint, parent, q, s, c, entries, out, stride, valid, stream); break;
   }
 }
 
@@ -923,6 +946,19 @@ HWY_INLINE void TransposeParams(const float* HWY_RESTRICT base, std::size_t coun
   }
 }
 
+// Whether to write the output with non-temporal stores: only when it is larger than
+// kStreamOutputBytes (it would not stay in the L2 cache anyway) and aligned for them.
+HWY_INLINE bool StreamOutput(const float* world, std::size_t bytes) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)world;
+  (void)bytes;
+  return false;
+#else
+  constexpr std::size_t kAlign = HWY_TARGET <= HWY_AVX3 ? 64 : HWY_TARGET == HWY_AVX2 ? 32 : 16;
+  return bytes > kStreamOutputBytes && reinterpret_cast<std::uintptr_t>(world) % kAlign == 0;
+#endif
+}
+
 // `lanes` holds (jointCount * 12 + 3 * paramCount) * kMaxBatchLanes + jointCount floats, aligned
 // for the widest vector: every joint's world matrix for the poses in flight, 12 vectors per joint
 // (entry 3 * column + row), then their parameters, one vector per parameter, then the
@@ -942,6 +978,7 @@ void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const floa
   for (int i = 0; i < jointCount; ++i) {
     if (joints[i].parent != kNoParent) hasChildren[joints[i].parent] = 1.0f;
   }
+  const bool stream = StreamOutput(world, poses * stride * sizeof(float));
   for (std::size_t first = 0; first < poses; first += n) {
     const std::size_t valid = poses - first < n ? poses - first : n;
     // The poses' parameters, transposed: lanes past the last pose repeat it.
@@ -956,12 +993,13 @@ void ComputeBatch(const FkJoint* HWY_RESTRICT joints, int jointCount, const floa
       float* entries = hasChildren[i] != 0.0f ? lanes + static_cast<std::size_t>(i) * 12 * n : nullptr;
       float* jointOut = out + 16 * static_cast<std::size_t>(i);
       if (RestRotationIsIdentity(joint)) {
-        JointSoaAny<true>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid);
+        JointSoaAny<true>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid, stream);
       } else {
-        JointSoaAny<false>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid);
+        JointSoaAny<false>(joint, parent, q + at, s + at, c + at, entries, jointOut, stride, valid, stream);
       }
     }
   }
+  if (stream) hwy::FlushStream();
   (void)d;
 }
 
