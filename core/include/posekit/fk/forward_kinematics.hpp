@@ -37,7 +37,9 @@ inline void computeForwardKinematics(const Skeleton& skeleton, const Pose& pose,
 // `world` receives poseCount * jointCount transforms pose after pose. `scratch` must be sized for
 // the skeleton; its contents are overwritten (scratch.local and scratch.world are left as they
 // were). Never allocates. The same results as computeForwardKinematics pose by pose, computed
-// with one pose per SIMD lane (16 at a time on AVX-512, 8 on AVX2, 4 on SSE4).
+// with one pose per SIMD lane (16 at a time on AVX-512, 8 on AVX2, 4 on SSE4). An output of
+// more than 1 MiB (past the L2 cache) is written with non-temporal stores, when `world` is
+// aligned for them: 64 bytes on AVX-512, 32 on AVX2 (a std::vector's 16 is enough on SSE4).
 void computeWorldTransformsBatch(const Skeleton& skeleton, std::span<const float> params,
                                  std::span<glm::mat4> world, FkBuffers& scratch);
 
