@@ -198,8 +198,8 @@ void drawValueGrid(const Canvas& canvas) {
 // Samples every `step` pixels across the visible frames, one polyline (no seams between
 // segments); translations dashed, a polyline per dash.
 // A sampled curve zoomed out past a sample per pixel: per pixel column the lowest and highest
-// sample in it, joined into one polyline (peaks between the pixels stay visible; no per-frame
-// vertices). False, drawing nothing, when it is zoomed in far enough for drawCurve's own line.
+// sample in it, joined into a polyline or drawn as a bar (peaks between the pixels stay visible;
+// no per-frame vertices). False, drawing nothing, when it is zoomed in far enough for drawCurve's own line.
 bool drawDecimatedSamples(const Canvas& canvas, const Shown& shown) {
   const editor::TimeAxis& axis = canvas.axis;
   const Curve& curve = *shown.curve;
@@ -209,17 +209,34 @@ bool drawDecimatedSamples(const Canvas& canvas, const Shown& shown) {
   const auto index = [&](double frame) {
     return static_cast<std::ptrdiff_t>(std::clamp(std::floor(frame - first), 0.0, static_cast<double>(samples.size() - 1)));
   };
-  std::vector<ImVec2> points;
+  // Per pixel column, the column's smallest and largest samples. Where they lie close (the curve
+  // smooth at this zoom) they join an anti-aliased polyline as before; where they spread over
+  // more than kBarPixels (a dense band), the column is a bar from one to the other instead:
+  // neighbouring columns share their boundary sample, so bars and lines join. A zigzag polyline
+  // through a band's extremes cost llvmpipe 7 ms a frame with a 100,000-frame clip's curves.
+  constexpr float kBarPixels = 4.0f, kThickness = 1.5f;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  std::vector<ImVec2> run;
+  const auto flush = [&] {
+    if (run.size() > 1) draw->AddPolyline(run.data(), static_cast<int>(run.size()), shown.color, 0, kThickness);
+    run.clear();
+  };
   const float xStart = std::max(axis.x0(), axis.frameToX(first)), xEnd = std::min(axis.x1(), axis.frameToX(curve.lastFrame()));
   for (float x = std::floor(xStart); x <= xEnd; x += 1.0f) {
     const std::ptrdiff_t a = index(axis.xToFrame(x)), b = std::max(a, index(axis.xToFrame(x + 1.0f)));
     const auto [min, max] = std::minmax_element(samples.begin() + a, samples.begin() + b + 1);
+    const float yMin = canvas.y(shown.display(*min)), yMax = canvas.y(shown.display(*max));
+    if (std::abs(yMax - yMin) > kBarPixels) {
+      flush();
+      draw->AddRectFilled(ImVec2(x, std::min(yMin, yMax) - 0.5f * kThickness),
+                          ImVec2(x + 1.0f, std::max(yMin, yMax) + 0.5f * kThickness), shown.color);
+      continue;
+    }
     const bool rising = min - samples.begin() < max - samples.begin();
-    points.emplace_back(x, canvas.y(shown.display(rising ? *min : *max)));
-    points.emplace_back(x, canvas.y(shown.display(rising ? *max : *min)));
+    run.emplace_back(x, rising ? yMin : yMax);
+    run.emplace_back(x, rising ? yMax : yMin);
   }
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  if (points.size() > 1) draw->AddPolyline(points.data(), static_cast<int>(points.size()), shown.color, 0, 1.5f);
+  flush();
   // Hold outside the samples (or the cycle, drawn by the sampling line below when it repeats).
   if (curve.extrapolation() == Extrapolation::Hold) {
     if (xStart > axis.x0()) draw->AddLine(ImVec2(axis.x0(), canvas.y(shown.display(samples.front()))), ImVec2(xStart, canvas.y(shown.display(samples.front()))), shown.color, 1.5f);
