@@ -103,6 +103,11 @@ struct HumanArm {
       std::vector<float> pose = rest;
       for (const char* name : moving) {
         const JointDesc& joint = skeleton.joint(jointNamed(skeleton, name));
+        if (joint.swingTwist) {  // the shoulder: its angles take no min or max, its cone limits them
+          const glm::vec3 angles = bench::randomInsideSwingTwist(joint, rng);
+          for (int k = 0; k < 3; ++k) pose[joint.firstParam + k] = angles[k];
+          continue;
+        }
         for (int k = 0; k < joint.paramCount(); ++k) {
           pose[joint.firstParam + k] = bench::randomParam(rng, joint.limits[k], joint.paramKind(k));
         }
