@@ -527,29 +527,21 @@ HWY_INLINE VB Times(VB f, VB x) {
   }
 }
 
-// c * x + s * y and c * x - s * y as TurnSoa computes them, the terms with a zero entry left out.
-template <EntryKind X, EntryKind Y>
-HWY_INLINE VB TurnPlus(VB c, VB x, VB s, VB y) {
+// c * x + s * y (or, kMinus, c * x - s * y) as TurnSoa computes them, the terms with a zero
+// entry left out.
+template <EntryKind X, EntryKind Y, bool kMinus>
+HWY_INLINE VB Turn(VB c, VB x, VB s, VB y) {
   if constexpr (X == EntryKind::Zero && Y == EntryKind::Zero) {
     return x;
   } else if constexpr (Y == EntryKind::Zero) {
     return Times<X>(c, x);
   } else if constexpr (X == EntryKind::Zero) {
-    return Times<Y>(s, y);
+    if constexpr (kMinus) return hn::Neg(Times<Y>(s, y));  // 0 - s y
+    else return Times<Y>(s, y);
+  } else if constexpr (kMinus) {
+    return Times<X>(c, x) - Times<Y>(s, y);
   } else {
     return Times<X>(c, x) + Times<Y>(s, y);
-  }
-}
-template <EntryKind X, EntryKind Y>
-HWY_INLINE VB TurnMinus(VB c, VB x, VB s, VB y) {
-  if constexpr (X == EntryKind::Zero && Y == EntryKind::Zero) {
-    return x;
-  } else if constexpr (Y == EntryKind::Zero) {
-    return Times<X>(c, x);
-  } else if constexpr (X == EntryKind::Zero) {
-    return hn::Neg(Times<Y>(s, y));  // 0 - s y
-  } else {
-    return Times<X>(c, x) - Times<Y>(s, y);
   }
 }
 
@@ -558,8 +550,8 @@ HWY_INLINE void TurnSparseRow(VB (&m)[3][3], VB s, VB c) {
   constexpr int a = (Axis + 1) % 3, b = (Axis + 2) % 3;
   constexpr EntryKind A = P.k[a][R], B = P.k[b][R];
   const VB colA = m[a][R], colB = m[b][R];
-  m[a][R] = TurnPlus<A, B>(c, colA, s, colB);
-  m[b][R] = TurnMinus<B, A>(c, colB, s, colA);
+  m[a][R] = Turn<A, B, false>(c, colA, s, colB);
+  m[b][R] = Turn<B, A, true>(c, colB, s, colA);
 }
 
 // m = m * R_axis(s, c) for a rotation m of pattern P (the entries of kind Zero and One hold 0
