@@ -16,14 +16,12 @@ Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool 
 """
 
 import os
-import shutil
 import sys
-import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-from e2e_mouse_test import SKIP, Display, Fail, Skip, Window, joint, read_json, wait_for  # noqa: E402
+from e2e_mouse_test import Fail, Window, joint, read_json, run_case, wait_for  # noqa: E402
 from png import read_png  # noqa: E402
 
 
@@ -138,28 +136,9 @@ def main():
     if len(sys.argv) != 4:
         print("usage: e2e_ghosts_test.py POSEKIT RIG WAVE_ANIM")
         return 2
-    posekit, rig, wave = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
-    for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
-        if shutil.which(tool) is None:
-            print(f"e2e ghosts: SKIP: {tool} is not installed (scripts/setup installs {package})")
-            return SKIP
-    work = tempfile.mkdtemp(prefix="posekit_e2e_ghosts_")
-    log(f"work directory {work}")
-    display = None
-    try:
-        display = Display()
-        run(posekit, rig, wave, display, work)
-    except Skip as skip:
-        print(f"e2e ghosts: SKIP: {skip}")
-        return SKIP
-    except Fail as failure:
-        print(f"e2e ghosts: FAIL: {failure}\n(files kept in {work})")
-        return 1
-    finally:
-        if display:
-            display.close()
-    log("ok")
-    return 0
+    wave = os.path.abspath(sys.argv[3])
+    return run_case("e2e ghosts", lambda posekit, rig, display, work: run(posekit, rig, wave, display, work),
+                    sys.argv[1], os.path.abspath(sys.argv[2]), "posekit_e2e_ghosts_", keep_work=True)
 
 
 if __name__ == "__main__":

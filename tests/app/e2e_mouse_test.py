@@ -1010,15 +1010,18 @@ CASES = {
 }
 
 
-def run_case(label, run, posekit, rig, work_prefix):
+def run_case(label, run, posekit, rig, work_prefix, keep_work=False):
     """Runs `run(posekit, rig, display, work)` on its own Xvfb display, in a fresh work folder:
-    0 when it passes (the folder removed), 1 on a Fail (the folder kept and named), SKIP (77)
-    when Xvfb or xdotool is missing or the case skips. Every e2e test file's main() ends here."""
+    0 when it passes (the folder removed, unless `keep_work`: then named, for its screenshots),
+    1 on a Fail (the folder kept and named), SKIP (77) when Xvfb or xdotool is missing or the
+    case skips. Every e2e test file's main() ends here."""
     for tool, package in (("Xvfb", "xvfb"), ("xdotool", "xdotool")):
         if shutil.which(tool) is None:
             print(f"{label}: SKIP: {tool} is not installed (scripts/setup installs {package})")
             return SKIP
     work = tempfile.mkdtemp(prefix=work_prefix)
+    if keep_work:
+        print(f"{label}: work directory {work}", flush=True)
     display = None
     try:
         display = Display()
@@ -1033,7 +1036,10 @@ def run_case(label, run, posekit, rig, work_prefix):
     finally:
         if display:
             display.close()
-    shutil.rmtree(work)
+    if keep_work:
+        print(f"{label}: ok", flush=True)
+    else:
+        shutil.rmtree(work)
     return 0
 
 

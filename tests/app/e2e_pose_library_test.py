@@ -13,12 +13,10 @@ Exits 0 on success, 1 on a failed check, 77 (CTest's skip) when Xvfb or xdotool 
 
 import glob
 import os
-import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from e2e_mouse_test import Display, Fail, Skip, Window, read_json, wait_for  # noqa: E402
+from e2e_mouse_test import Fail, Window, read_json, run_case, wait_for  # noqa: E402
 
 
 def log(message):
@@ -37,25 +35,12 @@ def check_pose(saved, expected):
     return problems
 
 
-def main():
-    posekit, rig, poses = sys.argv[1], sys.argv[2], sys.argv[3]
-    if shutil.which("Xvfb") is None or shutil.which("xdotool") is None:
-        log("SKIP: Xvfb or xdotool is not installed")
-        return 77
-    work = tempfile.mkdtemp(prefix="posekit_e2e_library_")
-    log(f"work directory {work}")
+def run(posekit, rig, poses, display, work):
     config = os.path.join(work, "config")
     os.makedirs(config)
     with open(os.path.join(config, "settings.ini"), "w") as f:
         f.write("[pose_library]\npose_library_show=1\npose_library_blend=1\n")
-    try:
-        display = Display()
-    except Skip as e:
-        log(f"SKIP: {e}")
-        return 77
-    window = None
-    try:
-        window = Window(posekit, display, work, f"""wait 2
+    window = Window(posekit, display, work, f"""wait 2
 open {rig}
 camera 35,15,4.5
 wait 40
@@ -67,6 +52,7 @@ save-pose {work}/applied.json
 screenshot {work}/poses.png
 quit
 """)
+    try:
         wait_for(os.path.join(work, "probe.json"), window.process, "the probe")
         probe = read_json(os.path.join(work, "probe.json"))
         tiles = probe.get("pose_tiles", {})
@@ -80,31 +66,28 @@ quit
         with open(os.path.join(work, "clicked.flag"), "w") as f:
             f.write("go\n")
         window.finish()
-    except Fail as e:
-        log(f"FAIL: {e}")
-        if window:
-            window.kill()
-        return 1
     finally:
-        display.close()
+        window.kill()
 
     before = read_json(os.path.join(work, "before.json"))["values"]
     applied = read_json(os.path.join(work, "applied.json"))["values"]
     expected = read_json(os.path.join(poses, "reaching.json"))["values"]
     if check_pose(before, {}):
-        log("FAIL: the pose before the click should be the rest pose")
-        return 1
+        raise Fail("the pose before the click should be the rest pose")
     problems = check_pose(applied, expected)
     if problems:
-        log("FAIL: the click did not apply reaching.json:\n  " + "\n  ".join(problems))
-        return 1
+        raise Fail("the click did not apply reaching.json:\n  " + "\n  ".join(problems))
     # The thumbnails the window made, cached for the read-only bundled folder in CONFIG/thumbnails.
     cached = sorted(os.path.basename(p).split(".")[0] for p in glob.glob(os.path.join(config, "thumbnails", "*.png")))
     if cached != ["a-pose", "reaching", "sitting", "t-pose", "walk-contact"]:
-        log(f"FAIL: CONFIG/thumbnails should hold one PNG per bundled pose, holds {cached}")
-        return 1
-    log(f"ok (look at {work}/poses.png)")
-    return 0
+        raise Fail(f"CONFIG/thumbnails should hold one PNG per bundled pose, holds {cached}")
+    log(f"the screenshot: {work}/poses.png")
+
+
+def main():
+    posekit, rig, poses = sys.argv[1], sys.argv[2], sys.argv[3]
+    return run_case("e2e pose library", lambda posekit_, rig_, display, work: run(posekit_, rig_, poses, display, work),
+                    posekit, rig, "posekit_e2e_library_", keep_work=True)
 
 
 if __name__ == "__main__":
